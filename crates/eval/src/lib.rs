@@ -1,0 +1,1 @@
+//! Metrics: Chamfer distance, PSNR/SSIM, albedo scale alignment and env-map error.

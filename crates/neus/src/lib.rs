@@ -1,0 +1,1 @@
+//! Factored-NeuS: fields, ray sampling, volume and surface rendering, SG algebra and the three stage trainers.

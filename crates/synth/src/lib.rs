@@ -1,0 +1,1 @@
+//! A small physically based path tracer that renders datasets with full ground truth.
