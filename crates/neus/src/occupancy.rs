@@ -55,10 +55,10 @@ impl OccupancyGrid {
             "one SDF value per cell"
         );
         let threshold = 0.5 * 3f32.sqrt() * self.cell_size() + band;
-        for index in 0..self.occupied.len() {
-            let f = sdf_at_centres[index];
+        for (index, &f) in sdf_at_centres.iter().enumerate() {
             // A NaN SDF keeps the cell: dropping it would hide the failure instead of letting training report it.
-            self.occupied[index] = self.touches_unit_sphere(index) && !(f.abs() > threshold);
+            let near_surface = f.abs() <= threshold || f.is_nan();
+            self.occupied[index] = self.touches_unit_sphere(index) && near_surface;
         }
     }
 
