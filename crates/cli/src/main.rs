@@ -1,6 +1,9 @@
 //! `factored-neus`: photos of a (possibly glossy) object in, a relightable 3D asset out.
 
 mod commands;
+mod plot;
+mod report;
+mod run_folder;
 
 use std::process::ExitCode;
 
