@@ -1,0 +1,166 @@
+//! Register-blocked matrix product C += A·B, the one kernel behind every linear layer's forward and backward.
+//!
+//! B and C are row-major with unit column stride (so rows of B load as vectors); A is read element by element
+//! through arbitrary row and column strides, which serves the three products of a layer without any transposition
+//! of activations: forward Y = X·Wᵀ (B = Wᵀ), input gradient dX = dY·W (B = W) and weight gradient dW = dYᵀ·X
+//! (A = dY read column-wise, B = X).
+
+use crate::real::Real;
+
+/// Operand A: element (i, k) is `data[i * row_stride + k * col_stride]`.
+#[derive(Clone, Copy)]
+pub struct StridedA<'a, T> {
+    /// Storage.
+    pub data: &'a [T],
+    /// Distance between rows.
+    pub row_stride: usize,
+    /// Distance between columns.
+    pub col_stride: usize,
+}
+
+/// C[i][j] += Σ_k A(i,k)·B[k][j] for i < m, j < n, k < depth; `ldb` and `ldc` are the row strides of B and C.
+///
+/// Panics if a slice is too short for the given shape (a programming error inside this crate).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn gemm_acc<T: Real, const FMA: bool, const MR: usize, const NR: usize>(
+    m: usize,
+    n: usize,
+    depth: usize,
+    a: StridedA<'_, T>,
+    b: &[T],
+    ldb: usize,
+    c: &mut [T],
+    ldc: usize,
+) {
+    if m == 0 || n == 0 || depth == 0 {
+        return;
+    }
+    assert!((m - 1) * a.row_stride + (depth - 1) * a.col_stride < a.data.len());
+    assert!((depth - 1) * ldb + n <= b.len() && n <= ldb);
+    assert!((m - 1) * ldc + n <= c.len() && n <= ldc);
+    let mut i = 0;
+    while i + MR <= m {
+        // SAFETY: the asserts above bound every index the panel touches.
+        unsafe { row_panel::<T, FMA, MR, NR>(i, n, depth, a, b, ldb, c, ldc) };
+        i += MR;
+    }
+    while i < m {
+        // SAFETY: as above.
+        unsafe { row_panel::<T, FMA, 1, NR>(i, n, depth, a, b, ldb, c, ldc) };
+        i += 1;
+    }
+}
+
+/// Widths of the column blocks used for what is left of a row after full `NR` blocks.
+const TAIL_WIDTHS: [usize; 3] = [16, 8, 4];
+
+/// All columns of the `R` rows starting at row `i0`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
+    i0: usize,
+    n: usize,
+    depth: usize,
+    a: StridedA<'_, T>,
+    b: &[T],
+    ldb: usize,
+    c: &mut [T],
+    ldc: usize,
+) {
+    let a_ptr = unsafe { a.data.as_ptr().add(i0 * a.row_stride) };
+    let c_ptr = unsafe { c.as_mut_ptr().add(i0 * ldc) };
+    let b_ptr = b.as_ptr();
+    let (rs, cs) = (a.row_stride, a.col_stride);
+    let mut j = 0;
+    while j + NR <= n {
+        unsafe { micro::<T, FMA, R, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc) };
+        j += NR;
+    }
+    for (w, width) in TAIL_WIDTHS.into_iter().enumerate() {
+        while width < NR && j + width <= n {
+            unsafe {
+                match w {
+                    0 => micro::<T, FMA, R, 16>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
+                    1 => micro::<T, FMA, R, 8>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
+                    _ => micro::<T, FMA, R, 4>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
+                }
+            }
+            j += width;
+        }
+    }
+    while j < n {
+        unsafe { micro::<T, FMA, R, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc) };
+        j += 1;
+    }
+}
+
+/// The register block: `R` × `W` accumulators held across the whole depth, written once at the end.
+#[inline(always)]
+#[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
+unsafe fn micro<T: Real, const FMA: bool, const R: usize, const W: usize>(
+    depth: usize,
+    a: *const T,
+    a_rs: usize,
+    a_cs: usize,
+    b: *const T,
+    ldb: usize,
+    c: *mut T,
+    ldc: usize,
+) {
+    let mut acc = [[T::ZERO; W]; R];
+    for k in 0..depth {
+        let b_row = unsafe { std::ptr::read_unaligned(b.add(k * ldb) as *const [T; W]) };
+        let a_col = unsafe { a.add(k * a_cs) };
+        for i in 0..R {
+            let av = unsafe { *a_col.add(i * a_rs) };
+            for jj in 0..W {
+                acc[i][jj] = av.mul_add_opt::<FMA>(b_row[jj], acc[i][jj]);
+            }
+        }
+    }
+    for i in 0..R {
+        let c_row = unsafe { c.add(i * ldc) };
+        for jj in 0..W {
+            unsafe { *c_row.add(jj) += acc[i][jj] };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::isa::{ChunkKernel, dispatch};
+
+    struct Case<'a> {
+        m: usize,
+        n: usize,
+        depth: usize,
+        a: &'a [f32],
+        b: &'a [f32],
+        c: &'a mut [f32],
+    }
+    impl ChunkKernel for Case<'_> {
+        #[inline(always)]
+        fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+            let a = StridedA { data: self.a, row_stride: 1, col_stride: self.m };
+            gemm_acc::<f32, FMA, MR, NR>(self.m, self.n, self.depth, a, self.b, self.n, self.c, self.n);
+        }
+    }
+
+    #[test]
+    fn matches_naive_product_on_odd_shapes() {
+        for &(m, n, depth) in &[(1, 1, 1), (13, 39, 7), (64, 257, 33), (9, 217, 5)] {
+            let a: Vec<f32> = (0..m * depth).map(|i| ((i * 37 % 17) as f32 - 8.0) / 8.0).collect();
+            let b: Vec<f32> = (0..depth * n).map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0).collect();
+            let mut c = vec![0.5f32; m * n];
+            dispatch(&mut Case { m, n, depth, a: &a, b: &b, c: &mut c });
+            for i in 0..m {
+                for j in 0..n {
+                    let want: f64 = 0.5 + (0..depth).map(|k| a[k * m + i] as f64 * b[k * n + j] as f64).sum::<f64>();
+                    assert!((c[i * n + j] as f64 - want).abs() < 1e-4, "({m},{n},{depth}) at {i},{j}");
+                }
+            }
+        }
+    }
+}

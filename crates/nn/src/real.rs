@@ -1,0 +1,213 @@
+//! The scalar type of every kernel: `f32` for training, `f64` for finite-difference gradient tests.
+//!
+//! Kernels are written once, generic over [`Real`]. The `f32` implementation of the transcendental functions is a
+//! branch-free polynomial, so loops over activations vectorise (libm calls would not, and would dominate the
+//! Softplus layers of the paper's SDF network); `f64` uses the standard library so tests check the mathematics.
+
+use std::fmt::Debug;
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A floating-point scalar the kernels are generic over.
+pub trait Real:
+    Copy
+    + Send
+    + Sync
+    + Default
+    + Debug
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + 'static
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// Conversion from f64 (rounding for f32).
+    fn from_f64(x: f64) -> Self;
+    /// Conversion to f64.
+    fn to_f64(self) -> f64;
+    /// `self * a + b`; fused when `FUSED` (only pass true where the FMA instruction is enabled: otherwise it is a
+    /// library call), plain multiply-add otherwise.
+    fn mul_add_opt<const FUSED: bool>(self, a: Self, b: Self) -> Self;
+    /// e^self.
+    fn exp(self) -> Self;
+    /// ln(1 + e^self), without overflow.
+    fn softplus(self) -> Self;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Sine.
+    fn sin(self) -> Self;
+    /// Cosine.
+    fn cos(self) -> Self;
+    /// Largest integer not above self.
+    fn floor(self) -> Self;
+    /// The larger of two values.
+    fn max(self, other: Self) -> Self;
+    /// The smaller of two values.
+    fn min(self, other: Self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+}
+
+/// Largest argument of the f32 exponential before it would overflow.
+const F32_EXP_MAX: f32 = 88.0;
+/// Smallest argument of the f32 exponential before its result would be denormal.
+const F32_EXP_MIN: f32 = -87.0;
+/// 1.5 · 2^23: adding it rounds an f32 of magnitude below 2^22 to an integer held in the low mantissa bits.
+const ROUND_MAGIC: f32 = 12_582_912.0;
+/// ln 2 split in a part exact in f32 and a remainder (Cody–Waite range reduction).
+const LN2_HI: f32 = 0.693_145_75;
+const LN2_LO: f32 = 1.428_606_8e-6;
+
+/// e^x for f32 by range reduction x = n·ln2 + r, |r| ≤ ln2/2, and a degree-6 Taylor polynomial (relative error
+/// below 2e-7). Branch-free so that a loop over it vectorises.
+#[inline(always)]
+pub fn exp_f32(x: f32) -> f32 {
+    let x = x.clamp(F32_EXP_MIN, F32_EXP_MAX);
+    let t = x * std::f32::consts::LOG2_E + ROUND_MAGIC;
+    let n_int = t.to_bits() as i32 - ROUND_MAGIC.to_bits() as i32;
+    let n = t - ROUND_MAGIC;
+    let r = x - n * LN2_HI - n * LN2_LO;
+    let p = 1.0
+        + r * (1.0
+            + r * (1.0 / 2.0
+                + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
+    let scale = f32::from_bits(((n_int + 127) as u32) << 23);
+    p * scale
+}
+
+/// ln(1 + u) for u in [0, 1] as 2·atanh(s), s = u/(2+u) ≤ 1/3, by its odd series to s^13 (error below 2e-8).
+#[inline(always)]
+fn ln_1p_unit_f32(u: f32) -> f32 {
+    let s = u / (2.0 + u);
+    let s2 = s * s;
+    let series = 1.0
+        + s2 * (1.0 / 3.0
+            + s2 * (1.0 / 5.0
+                + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0 + s2 * (1.0 / 13.0))))));
+    2.0 * s * series
+}
+
+impl Real for f32 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        x as f32
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn mul_add_opt<const FUSED: bool>(self, a: Self, b: Self) -> Self {
+        if FUSED { self.mul_add(a, b) } else { self * a + b }
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        exp_f32(self)
+    }
+    #[inline(always)]
+    fn softplus(self) -> Self {
+        self.max(0.0) + ln_1p_unit_f32(exp_f32(-self.abs()))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn sin(self) -> Self {
+        f32::sin(self)
+    }
+    #[inline(always)]
+    fn cos(self) -> Self {
+        f32::cos(self)
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        f32::floor(self)
+    }
+    #[inline(always)]
+    fn max(self, other: Self) -> Self {
+        if self > other { self } else { other }
+    }
+    #[inline(always)]
+    fn min(self, other: Self) -> Self {
+        if self < other { self } else { other }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f32::abs(self)
+    }
+}
+
+impl Real for f64 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    #[inline(always)]
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn to_f64(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn mul_add_opt<const FUSED: bool>(self, a: Self, b: Self) -> Self {
+        self * a + b
+    }
+    fn exp(self) -> Self {
+        f64::exp(self)
+    }
+    fn softplus(self) -> Self {
+        self.max(0.0) + (-self.abs()).exp().ln_1p()
+    }
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    fn sin(self) -> Self {
+        f64::sin(self)
+    }
+    fn cos(self) -> Self {
+        f64::cos(self)
+    }
+    fn floor(self) -> Self {
+        f64::floor(self)
+    }
+    fn max(self, other: Self) -> Self {
+        f64::max(self, other)
+    }
+    fn min(self, other: Self) -> Self {
+        f64::min(self, other)
+    }
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn f32_exp_and_softplus_match_f64() {
+        let mut worst_exp = 0.0f64;
+        let mut worst_sp = 0.0f64;
+        for i in -8000..=8000 {
+            let x = i as f32 * 0.01;
+            let e = (x as f64).exp();
+            worst_exp = worst_exp.max(((exp_f32(x) as f64) - e).abs() / e);
+            let sp = (x as f64).softplus();
+            worst_sp = worst_sp.max(((x.softplus() as f64) - sp).abs() / sp.max(1e-30));
+        }
+        assert!(worst_exp < 4e-7, "exp relative error {worst_exp}");
+        assert!(worst_sp < 4e-7, "softplus relative error {worst_sp}");
+    }
+}
