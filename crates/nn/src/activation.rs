@@ -30,11 +30,13 @@ impl Activation {
     pub fn validate(self) -> Result<()> {
         match self {
             Activation::LeakyRelu { slope } if !(slope >= 0.0 && slope.is_finite()) => {
-                Err(NnError::Config(format!("LeakyReLU slope must be finite and >= 0, got {slope}")))
+                Err(NnError::Config(format!(
+                    "LeakyReLU slope must be finite and >= 0, got {slope}"
+                )))
             }
-            Activation::Softplus { beta } if !(beta > 0.0 && beta.is_finite()) => {
-                Err(NnError::Config(format!("Softplus beta must be finite and > 0, got {beta}")))
-            }
+            Activation::Softplus { beta } if !(beta > 0.0 && beta.is_finite()) => Err(
+                NnError::Config(format!("Softplus beta must be finite and > 0, got {beta}")),
+            ),
             _ => Ok(()),
         }
     }
@@ -47,14 +49,20 @@ impl Activation {
             Activation::Relu => values.iter_mut().for_each(|v| *v = v.max(T::ZERO)),
             Activation::LeakyRelu { slope } => {
                 let s = T::from_f64(slope as f64);
-                values.iter_mut().for_each(|v| *v = if *v > T::ZERO { *v } else { *v * s });
+                values
+                    .iter_mut()
+                    .for_each(|v| *v = if *v > T::ZERO { *v } else { *v * s });
             }
             Activation::Softplus { beta } => {
                 let b = T::from_f64(beta as f64);
                 let inv_b = T::ONE / b;
-                values.iter_mut().for_each(|v| *v = (*v * b).softplus() * inv_b);
+                values
+                    .iter_mut()
+                    .for_each(|v| *v = (*v * b).softplus() * inv_b);
             }
-            Activation::Sigmoid => values.iter_mut().for_each(|v| *v = T::ONE / (T::ONE + (-*v).exp())),
+            Activation::Sigmoid => values
+                .iter_mut()
+                .for_each(|v| *v = T::ONE / (T::ONE + (-*v).exp())),
         }
     }
 

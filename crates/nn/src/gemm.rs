@@ -74,23 +74,54 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     let (rs, cs) = (a.row_stride, a.col_stride);
     let mut j = 0;
     while j + NR <= n {
-        unsafe { micro::<T, FMA, R, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc) };
+        unsafe {
+            micro::<T, FMA, R, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+        };
         j += NR;
     }
     for (w, width) in TAIL_WIDTHS.into_iter().enumerate() {
         while width < NR && j + width <= n {
             unsafe {
                 match w {
-                    0 => micro::<T, FMA, R, 16>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
-                    1 => micro::<T, FMA, R, 8>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
-                    _ => micro::<T, FMA, R, 4>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc),
+                    0 => micro::<T, FMA, R, 16>(
+                        depth,
+                        a_ptr,
+                        rs,
+                        cs,
+                        b_ptr.add(j),
+                        ldb,
+                        c_ptr.add(j),
+                        ldc,
+                    ),
+                    1 => micro::<T, FMA, R, 8>(
+                        depth,
+                        a_ptr,
+                        rs,
+                        cs,
+                        b_ptr.add(j),
+                        ldb,
+                        c_ptr.add(j),
+                        ldc,
+                    ),
+                    _ => micro::<T, FMA, R, 4>(
+                        depth,
+                        a_ptr,
+                        rs,
+                        cs,
+                        b_ptr.add(j),
+                        ldb,
+                        c_ptr.add(j),
+                        ldc,
+                    ),
                 }
             }
             j += width;
         }
     }
     while j < n {
-        unsafe { micro::<T, FMA, R, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc) };
+        unsafe {
+            micro::<T, FMA, R, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+        };
         j += 1;
     }
 }
@@ -143,22 +174,45 @@ mod tests {
     impl ChunkKernel for Case<'_> {
         #[inline(always)]
         fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
-            let a = StridedA { data: self.a, row_stride: 1, col_stride: self.m };
-            gemm_acc::<f32, FMA, MR, NR>(self.m, self.n, self.depth, a, self.b, self.n, self.c, self.n);
+            let a = StridedA {
+                data: self.a,
+                row_stride: 1,
+                col_stride: self.m,
+            };
+            gemm_acc::<f32, FMA, MR, NR>(
+                self.m, self.n, self.depth, a, self.b, self.n, self.c, self.n,
+            );
         }
     }
 
     #[test]
     fn matches_naive_product_on_odd_shapes() {
         for &(m, n, depth) in &[(1, 1, 1), (13, 39, 7), (64, 257, 33), (9, 217, 5)] {
-            let a: Vec<f32> = (0..m * depth).map(|i| ((i * 37 % 17) as f32 - 8.0) / 8.0).collect();
-            let b: Vec<f32> = (0..depth * n).map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0).collect();
+            let a: Vec<f32> = (0..m * depth)
+                .map(|i| ((i * 37 % 17) as f32 - 8.0) / 8.0)
+                .collect();
+            let b: Vec<f32> = (0..depth * n)
+                .map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0)
+                .collect();
             let mut c = vec![0.5f32; m * n];
-            dispatch(&mut Case { m, n, depth, a: &a, b: &b, c: &mut c });
+            dispatch(&mut Case {
+                m,
+                n,
+                depth,
+                a: &a,
+                b: &b,
+                c: &mut c,
+            });
             for i in 0..m {
                 for j in 0..n {
-                    let want: f64 = 0.5 + (0..depth).map(|k| a[k * m + i] as f64 * b[k * n + j] as f64).sum::<f64>();
-                    assert!((c[i * n + j] as f64 - want).abs() < 1e-4, "({m},{n},{depth}) at {i},{j}");
+                    let want: f64 = 0.5
+                        + (0..depth)
+                            .map(|k| a[k * m + i] as f64 * b[k * n + j] as f64)
+                            .sum::<f64>();
+                    assert!(
+                        (c[i * n + j] as f64 - want).abs() < 1e-4,
+                        "({m},{n},{depth}) at {i},{j}"
+                    );
                 }
             }
         }

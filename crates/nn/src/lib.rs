@@ -7,8 +7,12 @@
 //! instruction set at run time.
 
 pub mod activation;
+pub mod adam;
+pub mod checkpoint;
 pub mod error;
+pub mod frequency;
 pub mod gemm;
+pub mod hash_grid;
 pub mod isa;
 pub mod mlp;
 mod parallel;
@@ -16,7 +20,10 @@ pub mod param;
 pub mod real;
 
 pub use activation::Activation;
+pub use adam::{Adam, AdamConfig, LrSchedule};
 pub use error::{NnError, Result};
+pub use frequency::FrequencyEncoding;
+pub use hash_grid::{HashGrid, HashGridConfig};
 pub use mlp::{Mlp, MlpConfig, MlpInit, MlpWorkspace};
 pub use param::{Parameter, TensorView, TouchedRows};
 pub use real::Real;

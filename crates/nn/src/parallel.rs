@@ -14,13 +14,19 @@ pub(crate) fn slab_layout(n_chunks: usize) -> (usize, usize) {
 }
 
 /// out[i] = Σ_s parts[s][i], summed in slab order (a fixed-order reduction: bit-identical on every run).
-pub(crate) fn sum_in_order<T: Real, P: Sync>(out: &mut [T], parts: &[P], get: impl Fn(&P) -> &[T] + Sync) {
-    out.par_chunks_mut(REDUCE_BLOCK).enumerate().for_each(|(b, out)| {
-        let start = b * REDUCE_BLOCK;
-        out.iter_mut().for_each(|v| *v = T::ZERO);
-        for part in parts {
-            let part = &get(part)[start..start + out.len()];
-            out.iter_mut().zip(part).for_each(|(o, p)| *o += *p);
-        }
-    });
+pub(crate) fn sum_in_order<T: Real, P: Sync>(
+    out: &mut [T],
+    parts: &[P],
+    get: impl Fn(&P) -> &[T] + Sync,
+) {
+    out.par_chunks_mut(REDUCE_BLOCK)
+        .enumerate()
+        .for_each(|(b, out)| {
+            let start = b * REDUCE_BLOCK;
+            out.iter_mut().for_each(|v| *v = T::ZERO);
+            for part in parts {
+                let part = &get(part)[start..start + out.len()];
+                out.iter_mut().zip(part).for_each(|(o, p)| *o += *p);
+            }
+        });
 }

@@ -64,7 +64,14 @@ impl Parameter {
     /// A dense parameter holding `data`, with zero gradient.
     pub fn dense(name: impl Into<String>, data: Vec<f32>, views: Vec<TensorView>, lr: f32) -> Self {
         let grad = vec![0.0; data.len()];
-        Parameter { name: name.into(), data, grad, views, lr, touched: None }
+        Parameter {
+            name: name.into(),
+            data,
+            grad,
+            views,
+            lr,
+            touched: None,
+        }
     }
 
     /// A table of rows of `row_width` values, stepped sparsely (only rows a backward touched).
@@ -77,7 +84,10 @@ impl Parameter {
     ) -> Self {
         let rows = data.len() / row_width.max(1);
         let mut p = Parameter::dense(name, data, views, lr);
-        p.touched = Some(TouchedRows { row_width, flags: vec![0; rows] });
+        p.touched = Some(TouchedRows {
+            row_width,
+            flags: vec![0; rows],
+        });
         p
     }
 

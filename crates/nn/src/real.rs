@@ -108,7 +108,11 @@ impl Real for f32 {
     }
     #[inline(always)]
     fn mul_add_opt<const FUSED: bool>(self, a: Self, b: Self) -> Self {
-        if FUSED { self.mul_add(a, b) } else { self * a + b }
+        if FUSED {
+            self.mul_add(a, b)
+        } else {
+            self * a + b
+        }
     }
     #[inline(always)]
     fn exp(self) -> Self {

@@ -17,9 +17,17 @@ fn loss(mlp: &Mlp, params: &[f64], x: &[f64], c: &[f64], ws: &mut MlpWorkspace<f
 fn check(config: MlpConfig, points: usize) {
     let mlp = Mlp::new(config.clone()).unwrap();
     let mut rng = Pcg64::seed_from_u64(7);
-    let params: Vec<f64> = mlp.init_params(MlpInit::Default, &mut rng).iter().map(|&v| v as f64).collect();
-    let x: Vec<f64> = (0..points * mlp.input_dim()).map(|_| rng.random_range(-1.0..1.0)).collect();
-    let c: Vec<f64> = (0..points * mlp.output_dim()).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let params: Vec<f64> = mlp
+        .init_params(MlpInit::Default, &mut rng)
+        .iter()
+        .map(|&v| v as f64)
+        .collect();
+    let x: Vec<f64> = (0..points * mlp.input_dim())
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
+    let c: Vec<f64> = (0..points * mlp.output_dim())
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
     let mut ws = MlpWorkspace::new();
     let mut y = vec![0.0; c.len()];
     mlp.forward(&params, &x, &mut y, &mut ws);
@@ -32,19 +40,36 @@ fn check(config: MlpConfig, points: usize) {
         plus[i] += STEP;
         minus[i] -= STEP;
         let (lp, lm) = if is_param {
-            (loss(&mlp, &plus, &x, &c, ws), loss(&mlp, &minus, &x, &c, ws))
+            (
+                loss(&mlp, &plus, &x, &c, ws),
+                loss(&mlp, &minus, &x, &c, ws),
+            )
         } else {
-            (loss(&mlp, &params, &plus, &c, ws), loss(&mlp, &params, &minus, &c, ws))
+            (
+                loss(&mlp, &params, &plus, &c, ws),
+                loss(&mlp, &params, &minus, &c, ws),
+            )
         };
         (lp - lm) / (2.0 * STEP)
     };
-    for i in (0..params.len()).step_by((params.len() / 40).max(1)).chain([params.len() - 1]) {
+    for i in (0..params.len())
+        .step_by((params.len() / 40).max(1))
+        .chain([params.len() - 1])
+    {
         let want = fd(&params, i, true, &mut ws);
-        assert!((grads[i] - want).abs() < TOLERANCE * (1.0 + want.abs()), "{config:?}: param {i}: {} vs {want}", grads[i]);
+        assert!(
+            (grads[i] - want).abs() < TOLERANCE * (1.0 + want.abs()),
+            "{config:?}: param {i}: {} vs {want}",
+            grads[i]
+        );
     }
     for i in (0..x.len()).step_by((x.len() / 30).max(1)) {
         let want = fd(&x, i, false, &mut ws);
-        assert!((dx[i] - want).abs() < TOLERANCE * (1.0 + want.abs()), "{config:?}: input {i}: {} vs {want}", dx[i]);
+        assert!(
+            (dx[i] - want).abs() < TOLERANCE * (1.0 + want.abs()),
+            "{config:?}: input {i}: {} vs {want}",
+            dx[i]
+        );
     }
 }
 
@@ -75,17 +100,39 @@ fn every_activation_matches_finite_differences() {
 #[test]
 fn skip_and_weight_norm_match_finite_differences() {
     for weight_norm in [false, true] {
-        let config = MlpConfig::neus(9, 24, 4, 5, Some(2), Activation::Softplus { beta: 100.0 }, weight_norm);
+        let config = MlpConfig::neus(
+            9,
+            24,
+            4,
+            5,
+            Some(2),
+            Activation::Softplus { beta: 100.0 },
+            weight_norm,
+        );
         check(config, 300);
     }
 }
 
 #[test]
 fn f32_kernels_agree_with_f64() {
-    let config = MlpConfig::neus(39, 64, 4, 17, Some(2), Activation::Softplus { beta: 100.0 }, true);
+    let config = MlpConfig::neus(
+        39,
+        64,
+        4,
+        17,
+        Some(2),
+        Activation::Softplus { beta: 100.0 },
+        true,
+    );
     let mlp = Mlp::new(config).unwrap();
     let mut rng = Pcg64::seed_from_u64(3);
-    let p32 = mlp.init_params(MlpInit::Geometric { radius: 0.5, raw_dims: 3 }, &mut rng);
+    let p32 = mlp.init_params(
+        MlpInit::Geometric {
+            radius: 0.5,
+            raw_dims: 3,
+        },
+        &mut rng,
+    );
     let p64: Vec<f64> = p32.iter().map(|&v| v as f64).collect();
     let n = 333;
     let x32: Vec<f32> = (0..n * 39).map(|_| rng.random_range(-1.0..1.0)).collect();
@@ -100,9 +147,23 @@ fn f32_kernels_agree_with_f64() {
 
 #[test]
 fn geometric_init_is_a_sphere_sdf() {
-    let config = MlpConfig::neus(39, 256, 8, 1, Some(4), Activation::Softplus { beta: 100.0 }, true);
+    let config = MlpConfig::neus(
+        39,
+        256,
+        8,
+        1,
+        Some(4),
+        Activation::Softplus { beta: 100.0 },
+        true,
+    );
     let mlp = Mlp::new(config).unwrap();
-    let params = mlp.init_params(MlpInit::Geometric { radius: 0.5, raw_dims: 3 }, &mut Pcg64::seed_from_u64(1));
+    let params = mlp.init_params(
+        MlpInit::Geometric {
+            radius: 0.5,
+            raw_dims: 3,
+        },
+        &mut Pcg64::seed_from_u64(1),
+    );
     let mut ws = MlpWorkspace::new();
     let radii = [0.0f32, 0.3, 0.6, 0.9];
     let sdf_with_noise = |noise: f32, ws: &mut MlpWorkspace<f32>| {
@@ -117,6 +178,12 @@ fn geometric_init_is_a_sphere_sdf() {
     let sdf = sdf_with_noise(0.0, &mut ws);
     // Encoding channels beyond xyz start switched off: their values must not change the output.
     assert_eq!(sdf, sdf_with_noise(0.3, &mut ws));
-    assert!(sdf[0] < 0.0 && sdf[3] > 0.0, "inside negative, outside positive: {sdf:?}");
-    assert!(sdf.windows(2).all(|w| w[1] > w[0] + 0.05), "SDF grows with the radius: {sdf:?}");
+    assert!(
+        sdf[0] < 0.0 && sdf[3] > 0.0,
+        "inside negative, outside positive: {sdf:?}"
+    );
+    assert!(
+        sdf.windows(2).all(|w| w[1] > w[0] + 0.05),
+        "SDF grows with the radius: {sdf:?}"
+    );
 }

@@ -41,7 +41,9 @@ impl Mlp {
             match init {
                 MlpInit::Default => {
                     let bound = 1.0 / (n_in as f64).sqrt();
-                    weights.iter_mut().for_each(|w| *w = rng.random_range(-bound..bound) as f32);
+                    weights
+                        .iter_mut()
+                        .for_each(|w| *w = rng.random_range(-bound..bound) as f32);
                     for b in &mut params[layer.bias..layer.bias + n_out] {
                         *b = rng.random_range(-bound..bound) as f32;
                     }
@@ -50,8 +52,12 @@ impl Mlp {
                     let encoded = self.input_dim() > raw_dims;
                     if l == last {
                         let mean = std::f64::consts::PI.sqrt() / (n_in as f64).sqrt();
-                        weights.iter_mut().for_each(|w| *w = normal(rng, mean, GEOMETRIC_LAST_STD) as f32);
-                        params[layer.bias..layer.bias + n_out].iter_mut().for_each(|b| *b = -radius);
+                        weights
+                            .iter_mut()
+                            .for_each(|w| *w = normal(rng, mean, GEOMETRIC_LAST_STD) as f32);
+                        params[layer.bias..layer.bias + n_out]
+                            .iter_mut()
+                            .for_each(|b| *b = -radius);
                     } else {
                         let std = 2.0f64.sqrt() / (n_out as f64).sqrt();
                         for (k, w) in weights.iter_mut().enumerate() {
@@ -60,7 +66,11 @@ impl Mlp {
                                 && ((l == 0 && column >= raw_dims)
                                     || (self.config().skip_layer == Some(l)
                                         && column >= layer.hidden_in + raw_dims));
-                            *w = if off { 0.0 } else { normal(rng, 0.0, std) as f32 };
+                            *w = if off {
+                                0.0
+                            } else {
+                                normal(rng, 0.0, std) as f32
+                            };
                         }
                     }
                 }
@@ -69,7 +79,8 @@ impl Mlp {
                 // PyTorch's weight_norm starts with g = |v| so the effective weight equals the drawn one.
                 for o in 0..n_out {
                     let row = &params[layer.weight + o * n_in..layer.weight + (o + 1) * n_in];
-                    params[g + o] = row.iter().map(|v| (*v as f64).powi(2)).sum::<f64>().sqrt() as f32;
+                    params[g + o] =
+                        row.iter().map(|v| (*v as f64).powi(2)).sum::<f64>().sqrt() as f32;
                 }
             }
         }

@@ -16,21 +16,47 @@ const MIN_ROW_NORM: f64 = 1e-12;
 impl Mlp {
     /// Runs the network on `input` (`points × input_dim`), writing `output` (`points × output_dim`) and keeping
     /// in `ws` what [`Mlp::backward`] needs.
-    pub fn forward<T: Real>(&self, params: &[T], input: &[T], output: &mut [T], ws: &mut MlpWorkspace<T>) {
+    pub fn forward<T: Real>(
+        &self,
+        params: &[T],
+        input: &[T],
+        output: &mut [T],
+        ws: &mut MlpWorkspace<T>,
+    ) {
         let (n_in, n_out) = (self.input_dim(), self.output_dim());
         let n = input.len() / n_in;
-        assert_eq!(params.len(), self.param_count(), "MLP parameter buffer length");
-        assert_eq!(input.len(), n * n_in, "MLP input length is not a multiple of the input width");
+        assert_eq!(
+            params.len(),
+            self.param_count(),
+            "MLP parameter buffer length"
+        );
+        assert_eq!(
+            input.len(),
+            n * n_in,
+            "MLP input length is not a multiple of the input width"
+        );
         assert_eq!(output.len(), n * n_out, "MLP output length");
         self.prepare_weights(params, ws);
-        ensure_len(&mut ws.acts, n.div_ceil(CHUNK_POINTS) * CHUNK_POINTS * self.act_width);
+        ensure_len(
+            &mut ws.acts,
+            n.div_ceil(CHUNK_POINTS) * CHUNK_POINTS * self.act_width,
+        );
         ws.batch = n;
         let w_fwd = &ws.w_fwd;
         ws.acts
             .par_chunks_mut(CHUNK_POINTS * self.act_width)
             .zip(input.par_chunks(CHUNK_POINTS * n_in))
             .zip(output.par_chunks_mut(CHUNK_POINTS * n_out))
-            .for_each(|((acts, x), y)| dispatch(&mut ForwardChunk { mlp: self, params, w_fwd, x, acts, y }));
+            .for_each(|((acts, x), y)| {
+                dispatch(&mut ForwardChunk {
+                    mlp: self,
+                    params,
+                    w_fwd,
+                    x,
+                    acts,
+                    y,
+                })
+            });
     }
 
     /// Back-propagates `d_output` (`points × output_dim`) through the last [`Mlp::forward`], which must have had
@@ -47,9 +73,21 @@ impl Mlp {
     ) {
         let (n_in, n_out) = (self.input_dim(), self.output_dim());
         let n = ws.batch;
-        assert_eq!(input.len(), n * n_in, "MLP backward: input differs from the forward's");
-        assert_eq!(d_output.len(), n * n_out, "MLP backward: output gradient length");
-        assert_eq!(grads.len(), self.param_count(), "MLP backward: gradient buffer length");
+        assert_eq!(
+            input.len(),
+            n * n_in,
+            "MLP backward: input differs from the forward's"
+        );
+        assert_eq!(
+            d_output.len(),
+            n * n_out,
+            "MLP backward: output gradient length"
+        );
+        assert_eq!(
+            grads.len(),
+            self.param_count(),
+            "MLP backward: gradient buffer length"
+        );
         if let Some(d) = &d_input {
             assert_eq!(d.len(), n * n_in, "MLP backward: input gradient length");
         }
@@ -58,7 +96,14 @@ impl Mlp {
         }
         let n_chunks = n.div_ceil(CHUNK_POINTS);
         let (per_slab, n_slabs) = slab_layout(n_chunks);
-        let MlpWorkspace { w_bwd, acts, slabs, grad_sum, row_norm, .. } = ws;
+        let MlpWorkspace {
+            w_bwd,
+            acts,
+            slabs,
+            grad_sum,
+            row_norm,
+            ..
+        } = ws;
         if slabs.len() < n_slabs {
             slabs.resize_with(n_slabs, Slab::default);
         }
@@ -79,7 +124,9 @@ impl Mlp {
                     acts: &acts[c * block..(c + 1) * block],
                     x: &input[r0 * n_in..r1 * n_in],
                     dy: &d_output[r0 * n_out..r1 * n_out],
-                    dx: d_in.as_deref_mut().map(|d| &mut d[local * n_in..(local + r1 - r0) * n_in]),
+                    dx: d_in
+                        .as_deref_mut()
+                        .map(|d| &mut d[local * n_in..(local + r1 - r0) * n_in]),
                     slab,
                 });
             }
@@ -91,7 +138,10 @@ impl Mlp {
                 .zip(d.par_chunks_mut(per_slab * CHUNK_POINTS * n_in))
                 .enumerate()
                 .for_each(|(s, (slab, d))| run_slab(s, slab, Some(d))),
-            None => slabs.par_iter_mut().enumerate().for_each(|(s, slab)| run_slab(s, slab, None)),
+            None => slabs
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(s, slab)| run_slab(s, slab, None)),
         }
         ensure_len(grad_sum, self.param_count());
         sum_in_order(grad_sum, slabs, |s| &s.grad);
@@ -131,7 +181,13 @@ impl Mlp {
 
 /// Chain rule from the gradient of the effective (unscaled-input) weights to the stored parameters, added to
 /// `grads`: w = s·g·v/|v| gives dL/dg = Σ dL/dw·v/|v| and dL/dv = g/|v|·(dL/dw − dL/dg·v/|v|).
-fn layer_param_grads<T: Real>(layer: &Layer, params: &[T], row_norm: &[T], eff: &[T], grads: &mut [T]) {
+fn layer_param_grads<T: Real>(
+    layer: &Layer,
+    params: &[T],
+    row_norm: &[T],
+    eff: &[T],
+    grads: &mut [T],
+) {
     let (n_in, n_out) = (layer.in_dim, layer.out_dim);
     let scale = T::from_f64(layer.scale);
     for o in 0..n_out {
@@ -183,21 +239,43 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
             let (done, rest) = self.acts.split_at_mut(layer.act);
             let y = &mut rest[..rows * n_out];
             let bias = &self.params[layer.bias..layer.bias + n_out];
-            y.chunks_exact_mut(n_out).for_each(|r| r.copy_from_slice(bias));
+            y.chunks_exact_mut(n_out)
+                .for_each(|r| r.copy_from_slice(bias));
             let w = &self.w_fwd[layer.eff..layer.eff + n_in * n_out];
-            let x = StridedA { data: self.x, row_stride: n_x, col_stride: 1 };
+            let x = StridedA {
+                data: self.x,
+                row_stride: n_x,
+                col_stride: 1,
+            };
             if l == 0 {
                 gemm_acc::<T, FMA, MR, NR>(rows, n_out, n_in, x, w, n_out, y, n_out);
             } else {
                 let prev = &mlp.layers[l - 1];
-                let h = StridedA { data: &done[prev.act..], row_stride: prev.out_dim, col_stride: 1 };
+                let h = StridedA {
+                    data: &done[prev.act..],
+                    row_stride: prev.out_dim,
+                    col_stride: 1,
+                };
                 let split = layer.hidden_in * n_out;
-                gemm_acc::<T, FMA, MR, NR>(rows, n_out, layer.hidden_in, h, &w[..split], n_out, y, n_out);
+                gemm_acc::<T, FMA, MR, NR>(
+                    rows,
+                    n_out,
+                    layer.hidden_in,
+                    h,
+                    &w[..split],
+                    n_out,
+                    y,
+                    n_out,
+                );
                 if n_in > layer.hidden_in {
                     gemm_acc::<T, FMA, MR, NR>(rows, n_out, n_x, x, &w[split..], n_out, y, n_out);
                 }
             }
-            let act = if l == last { mlp.config().output_activation } else { mlp.config().hidden_activation };
+            let act = if l == last {
+                mlp.config().output_activation
+            } else {
+                mlp.config().hidden_activation
+            };
             act.forward_in_place(y);
             if l == last {
                 self.y.copy_from_slice(y);
@@ -224,12 +302,17 @@ impl<T: Real> ChunkKernel for BackwardChunk<'_, T> {
         let n_x = mlp.input_dim();
         let rows = self.x.len() / n_x;
         let layers = &mlp.layers;
-        let Slab { grad, delta, delta_in } = &mut *self.slab;
+        let Slab {
+            grad,
+            delta,
+            delta_in,
+        } = &mut *self.slab;
         let top = &layers[layers.len() - 1];
         delta[..rows * top.out_dim].copy_from_slice(self.dy);
-        mlp.config()
-            .output_activation
-            .backward_in_place(&self.acts[top.act..top.act + rows * top.out_dim], &mut delta[..rows * top.out_dim]);
+        mlp.config().output_activation.backward_in_place(
+            &self.acts[top.act..top.act + rows * top.out_dim],
+            &mut delta[..rows * top.out_dim],
+        );
         if let Some(dx) = self.dx.as_deref_mut() {
             dx.iter_mut().for_each(|v| *v = T::ZERO);
         }
@@ -238,14 +321,27 @@ impl<T: Real> ChunkKernel for BackwardChunk<'_, T> {
             let (n_in, n_out) = (layer.in_dim, layer.out_dim);
             let d = &delta[..rows * n_out];
             // dW += dYᵀ·X (columns of dY as A's rows).
-            let d_cols = StridedA { data: d, row_stride: 1, col_stride: n_out };
+            let d_cols = StridedA {
+                data: d,
+                row_stride: 1,
+                col_stride: n_out,
+            };
             let gw = &mut grad[layer.weight..layer.weight + n_out * n_in];
             if l == 0 {
                 gemm_acc::<T, FMA, MR, NR>(n_out, n_in, rows, d_cols, self.x, n_x, gw, n_in);
             } else {
                 let prev = &layers[l - 1];
                 let h = &self.acts[prev.act..prev.act + rows * prev.out_dim];
-                gemm_acc::<T, FMA, MR, NR>(n_out, layer.hidden_in, rows, d_cols, h, prev.out_dim, gw, n_in);
+                gemm_acc::<T, FMA, MR, NR>(
+                    n_out,
+                    layer.hidden_in,
+                    rows,
+                    d_cols,
+                    h,
+                    prev.out_dim,
+                    gw,
+                    n_in,
+                );
                 if n_in > layer.hidden_in {
                     let gw_x = &mut gw[layer.hidden_in..];
                     gemm_acc::<T, FMA, MR, NR>(n_out, n_x, rows, d_cols, self.x, n_x, gw_x, n_in);
@@ -261,7 +357,11 @@ impl<T: Real> ChunkKernel for BackwardChunk<'_, T> {
             // dX = dY·W.
             let din = &mut delta_in[..rows * n_in];
             din.iter_mut().for_each(|v| *v = T::ZERO);
-            let d_rows = StridedA { data: d, row_stride: n_out, col_stride: 1 };
+            let d_rows = StridedA {
+                data: d,
+                row_stride: n_out,
+                col_stride: 1,
+            };
             let w = &self.w_bwd[layer.eff..layer.eff + n_out * n_in];
             gemm_acc::<T, FMA, MR, NR>(rows, n_in, n_out, d_rows, w, n_in, din, n_in);
             if l == 0 {
@@ -275,7 +375,10 @@ impl<T: Real> ChunkKernel for BackwardChunk<'_, T> {
                 for r in 0..rows {
                     if let Some(dx) = self.dx.as_deref_mut() {
                         let src = &din[r * n_in + h_w..(r + 1) * n_in];
-                        dx[r * n_x..(r + 1) * n_x].iter_mut().zip(src).for_each(|(a, b)| *a += *b);
+                        dx[r * n_x..(r + 1) * n_x]
+                            .iter_mut()
+                            .zip(src)
+                            .for_each(|(a, b)| *a += *b);
                     }
                     delta[r * h_w..(r + 1) * h_w].copy_from_slice(&din[r * n_in..r * n_in + h_w]);
                 }

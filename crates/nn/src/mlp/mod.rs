@@ -112,7 +112,9 @@ impl Mlp {
         if let Some(k) = config.skip_layer
             && (k == 0 || k >= n_layers)
         {
-            return Err(NnError::Config(format!("skip layer {k} must be in 1..{n_layers}")));
+            return Err(NnError::Config(format!(
+                "skip layer {k} must be in 1..{n_layers}"
+            )));
         }
         config.hidden_activation.validate()?;
         config.output_activation.validate()?;
@@ -130,14 +132,34 @@ impl Mlp {
                 offset += out_dim;
                 bias + out_dim
             });
-            let scale = if skip { std::f64::consts::FRAC_1_SQRT_2 } else { 1.0 };
-            layers.push(Layer { in_dim, out_dim, weight, bias, gain, act, eff, scale, hidden_in: prev });
+            let scale = if skip {
+                std::f64::consts::FRAC_1_SQRT_2
+            } else {
+                1.0
+            };
+            layers.push(Layer {
+                in_dim,
+                out_dim,
+                weight,
+                bias,
+                gain,
+                act,
+                eff,
+                scale,
+                hidden_in: prev,
+            });
             act += CHUNK_POINTS * out_dim;
             eff += in_dim * out_dim;
             max_width = max_width.max(in_dim).max(out_dim);
             prev = out_dim;
         }
-        Ok(Mlp { config, layers, param_count: offset, act_width: act / CHUNK_POINTS, max_width })
+        Ok(Mlp {
+            config,
+            layers,
+            param_count: offset,
+            act_width: act / CHUNK_POINTS,
+            max_width,
+        })
     }
 
     /// The configuration.
@@ -169,15 +191,27 @@ impl Mlp {
     pub fn tensor_views(&self) -> Vec<TensorView> {
         let mut views = Vec::new();
         for (l, layer) in self.layers.iter().enumerate() {
-            let weight_name = if layer.gain.is_some() { "weight_v" } else { "weight" };
+            let weight_name = if layer.gain.is_some() {
+                "weight_v"
+            } else {
+                "weight"
+            };
             views.push(TensorView {
                 name: format!("layers.{l}.{weight_name}"),
                 shape: vec![layer.out_dim, layer.in_dim],
                 offset: layer.weight,
             });
-            views.push(TensorView { name: format!("layers.{l}.bias"), shape: vec![layer.out_dim], offset: layer.bias });
+            views.push(TensorView {
+                name: format!("layers.{l}.bias"),
+                shape: vec![layer.out_dim],
+                offset: layer.bias,
+            });
             if let Some(g) = layer.gain {
-                views.push(TensorView { name: format!("layers.{l}.weight_g"), shape: vec![layer.out_dim], offset: g });
+                views.push(TensorView {
+                    name: format!("layers.{l}.weight_g"),
+                    shape: vec![layer.out_dim],
+                    offset: g,
+                });
             }
         }
         views

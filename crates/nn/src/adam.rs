@@ -1,0 +1,244 @@
+//! Adam with per-group learning rates, the warm-up + cosine schedule of METHOD.md §1.10, dense updates for
+//! networks and lazy sparse updates for hash tables.
+//!
+//! Sparse rule (lazy Adam, as TensorFlow's LazyAdam): a row's moments decay and its parameters move only on
+//! steps where it received a gradient, and its bias correction uses its own count of such steps, so a row seen
+//! for the t-th time is corrected by 1 − β^t exactly as if it were a dense parameter stepped t times. Untouched
+//! rows cost nothing, which matters for tables of millions of rows of which a batch touches a fraction.
+
+use rayon::prelude::*;
+
+use crate::error::{NnError, Result};
+use crate::param::Parameter;
+
+/// Values per parallel task of the dense update.
+const DENSE_BLOCK: usize = 1 << 15;
+/// Rows per parallel task of the sparse update.
+const SPARSE_BLOCK: usize = 1 << 14;
+
+/// Adam's constants (defaults: PyTorch's β = (0.9, 0.999), ε = 1e-8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdamConfig {
+    /// Decay of the first moment.
+    pub beta1: f32,
+    /// Decay of the second moment.
+    pub beta2: f32,
+    /// Added to √v̂.
+    pub eps: f32,
+}
+
+impl Default for AdamConfig {
+    fn default() -> Self {
+        AdamConfig {
+            beta1: 0.9,
+            beta2: 0.999,
+            eps: 1e-8,
+        }
+    }
+}
+
+/// Learning-rate factor: linear warm-up it/warm-up for it < warm-up, then cosine decay to `alpha` at `total`:
+/// 0.5(1 + cos(πp))(1 − α) + α with p = (it − warm-up)/(total − warm-up). `it` counts steps already taken, so
+/// (as in NeuS) the first step of a warm-up runs at factor 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LrSchedule {
+    /// Warm-up length in steps.
+    pub warmup_steps: u64,
+    /// Step at which the cosine reaches `alpha`.
+    pub total_steps: u64,
+    /// Final factor.
+    pub alpha: f64,
+}
+
+impl LrSchedule {
+    /// A constant factor of 1.
+    pub fn constant() -> Self {
+        LrSchedule {
+            warmup_steps: 0,
+            total_steps: 0,
+            alpha: 1.0,
+        }
+    }
+
+    /// The factor at step `it`.
+    pub fn factor(&self, it: u64) -> f64 {
+        if it < self.warmup_steps {
+            return it as f64 / self.warmup_steps as f64;
+        }
+        let span = self.total_steps.saturating_sub(self.warmup_steps);
+        let p = if span == 0 {
+            1.0
+        } else {
+            ((it - self.warmup_steps) as f64 / span as f64).min(1.0)
+        };
+        0.5 * (1.0 + (std::f64::consts::PI * p).cos()) * (1.0 - self.alpha) + self.alpha
+    }
+}
+
+/// Adam's moments for one parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AdamState {
+    /// First moment.
+    pub exp_avg: Vec<f32>,
+    /// Second moment.
+    pub exp_avg_sq: Vec<f32>,
+    /// Steps taken by each row (sparse parameters only).
+    pub row_steps: Option<Vec<u32>>,
+}
+
+/// The optimiser over a list of parameters (one group each).
+#[derive(Clone, Debug)]
+pub struct Adam {
+    /// Constants.
+    pub config: AdamConfig,
+    /// Learning-rate schedule shared by all groups.
+    pub schedule: LrSchedule,
+    /// Steps taken.
+    pub step: u64,
+    /// State per parameter, in the order of the parameter list.
+    pub states: Vec<AdamState>,
+}
+
+impl Adam {
+    /// Fresh state for `params` (the list later passed to [`Adam::step`], in the same order).
+    pub fn new(config: AdamConfig, schedule: LrSchedule, params: &[Parameter]) -> Self {
+        let states = params
+            .iter()
+            .map(|p| AdamState {
+                exp_avg: vec![0.0; p.data.len()],
+                exp_avg_sq: vec![0.0; p.data.len()],
+                row_steps: p.touched.as_ref().map(|t| vec![0; t.flags.len()]),
+            })
+            .collect();
+        Adam {
+            config,
+            schedule,
+            step: 0,
+            states,
+        }
+    }
+
+    /// Schedule factor of the next step.
+    pub fn lr_factor(&self) -> f64 {
+        self.schedule.factor(self.step)
+    }
+
+    /// Applies one step with the accumulated gradients and clears them (and the touched flags).
+    pub fn step(&mut self, params: &mut [Parameter]) -> Result<()> {
+        if params.len() != self.states.len() {
+            return Err(NnError::Config(format!(
+                "Adam was built for {} parameters, stepped with {}",
+                self.states.len(),
+                params.len()
+            )));
+        }
+        let factor = self.lr_factor();
+        self.step += 1;
+        let cfg = self.config;
+        for (p, state) in params.iter_mut().zip(&mut self.states) {
+            if state.exp_avg.len() != p.data.len() {
+                return Err(NnError::Config(format!(
+                    "Adam state of {} has the wrong length",
+                    p.name
+                )));
+            }
+            let lr = p.lr as f64 * factor;
+            match (&mut p.touched, &mut state.row_steps) {
+                (Some(touched), Some(row_steps)) => {
+                    let f = touched.row_width;
+                    touched
+                        .flags
+                        .par_chunks_mut(SPARSE_BLOCK)
+                        .zip(row_steps.par_chunks_mut(SPARSE_BLOCK))
+                        .zip(
+                            p.data
+                                .par_chunks_mut(SPARSE_BLOCK * f)
+                                .zip(p.grad.par_chunks_mut(SPARSE_BLOCK * f)),
+                        )
+                        .zip(
+                            state
+                                .exp_avg
+                                .par_chunks_mut(SPARSE_BLOCK * f)
+                                .zip(state.exp_avg_sq.par_chunks_mut(SPARSE_BLOCK * f)),
+                        )
+                        .for_each(|(((flags, steps), (data, grad)), (m, v))| {
+                            for (r, flag) in flags.iter_mut().enumerate() {
+                                if *flag == 0 {
+                                    continue;
+                                }
+                                *flag = 0;
+                                steps[r] += 1;
+                                let (size, bc2) = corrections(cfg, lr, steps[r] as u64);
+                                let span = r * f..(r + 1) * f;
+                                update(
+                                    cfg,
+                                    size,
+                                    bc2,
+                                    &mut data[span.clone()],
+                                    &mut grad[span.clone()],
+                                    &mut m[span.clone()],
+                                    &mut v[span],
+                                );
+                            }
+                        });
+                }
+                (None, None) => {
+                    let (size, bc2) = corrections(cfg, lr, self.step);
+                    p.data
+                        .par_chunks_mut(DENSE_BLOCK)
+                        .zip(p.grad.par_chunks_mut(DENSE_BLOCK))
+                        .zip(
+                            state
+                                .exp_avg
+                                .par_chunks_mut(DENSE_BLOCK)
+                                .zip(state.exp_avg_sq.par_chunks_mut(DENSE_BLOCK)),
+                        )
+                        .for_each(|((data, grad), (m, v))| {
+                            update(cfg, size, bc2, data, grad, m, v)
+                        });
+                }
+                _ => {
+                    return Err(NnError::Config(format!(
+                        "Adam state of {} disagrees on sparsity",
+                        p.name
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Step size lr/(1 − β1^t) and √(1 − β2^t), as PyTorch computes them.
+fn corrections(cfg: AdamConfig, lr: f64, t: u64) -> (f32, f32) {
+    let t = t.min(i32::MAX as u64) as i32;
+    let bc1 = 1.0 - (cfg.beta1 as f64).powi(t);
+    let bc2 = 1.0 - (cfg.beta2 as f64).powi(t);
+    ((lr / bc1) as f32, bc2.sqrt() as f32)
+}
+
+/// The Adam update of one run of values; clears their gradient.
+#[inline]
+fn update(
+    cfg: AdamConfig,
+    step_size: f32,
+    bc2_sqrt: f32,
+    data: &mut [f32],
+    grad: &mut [f32],
+    m: &mut [f32],
+    v: &mut [f32],
+) {
+    let (b1, b2) = (cfg.beta1, cfg.beta2);
+    for (((p, g), m), v) in data
+        .iter_mut()
+        .zip(grad.iter_mut())
+        .zip(m.iter_mut())
+        .zip(v.iter_mut())
+    {
+        let gv = *g;
+        *g = 0.0;
+        *m = b1 * *m + (1.0 - b1) * gv;
+        *v = b2 * *v + (1.0 - b2) * gv * gv;
+        *p -= step_size * *m / (v.sqrt() / bc2_sqrt + cfg.eps);
+    }
+}

@@ -1,0 +1,143 @@
+//! Save and load parameters and optimiser state as one safetensors file, so a run resumes exactly.
+//!
+//! Tensor names: `{parameter}.{view}` (e.g. `sdf.mlp.layers.0.weight_v`, `sdf.grid.table`), f32 with the view's
+//! shape; `adam.exp_avg.{parameter}` and `adam.exp_avg_sq.{parameter}`, flat f32; `adam.row_step.{parameter}`,
+//! u32 per row for sparse parameters. Metadata: `adam.step` (steps taken) and `format`. Save after a step, when
+//! gradients are zero: gradients are not stored.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use safetensors::{Dtype, SafeTensors, tensor::TensorView as StView};
+
+use crate::adam::Adam;
+use crate::error::{NnError, Result};
+use crate::param::Parameter;
+
+/// Value of the `format` metadata entry.
+const FORMAT: &str = "factored-neus-nn-1";
+
+fn ck_err(path: &Path, message: impl Into<String>) -> NnError {
+    NnError::Checkpoint {
+        path: path.to_path_buf(),
+        message: message.into(),
+    }
+}
+
+/// Writes `params` and `adam` to `path` (through a temporary file renamed into place).
+pub fn save(path: &Path, params: &[Parameter], adam: &Adam) -> Result<()> {
+    let mut entries: Vec<(String, StView<'_>)> = Vec::new();
+    let view = |dtype, shape: Vec<usize>, bytes| {
+        StView::new(dtype, shape, bytes).map_err(|e| ck_err(path, e.to_string()))
+    };
+    for (p, state) in params.iter().zip(&adam.states) {
+        for v in &p.views {
+            let bytes = bytemuck::cast_slice(&p.data[v.offset..v.offset + v.len()]);
+            entries.push((
+                format!("{}.{}", p.name, v.name),
+                view(Dtype::F32, v.shape.clone(), bytes)?,
+            ));
+        }
+        let n = state.exp_avg.len();
+        entries.push((
+            format!("adam.exp_avg.{}", p.name),
+            view(Dtype::F32, vec![n], bytemuck::cast_slice(&state.exp_avg))?,
+        ));
+        entries.push((
+            format!("adam.exp_avg_sq.{}", p.name),
+            view(Dtype::F32, vec![n], bytemuck::cast_slice(&state.exp_avg_sq))?,
+        ));
+        if let Some(steps) = &state.row_steps {
+            entries.push((
+                format!("adam.row_step.{}", p.name),
+                view(Dtype::U32, vec![steps.len()], bytemuck::cast_slice(steps))?,
+            ));
+        }
+    }
+    let metadata = HashMap::from([
+        ("adam.step".to_string(), adam.step.to_string()),
+        ("format".to_string(), FORMAT.to_string()),
+    ]);
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = std::path::PathBuf::from(tmp);
+    safetensors::serialize_to_file(entries, Some(metadata), &tmp)
+        .map_err(|e| ck_err(&tmp, e.to_string()))?;
+    std::fs::rename(&tmp, path).map_err(|source| NnError::Io {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Reads a checkpoint written by [`save`] into `params` and `adam`, which must have the same names and shapes.
+pub fn load(path: &Path, params: &mut [Parameter], adam: &mut Adam) -> Result<()> {
+    let bytes = std::fs::read(path).map_err(|source| NnError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let file = SafeTensors::deserialize(&bytes)
+        .map_err(|e| ck_err(path, format!("not a safetensors file: {e}")))?;
+    let (_, meta) = SafeTensors::read_metadata(&bytes).map_err(|e| ck_err(path, e.to_string()))?;
+    let step = meta
+        .metadata()
+        .as_ref()
+        .and_then(|m| m.get("adam.step"))
+        .ok_or_else(|| ck_err(path, "metadata has no adam.step"))?;
+    let step: u64 = step
+        .parse()
+        .map_err(|_| ck_err(path, format!("adam.step {step:?} is not an integer")))?;
+    if adam.states.len() != params.len() {
+        return Err(ck_err(
+            path,
+            "optimiser and parameter list differ in length",
+        ));
+    }
+    let read_into = |name: &str, dtype: Dtype, shape: &[usize], out: &mut [u8]| -> Result<()> {
+        let t = file
+            .tensor(name)
+            .map_err(|_| ck_err(path, format!("tensor {name} is missing")))?;
+        if t.dtype() != dtype || t.shape() != shape {
+            return Err(ck_err(
+                path,
+                format!(
+                    "tensor {name} is {:?} {:?}, the model expects {dtype:?} {shape:?}",
+                    t.dtype(),
+                    t.shape()
+                ),
+            ));
+        }
+        out.copy_from_slice(t.data());
+        Ok(())
+    };
+    for (p, state) in params.iter_mut().zip(&mut adam.states) {
+        for v in &p.views {
+            let out = bytemuck::cast_slice_mut(&mut p.data[v.offset..v.offset + v.len()]);
+            read_into(&format!("{}.{}", p.name, v.name), Dtype::F32, &v.shape, out)?;
+        }
+        let n = [state.exp_avg.len()];
+        read_into(
+            &format!("adam.exp_avg.{}", p.name),
+            Dtype::F32,
+            &n,
+            bytemuck::cast_slice_mut(&mut state.exp_avg),
+        )?;
+        read_into(
+            &format!("adam.exp_avg_sq.{}", p.name),
+            Dtype::F32,
+            &n,
+            bytemuck::cast_slice_mut(&mut state.exp_avg_sq),
+        )?;
+        if let Some(steps) = &mut state.row_steps {
+            let n = [steps.len()];
+            read_into(
+                &format!("adam.row_step.{}", p.name),
+                Dtype::U32,
+                &n,
+                bytemuck::cast_slice_mut(steps),
+            )?;
+        }
+        p.zero_grad();
+    }
+    adam.step = step;
+    Ok(())
+}
