@@ -9,5 +9,6 @@ pub mod alpha;
 pub mod composite;
 pub mod real;
 pub mod sphere;
+pub mod upsample;
 
 pub use real::Real;
