@@ -22,23 +22,25 @@ pub fn weights_forward<R: Real>(n: usize, alpha: &[R], transmittance: &mut [R], 
     }
 }
 
-/// dL/dα of one ray given dL/dw_k = `d_weight(k)`, accumulated into `d_alpha`.
+/// dL/dα of one ray of `len` samples with alphas `alpha(k)`, given dL/dw_k = `d_weight(k)`; each dL/dα_k is handed
+/// to `emit(k, value)`.
 ///
 /// dL/dα_k = T_k·(g_k − R_k) with R_k = Σ_{m>k} g_m α_m Π_{k<j<m}(1 − α_j + ε), built back to front by
 /// R_{k−1} = g_k α_k + (1 − α_k + ε)·R_k; this never divides by 1 − α_k + ε, which may be tiny.
 #[inline(always)]
 pub(crate) fn weights_backward_ray<R: Real>(
-    alpha: &[R],
+    len: usize,
+    alpha: impl Fn(usize) -> R,
     transmittance: &[R],
     d_weight: impl Fn(usize) -> R,
-    d_alpha: &mut [R],
+    mut emit: impl FnMut(usize, R),
 ) {
     let eps = R::lit(TRANSMITTANCE_EPS);
     let mut rest = R::ZERO;
-    for k in (0..alpha.len()).rev() {
-        let g = d_weight(k);
-        d_alpha[k] += transmittance[k] * (g - rest);
-        rest = g * alpha[k] + (R::ONE - alpha[k] + eps) * rest;
+    for k in (0..len).rev() {
+        let (g, a) = (d_weight(k), alpha(k));
+        emit(k, transmittance[k] * (g - rest));
+        rest = g * a + (R::ONE - a + eps) * rest;
     }
 }
 
@@ -50,7 +52,7 @@ pub fn weights_backward<R: Real>(n: usize, alpha: &[R], transmittance: &[R], d_w
         .zip(d_weights.chunks_exact(n))
         .zip(d_alpha.chunks_exact_mut(n))
     {
-        weights_backward_ray(a_ray, t_ray, |k| dw_ray[k], da_ray);
+        weights_backward_ray(n, |k| a_ray[k], t_ray, |k| dw_ray[k], |k, g| da_ray[k] += g);
     }
 }
 
@@ -110,7 +112,7 @@ pub fn composite_backward<R: Real>(
             dc_ray[k][2] += w * dc[2];
         }
         let d_weight = |k: usize| dc[0] * c_ray[k][0] + dc[1] * c_ray[k][1] + dc[2] * c_ray[k][2] + dop;
-        weights_backward_ray(a_ray, t_ray, d_weight, da_ray);
+        weights_backward_ray(n, |k| a_ray[k], t_ray, d_weight, |k, g| da_ray[k] += g);
     }
 }
 

@@ -6,6 +6,7 @@
 //! kernels are generic over [`Real`] (`f32` in training, `f64` in the gradient tests).
 
 pub mod alpha;
+pub mod background;
 pub mod composite;
 pub mod real;
 pub mod sphere;
