@@ -10,6 +10,7 @@ pub mod background;
 pub mod composite;
 pub mod real;
 pub mod sphere;
+pub mod surface;
 pub mod upsample;
 
 pub use real::Real;
