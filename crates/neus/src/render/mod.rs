@@ -8,8 +8,10 @@
 pub mod alpha;
 pub mod background;
 pub mod composite;
+pub mod loss;
 pub mod real;
 pub mod sphere;
+pub mod srgb;
 pub mod surface;
 pub mod upsample;
 
