@@ -29,18 +29,38 @@ impl<R: Real> InvS<R> {
         let raw = (R::lit(VARIANCE_SCALE) * v).exp();
         let (lo, hi) = (R::lit(INV_S_MIN), R::lit(INV_S_MAX));
         let inside = raw >= lo && raw <= hi;
-        Self { value: raw.max(lo).min(hi), d_dv: if inside { R::lit(VARIANCE_SCALE) * raw } else { R::ZERO } }
+        Self {
+            value: raw.max(lo).min(hi),
+            d_dv: if inside {
+                R::lit(VARIANCE_SCALE) * raw
+            } else {
+                R::ZERO
+            },
+        }
     }
 }
 
 /// Cos-annealing ratio r = min(1, iter/anneal_end), or 1 when anneal_end = 0 (METHOD.md §1.7).
 pub fn cos_anneal_ratio(iter: u64, anneal_end: u64) -> f32 {
-    if anneal_end == 0 { 1.0 } else { (iter as f64 / anneal_end as f64).min(1.0) as f32 }
+    if anneal_end == 0 {
+        1.0
+    } else {
+        (iter as f64 / anneal_end as f64).min(1.0) as f32
+    }
 }
 
 /// true_cos = d·g of every sample, with d the ray direction and g = ∇f at the sample (`n` samples per ray).
-pub fn true_cos_forward<R: Real>(n: usize, dirs: &[[R; 3]], gradients: &[[R; 3]], true_cos: &mut [R]) {
-    for (ray, (g_ray, c_ray)) in gradients.chunks_exact(n).zip(true_cos.chunks_exact_mut(n)).enumerate() {
+pub fn true_cos_forward<R: Real>(
+    n: usize,
+    dirs: &[[R; 3]],
+    gradients: &[[R; 3]],
+    true_cos: &mut [R],
+) {
+    for (ray, (g_ray, c_ray)) in gradients
+        .chunks_exact(n)
+        .zip(true_cos.chunks_exact_mut(n))
+        .enumerate()
+    {
         let d = dirs[ray];
         for (c, &g) in c_ray.iter_mut().zip(g_ray) {
             *c = dot3(d, g);
@@ -49,8 +69,17 @@ pub fn true_cos_forward<R: Real>(n: usize, dirs: &[[R; 3]], gradients: &[[R; 3]]
 }
 
 /// Backward of [`true_cos_forward`]: dL/dg += dL/d(true_cos)·d.
-pub fn true_cos_backward<R: Real>(n: usize, dirs: &[[R; 3]], d_true_cos: &[R], d_gradients: &mut [[R; 3]]) {
-    for (ray, (dc_ray, dg_ray)) in d_true_cos.chunks_exact(n).zip(d_gradients.chunks_exact_mut(n)).enumerate() {
+pub fn true_cos_backward<R: Real>(
+    n: usize,
+    dirs: &[[R; 3]],
+    d_true_cos: &[R],
+    d_gradients: &mut [[R; 3]],
+) {
+    for (ray, (dc_ray, dg_ray)) in d_true_cos
+        .chunks_exact(n)
+        .zip(d_gradients.chunks_exact_mut(n))
+        .enumerate()
+    {
         let d = dirs[ray];
         for (dg, &dc) in dg_ray.iter_mut().zip(dc_ray) {
             dg[0] += dc * d[0];
@@ -89,13 +118,30 @@ fn alpha_terms<R: Real>(sdf: R, true_cos: R, delta: R, inv_s: R, anneal: R) -> A
     let cdf_next = sigmoid(sdf_next * inv_s);
     let eps = R::lit(ALPHA_EPS);
     let raw = (cdf_prev - cdf_next + eps) / (cdf_prev + eps);
-    AlphaTerms { raw, cdf_prev, cdf_next, sdf_prev, sdf_next, d_cos_d_true_cos }
+    AlphaTerms {
+        raw,
+        cdf_prev,
+        cdf_next,
+        sdf_prev,
+        sdf_next,
+        d_cos_d_true_cos,
+    }
 }
 
 /// α of every sample from its SDF value, true_cos, section length δ, the current inv_s and anneal ratio r.
-pub fn neus_alpha_forward<R: Real>(sdf: &[R], true_cos: &[R], delta: &[R], inv_s: R, anneal: R, alpha: &mut [R]) {
+pub fn neus_alpha_forward<R: Real>(
+    sdf: &[R],
+    true_cos: &[R],
+    delta: &[R],
+    inv_s: R,
+    anneal: R,
+    alpha: &mut [R],
+) {
     for (((a, &f), &c), &d) in alpha.iter_mut().zip(sdf).zip(true_cos).zip(delta) {
-        *a = alpha_terms(f, c, d, inv_s, anneal).raw.max(R::ZERO).min(R::ONE);
+        *a = alpha_terms(f, c, d, inv_s, anneal)
+            .raw
+            .max(R::ZERO)
+            .min(R::ONE);
     }
 }
 
@@ -168,7 +214,14 @@ mod tests {
 
     fn loss(c: &Case, sdf: &[f64], cos: &[f64], v: f64, anneal: f64) -> f64 {
         let mut alpha = vec![0.0; N];
-        neus_alpha_forward(sdf, cos, &c.delta, InvS::from_variance(v).value, anneal, &mut alpha);
+        neus_alpha_forward(
+            sdf,
+            cos,
+            &c.delta,
+            InvS::from_variance(v).value,
+            anneal,
+            &mut alpha,
+        );
         alpha.iter().zip(&c.upstream).map(|(a, g)| a * g).sum()
     }
 
@@ -179,9 +232,21 @@ mod tests {
             let inv_s = InvS::from_variance(v);
             let mut alpha = vec![0.0; N];
             neus_alpha_forward(&c.sdf, &c.cos, &c.delta, inv_s.value, anneal, &mut alpha);
-            assert!(alpha.iter().any(|&a| a > 0.01), "test inputs should give non-trivial alpha");
+            assert!(
+                alpha.iter().any(|&a| a > 0.01),
+                "test inputs should give non-trivial alpha"
+            );
             let (mut d_sdf, mut d_cos) = (vec![0.0; N], vec![0.0; N]);
-            let d_v = neus_alpha_backward(&c.sdf, &c.cos, &c.delta, inv_s, anneal, &c.upstream, &mut d_sdf, &mut d_cos);
+            let d_v = neus_alpha_backward(
+                &c.sdf,
+                &c.cos,
+                &c.delta,
+                inv_s,
+                anneal,
+                &c.upstream,
+                &mut d_sdf,
+                &mut d_cos,
+            );
             for i in 0..N {
                 let numeric = central_difference(
                     |x| {
@@ -192,7 +257,12 @@ mod tests {
                     c.sdf[i],
                     1e-7,
                 );
-                assert_close(d_sdf[i], numeric, 1e-5, &format!("dL/df[{i}] (v {v}, r {anneal})"));
+                assert_close(
+                    d_sdf[i],
+                    numeric,
+                    1e-5,
+                    &format!("dL/df[{i}] (v {v}, r {anneal})"),
+                );
                 let numeric = central_difference(
                     |x| {
                         let mut s = c.cos.clone();
@@ -202,7 +272,12 @@ mod tests {
                     c.cos[i],
                     1e-7,
                 );
-                assert_close(d_cos[i], numeric, 1e-5, &format!("dL/dcos[{i}] (v {v}, r {anneal})"));
+                assert_close(
+                    d_cos[i],
+                    numeric,
+                    1e-5,
+                    &format!("dL/dcos[{i}] (v {v}, r {anneal})"),
+                );
             }
             let numeric = central_difference(|x| loss(&c, &c.sdf, &c.cos, x, anneal), v, 1e-7);
             assert_close(d_v, numeric, 1e-5, &format!("dL/dv (v {v}, r {anneal})"));
@@ -220,8 +295,16 @@ mod tests {
         assert!((a[0] - (p - n + 1e-5) / (p + 1e-5)).abs() < 1e-12);
         // Leaving the surface (cos > 1 is not physical, but cos ≥ 0 gives ĉ = 0 at r = 1): α ≈ 1e-5 / Φ.
         neus_alpha_forward(&[0.3], &[0.5], &[d], s, 1.0, &mut a);
-        assert!(a[0] > 0.0 && a[0] < 1e-4, "alpha leaving the surface {}", a[0]);
-        assert_eq!(InvS::from_variance(5.0f64).d_dv, 0.0, "clip range reached at exp(50)");
+        assert!(
+            a[0] > 0.0 && a[0] < 1e-4,
+            "alpha leaving the surface {}",
+            a[0]
+        );
+        assert_eq!(
+            InvS::from_variance(5.0f64).d_dv,
+            0.0,
+            "clip range reached at exp(50)"
+        );
         assert_eq!(cos_anneal_ratio(10, 0), 1.0);
         assert_eq!(cos_anneal_ratio(25_000, 50_000), 0.5);
         assert_eq!(cos_anneal_ratio(90_000, 50_000), 1.0);
@@ -230,7 +313,12 @@ mod tests {
     #[test]
     fn true_cos_backward_is_the_transpose_of_forward() {
         let dirs = [[0.5, 0.0, 0.75], [0.0, 1.0, 0.0]];
-        let grads = [[1.0, 2.0, 3.0], [0.5, -1.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+        let grads = [
+            [1.0, 2.0, 3.0],
+            [0.5, -1.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         let mut c = [0.0; 4];
         true_cos_forward(2, &dirs, &grads, &mut c);
         assert_eq!(c, [0.5 + 2.25, 0.25, 0.0, 0.0]);

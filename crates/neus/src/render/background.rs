@@ -17,7 +17,12 @@ pub fn background_alpha_forward<R: Real>(sigma: &[R], delta: &[R], alpha: &mut [
 }
 
 /// Backward of [`background_alpha_forward`]: dL/dσ += dL/dα · exp(−softplus(σ)δ) · δ · sigmoid(σ).
-pub fn background_alpha_backward<R: Real>(sigma: &[R], delta: &[R], d_alpha: &[R], d_sigma: &mut [R]) {
+pub fn background_alpha_backward<R: Real>(
+    sigma: &[R],
+    delta: &[R],
+    d_alpha: &[R],
+    d_sigma: &mut [R],
+) {
     for (((ds, &s), &d), &g) in d_sigma.iter_mut().zip(sigma).zip(delta).zip(d_alpha) {
         *ds += g * (-softplus(s) * d).exp() * d * sigmoid(s);
     }
@@ -75,7 +80,11 @@ pub fn merge_background_backward<R: Real>(
     for ray in 0..d_alpha.len() / n.max(1) {
         for k in 0..n {
             let (i, m) = (ray * n_in + k, ray * n + k);
-            let (w, wb) = if k < n_in { (inside[i], R::ONE - inside[i]) } else { (R::ZERO, R::ONE) };
+            let (w, wb) = if k < n_in {
+                (inside[i], R::ONE - inside[i])
+            } else {
+                (R::ZERO, R::ONE)
+            };
             if k < n_in {
                 d_sdf_alpha[i] += d_alpha[m] * w;
             }
@@ -133,7 +142,17 @@ mod tests {
         background_alpha_forward(sigma, &c.delta, &mut bg_alpha);
         let (mut alpha, mut colour) = (vec![0.0; N], vec![[0.0; 3]; N]);
         let (inside, sdf_colour, bg_colour) = (&c.inside, &c.sdf_colour, &c.bg_colour);
-        merge_background_forward(N_IN, N_OUT, inside, sdf_alpha, sdf_colour, &bg_alpha, bg_colour, &mut alpha, &mut colour);
+        merge_background_forward(
+            N_IN,
+            N_OUT,
+            inside,
+            sdf_alpha,
+            sdf_colour,
+            &bg_alpha,
+            bg_colour,
+            &mut alpha,
+            &mut colour,
+        );
         let (mut t, mut w, mut out, mut op) = (vec![0.0; N], vec![0.0; N], [[0.0; 3]], [0.0]);
         composite_forward(N, &alpha, &colour, &mut t, &mut w, &mut out, &mut op);
         (0..3).map(|i| c.d_colour[i] * out[0][i]).sum()
@@ -146,18 +165,49 @@ mod tests {
         background_alpha_forward(&c.sigma, &c.delta, &mut bg_alpha);
         let (mut alpha, mut colour) = (vec![0.0; N], vec![[0.0; 3]; N]);
         merge_background_forward(
-            N_IN, N_OUT, &c.inside, &c.sdf_alpha, &c.sdf_colour, &bg_alpha, &c.bg_colour, &mut alpha, &mut colour,
+            N_IN,
+            N_OUT,
+            &c.inside,
+            &c.sdf_alpha,
+            &c.sdf_colour,
+            &bg_alpha,
+            &c.bg_colour,
+            &mut alpha,
+            &mut colour,
         );
-        assert_eq!(alpha[0], bg_alpha[0], "outside the sphere the background alpha is used");
-        assert_eq!(alpha[2], c.sdf_alpha[2], "inside the sphere the SDF alpha is used");
+        assert_eq!(
+            alpha[0], bg_alpha[0],
+            "outside the sphere the background alpha is used"
+        );
+        assert_eq!(
+            alpha[2], c.sdf_alpha[2],
+            "inside the sphere the SDF alpha is used"
+        );
         let (mut t, mut w, mut out, mut op) = (vec![0.0; N], vec![0.0; N], [[0.0; 3]], [0.0]);
         composite_forward(N, &alpha, &colour, &mut t, &mut w, &mut out, &mut op);
         let (mut da, mut dc) = (vec![0.0; N], vec![[0.0; 3]; N]);
-        composite_backward(N, &alpha, &colour, &t, &[c.d_colour], &[0.0], &mut da, &mut dc);
+        composite_backward(
+            N,
+            &alpha,
+            &colour,
+            &t,
+            &[c.d_colour],
+            &[0.0],
+            &mut da,
+            &mut dc,
+        );
         let (mut d_sdf_alpha, mut d_sdf_colour) = (vec![0.0; N_IN], vec![[0.0; 3]; N_IN]);
         let (mut d_bg_alpha, mut d_bg_colour) = (vec![0.0; N], vec![[0.0; 3]; N]);
         merge_background_backward(
-            N_IN, N_OUT, &c.inside, &da, &dc, &mut d_sdf_alpha, &mut d_sdf_colour, &mut d_bg_alpha, &mut d_bg_colour,
+            N_IN,
+            N_OUT,
+            &c.inside,
+            &da,
+            &dc,
+            &mut d_sdf_alpha,
+            &mut d_sdf_colour,
+            &mut d_bg_alpha,
+            &mut d_bg_colour,
         );
         let mut d_sigma = vec![0.0; N];
         background_alpha_backward(&c.sigma, &c.delta, &d_bg_alpha, &mut d_sigma);
@@ -171,7 +221,12 @@ mod tests {
                 c.sdf_alpha[i],
                 1e-6,
             );
-            assert_close(d_sdf_alpha[i], numeric, 1e-7, &format!("dL/d sdf alpha[{i}]"));
+            assert_close(
+                d_sdf_alpha[i],
+                numeric,
+                1e-7,
+                &format!("dL/d sdf alpha[{i}]"),
+            );
         }
         for i in 0..N {
             let numeric = central_difference(

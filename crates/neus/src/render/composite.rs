@@ -11,7 +11,10 @@ pub const TRANSMITTANCE_EPS: f64 = 1e-7;
 /// Transmittance T_k (written to `transmittance`, which backward needs) and weights w_k = α_k·T_k of every sample.
 pub fn weights_forward<R: Real>(n: usize, alpha: &[R], transmittance: &mut [R], weights: &mut [R]) {
     let eps = R::lit(TRANSMITTANCE_EPS);
-    for ((a_ray, t_ray), w_ray) in alpha.chunks_exact(n).zip(transmittance.chunks_exact_mut(n)).zip(weights.chunks_exact_mut(n))
+    for ((a_ray, t_ray), w_ray) in alpha
+        .chunks_exact(n)
+        .zip(transmittance.chunks_exact_mut(n))
+        .zip(weights.chunks_exact_mut(n))
     {
         let mut trans = R::ONE;
         for k in 0..n {
@@ -45,7 +48,13 @@ pub(crate) fn weights_backward_ray<R: Real>(
 }
 
 /// Backward of [`weights_forward`]: dL/dα from dL/dw (accumulated into `d_alpha`).
-pub fn weights_backward<R: Real>(n: usize, alpha: &[R], transmittance: &[R], d_weights: &[R], d_alpha: &mut [R]) {
+pub fn weights_backward<R: Real>(
+    n: usize,
+    alpha: &[R],
+    transmittance: &[R],
+    d_weights: &[R],
+    d_alpha: &mut [R],
+) {
     for (((a_ray, t_ray), dw_ray), da_ray) in alpha
         .chunks_exact(n)
         .zip(transmittance.chunks_exact(n))
@@ -67,8 +76,11 @@ pub fn composite_forward<R: Real>(
     opacity: &mut [R],
 ) {
     weights_forward(n, alpha, transmittance, weights);
-    for (((w_ray, c_ray), out), op) in
-        weights.chunks_exact(n).zip(colour.chunks_exact(n)).zip(out_colour.iter_mut()).zip(opacity.iter_mut())
+    for (((w_ray, c_ray), out), op) in weights
+        .chunks_exact(n)
+        .zip(colour.chunks_exact(n))
+        .zip(out_colour.iter_mut())
+        .zip(opacity.iter_mut())
     {
         let mut sum = [R::ZERO; 3];
         let mut w_sum = R::ZERO;
@@ -111,7 +123,8 @@ pub fn composite_backward<R: Real>(
             dc_ray[k][1] += w * dc[1];
             dc_ray[k][2] += w * dc[2];
         }
-        let d_weight = |k: usize| dc[0] * c_ray[k][0] + dc[1] * c_ray[k][1] + dc[2] * c_ray[k][2] + dop;
+        let d_weight =
+            |k: usize| dc[0] * c_ray[k][0] + dc[1] * c_ray[k][1] + dc[2] * c_ray[k][2] + dop;
         weights_backward_ray(n, |k| a_ray[k], t_ray, d_weight, |k, g| da_ray[k] += g);
     }
 }
@@ -135,8 +148,12 @@ mod tests {
         let mut u = Uniform::new(7);
         Inputs {
             alpha: (0..N * RAYS).map(|_| u.next(0.0, 0.9)).collect(),
-            colour: (0..N * RAYS).map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)]).collect(),
-            d_colour: (0..RAYS).map(|_| [u.next(-1.0, 1.0), u.next(-1.0, 1.0), u.next(-1.0, 1.0)]).collect(),
+            colour: (0..N * RAYS)
+                .map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)])
+                .collect(),
+            d_colour: (0..RAYS)
+                .map(|_| [u.next(-1.0, 1.0), u.next(-1.0, 1.0), u.next(-1.0, 1.0)])
+                .collect(),
             d_opacity: (0..RAYS).map(|_| u.next(-1.0, 1.0)).collect(),
         }
     }
@@ -146,7 +163,11 @@ mod tests {
         let (mut t, mut w) = (vec![0.0; N * RAYS], vec![0.0; N * RAYS]);
         let (mut c, mut o) = (vec![[0.0; 3]; RAYS], vec![0.0; RAYS]);
         composite_forward(N, alpha, colour, &mut t, &mut w, &mut c, &mut o);
-        (0..RAYS).map(|r| (0..3).map(|i| x.d_colour[r][i] * c[r][i]).sum::<f64>() + x.d_opacity[r] * o[r]).sum()
+        (0..RAYS)
+            .map(|r| {
+                (0..3).map(|i| x.d_colour[r][i] * c[r][i]).sum::<f64>() + x.d_opacity[r] * o[r]
+            })
+            .sum()
     }
 
     #[test]
@@ -156,7 +177,16 @@ mod tests {
         let (mut c, mut o) = (vec![[0.0; 3]; RAYS], vec![0.0; RAYS]);
         composite_forward(N, &x.alpha, &x.colour, &mut t, &mut w, &mut c, &mut o);
         let (mut da, mut dc) = (vec![0.0; N * RAYS], vec![[0.0; 3]; N * RAYS]);
-        composite_backward(N, &x.alpha, &x.colour, &t, &x.d_colour, &x.d_opacity, &mut da, &mut dc);
+        composite_backward(
+            N,
+            &x.alpha,
+            &x.colour,
+            &t,
+            &x.d_colour,
+            &x.d_opacity,
+            &mut da,
+            &mut dc,
+        );
         for i in 0..N * RAYS {
             let numeric = central_difference(
                 |v| {
@@ -190,7 +220,11 @@ mod tests {
         alpha[3] = 1.0;
         let (mut t, mut w) = (vec![0.0; N * RAYS], vec![0.0; N * RAYS]);
         weights_forward(N, &alpha, &mut t, &mut w);
-        assert!(w[4..N].iter().all(|&w| w < 1e-6), "weights behind an opaque sample: {:?}", &w[4..N]);
+        assert!(
+            w[4..N].iter().all(|&w| w < 1e-6),
+            "weights behind an opaque sample: {:?}",
+            &w[4..N]
+        );
         let d_w: Vec<f64> = (0..N * RAYS).map(|k| (k as f64 * 0.37).sin()).collect();
         let mut da = vec![0.0; N * RAYS];
         weights_backward(N, &alpha, &t, &d_w, &mut da);

@@ -19,7 +19,12 @@ pub const EIKONAL_COUNT_EPS: f64 = 1e-5;
 pub const OPACITY_CLIP: f64 = 1e-3;
 
 /// Σ over included rays and channels of factor·|pred − target|·M, and the normaliser 1/(Σ_included M + 1e-5).
-fn masked_l1<R: Real>(pred: &[[R; 3]], target: &[[R; 3]], mask: &[R], include: impl Fn(usize) -> bool) -> (f64, f64) {
+fn masked_l1<R: Real>(
+    pred: &[[R; 3]],
+    target: &[[R; 3]],
+    mask: &[R],
+    include: impl Fn(usize) -> bool,
+) -> (f64, f64) {
     let (mut sum, mut mask_sum) = (0.0f64, 0.0f64);
     for (ray, ((p, t), &m)) in pred.iter().zip(target).zip(mask).enumerate() {
         if include(ray) {
@@ -41,7 +46,13 @@ fn masked_l1_backward<R: Real>(
 ) {
     let (_, norm) = masked_l1(pred, target, mask, &include);
     let k = R::lit(scale * norm);
-    for (ray, (((p, t), &m), d)) in pred.iter().zip(target).zip(mask).zip(d_pred.iter_mut()).enumerate() {
+    for (ray, (((p, t), &m), d)) in pred
+        .iter()
+        .zip(target)
+        .zip(mask)
+        .zip(d_pred.iter_mut())
+        .enumerate()
+    {
         if include(ray) {
             for ch in 0..3 {
                 d[ch] += k * m * sign(p[ch] - t[ch]);
@@ -57,13 +68,24 @@ pub fn colour_l1_loss<R: Real>(pred: &[[R; 3]], target: &[[R; 3]], mask: &[R]) -
 }
 
 /// Backward of [`colour_l1_loss`] (sign(0) = 0), times `scale`, accumulated into `d_pred`.
-pub fn colour_l1_backward<R: Real>(pred: &[[R; 3]], target: &[[R; 3]], mask: &[R], scale: f64, d_pred: &mut [[R; 3]]) {
+pub fn colour_l1_backward<R: Real>(
+    pred: &[[R; 3]],
+    target: &[[R; 3]],
+    mask: &[R],
+    scale: f64,
+    d_pred: &mut [[R; 3]],
+) {
     masked_l1_backward(pred, target, mask, |_| true, scale, d_pred);
 }
 
 /// L_surf = Σ_{valid rays} Σ_rgb |λ_surf(C_surf − C_gt)·M| / (Σ_{valid} M + 1e-5) with λ_surf = 0.1; a ray is valid
 /// when its bracket is `Some` (METHOD.md §1.8, §1.9).
-pub fn surface_l1_loss<R: Real>(pred: &[[R; 3]], target: &[[R; 3]], mask: &[R], brackets: &[Option<u32>]) -> f64 {
+pub fn surface_l1_loss<R: Real>(
+    pred: &[[R; 3]],
+    target: &[[R; 3]],
+    mask: &[R],
+    brackets: &[Option<u32>],
+) -> f64 {
     let (sum, norm) = masked_l1(pred, target, mask, |r| brackets[r].is_some());
     SURFACE_LOSS_WEIGHT * sum * norm
 }
@@ -77,7 +99,14 @@ pub fn surface_l1_backward<R: Real>(
     scale: f64,
     d_pred: &mut [[R; 3]],
 ) {
-    masked_l1_backward(pred, target, mask, |r| brackets[r].is_some(), SURFACE_LOSS_WEIGHT * scale, d_pred);
+    masked_l1_backward(
+        pred,
+        target,
+        mask,
+        |r| brackets[r].is_some(),
+        SURFACE_LOSS_WEIGHT * scale,
+        d_pred,
+    );
 }
 
 /// 1/(Σ relax + 1e-5), the eikonal normaliser.
@@ -100,7 +129,12 @@ pub fn eikonal_loss<R: Real>(gradients: &[[R; 3]], relax: &[R]) -> f64 {
 
 /// Backward of [`eikonal_loss`]: dL/dg = 2(|g| − 1)·g/|g|·relax/(Σ relax + 1e-5), times `scale`, accumulated
 /// (0 at g = 0).
-pub fn eikonal_backward<R: Real>(gradients: &[[R; 3]], relax: &[R], scale: f64, d_gradients: &mut [[R; 3]]) {
+pub fn eikonal_backward<R: Real>(
+    gradients: &[[R; 3]],
+    relax: &[R],
+    scale: f64,
+    d_gradients: &mut [[R; 3]],
+) {
     let k = R::lit(2.0 * scale * eikonal_norm(relax));
     for ((&g, &m), d) in gradients.iter().zip(relax).zip(d_gradients.iter_mut()) {
         let len = dot3(g, g).sqrt();
@@ -119,7 +153,10 @@ pub fn mask_bce_loss<R: Real>(opacity: &[R], mask: &[R]) -> f64 {
         .iter()
         .zip(mask)
         .map(|(&o, &m)| {
-            let (p, m) = (o.to_f64().clamp(OPACITY_CLIP, 1.0 - OPACITY_CLIP), m.to_f64());
+            let (p, m) = (
+                o.to_f64().clamp(OPACITY_CLIP, 1.0 - OPACITY_CLIP),
+                m.to_f64(),
+            );
             -(m * p.ln() + (1.0 - m) * (1.0 - p).ln())
         })
         .sum();
@@ -145,7 +182,9 @@ mod tests {
     const RAYS: usize = 6;
 
     fn colours(u: &mut Uniform) -> Vec<[f64; 3]> {
-        (0..RAYS).map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)]).collect()
+        (0..RAYS)
+            .map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)])
+            .collect()
     }
 
     #[test]
@@ -154,13 +193,34 @@ mod tests {
         let (pred, target) = (colours(&mut u), colours(&mut u));
         let mask = vec![1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
         let brackets = vec![Some(3), Some(2), None, Some(5), Some(1), None];
-        let direct: f64 = (0..RAYS).map(|r| (0..3).map(|c| (pred[r][c] - target[r][c]).abs()).sum::<f64>() * mask[r]).sum();
-        assert_close(colour_l1_loss(&pred, &target, &mask), direct / (4.0 + 1e-5), 1e-12, "L_vol");
+        let direct: f64 = (0..RAYS)
+            .map(|r| {
+                (0..3)
+                    .map(|c| (pred[r][c] - target[r][c]).abs())
+                    .sum::<f64>()
+                    * mask[r]
+            })
+            .sum();
+        assert_close(
+            colour_l1_loss(&pred, &target, &mask),
+            direct / (4.0 + 1e-5),
+            1e-12,
+            "L_vol",
+        );
         let direct_surf: f64 = [0, 3]
             .iter()
-            .map(|&r| (0..3).map(|c| 0.1 * (pred[r][c] - target[r][c]).abs()).sum::<f64>())
+            .map(|&r| {
+                (0..3)
+                    .map(|c| 0.1 * (pred[r][c] - target[r][c]).abs())
+                    .sum::<f64>()
+            })
             .sum();
-        assert_close(surface_l1_loss(&pred, &target, &mask, &brackets), direct_surf / (2.0 + 1e-5), 1e-12, "L_surf");
+        assert_close(
+            surface_l1_loss(&pred, &target, &mask, &brackets),
+            direct_surf / (2.0 + 1e-5),
+            1e-12,
+            "L_surf",
+        );
         let (mut d_vol, mut d_surf) = (vec![[0.0; 3]; RAYS], vec![[0.0; 3]; RAYS]);
         colour_l1_backward(&pred, &target, &mask, 2.0, &mut d_vol);
         surface_l1_backward(&pred, &target, &mask, &brackets, 2.0, &mut d_surf);
@@ -171,10 +231,17 @@ mod tests {
                     p[r][c] = x;
                     p
                 };
-                let fd = central_difference(|x| 2.0 * colour_l1_loss(&with(x), &target, &mask), pred[r][c], 1e-7);
+                let fd = central_difference(
+                    |x| 2.0 * colour_l1_loss(&with(x), &target, &mask),
+                    pred[r][c],
+                    1e-7,
+                );
                 assert_close(d_vol[r][c], fd, 1e-6, &format!("dL_vol/dC[{r}][{c}]"));
-                let fd =
-                    central_difference(|x| 2.0 * surface_l1_loss(&with(x), &target, &mask, &brackets), pred[r][c], 1e-7);
+                let fd = central_difference(
+                    |x| 2.0 * surface_l1_loss(&with(x), &target, &mask, &brackets),
+                    pred[r][c],
+                    1e-7,
+                );
                 assert_close(d_surf[r][c], fd, 1e-6, &format!("dL_surf/dC[{r}][{c}]"));
             }
         }
@@ -185,7 +252,9 @@ mod tests {
         let unit = [[0.6, 0.0, 0.8], [0.0, -1.0, 0.0]];
         assert!(eikonal_loss(&unit, &[1.0, 1.0]) < 1e-12);
         let mut u = Uniform::new(22);
-        let grads: Vec<[f64; 3]> = (0..8).map(|_| [u.next(-1.5, 1.5), u.next(-1.5, 1.5), u.next(-1.5, 1.5)]).collect();
+        let grads: Vec<[f64; 3]> = (0..8)
+            .map(|_| [u.next(-1.5, 1.5), u.next(-1.5, 1.5), u.next(-1.5, 1.5)])
+            .collect();
         let relax = [1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 1.0];
         let mut d = vec![[0.0; 3]; 8];
         eikonal_backward(&grads, &relax, 0.1, &mut d);
@@ -203,7 +272,10 @@ mod tests {
                 assert_close(d[i][c], fd, 1e-6, &format!("dL_eik/dg[{i}][{c}]"));
             }
         }
-        assert_eq!(d[2], [0.0; 3], "samples beyond |x| = 1.2 get no eikonal gradient");
+        assert_eq!(
+            d[2], [0.0; 3],
+            "samples beyond |x| = 1.2 get no eikonal gradient"
+        );
     }
 
     #[test]
@@ -211,7 +283,9 @@ mod tests {
         let opacity = [0.2, 0.7, 0.99, 0.5, 1.0, 0.0];
         let mask = [0.0, 1.0, 1.0, 0.0, 1.0, 0.0];
         let loss = mask_bce_loss(&opacity, &mask);
-        let direct = -(0.8f64.ln() + 0.7f64.ln() + 0.99f64.ln() + 0.5f64.ln() + (1.0 - 1e-3f64).ln() * 2.0) / 6.0;
+        let direct =
+            -(0.8f64.ln() + 0.7f64.ln() + 0.99f64.ln() + 0.5f64.ln() + (1.0 - 1e-3f64).ln() * 2.0)
+                / 6.0;
         assert_close(loss, direct, 1e-12, "L_mask");
         let mut d = [0.0; 6];
         mask_bce_backward(&opacity, &mask, 1.0, &mut d);

@@ -15,8 +15,18 @@ const JITTER_SPAN: f32 = 2.0;
 const OUTSIDE_FIRST_S: f32 = 1e-3;
 
 /// near/far of each ray: t_mid = −(o·d)/(d·d), near = t_mid − 1, far = t_mid + 1, no clamping (METHOD.md §0).
-pub fn near_far_unit_sphere(origins: &[[f32; 3]], dirs: &[[f32; 3]], near: &mut [f32], far: &mut [f32]) {
-    for (((o, d), near), far) in origins.iter().zip(dirs).zip(near.iter_mut()).zip(far.iter_mut()) {
+pub fn near_far_unit_sphere(
+    origins: &[[f32; 3]],
+    dirs: &[[f32; 3]],
+    near: &mut [f32],
+    far: &mut [f32],
+) {
+    for (((o, d), near), far) in origins
+        .iter()
+        .zip(dirs)
+        .zip(near.iter_mut())
+        .zip(far.iter_mut())
+    {
         let od = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
         let dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         let t_mid = -od / dd;
@@ -41,7 +51,13 @@ pub fn uniform_samples(n: usize, near: &[f32], far: &[f32], jitter: Option<&[f32
 /// The `n_out` background samples per ray beyond the sphere (METHOD.md §1.6 step 4): s = linspace(1e-3, 1 − 1/(n_out+1),
 /// n_out), stratified inside the cells between midpoints when `jitter` gives one u ∈ [0, 1) per sample, then
 /// t = far/flip(s) + 1/n_uniform (ascending, from ≈1.03·far to ≈1000·far).
-pub fn outside_samples(n_out: usize, n_uniform: usize, far: &[f32], jitter: Option<&[f32]>, t_out: &mut [f32]) {
+pub fn outside_samples(
+    n_out: usize,
+    n_uniform: usize,
+    far: &[f32],
+    jitter: Option<&[f32]>,
+    t_out: &mut [f32],
+) {
     let last_s = 1.0 - 1.0 / (n_out as f32 + 1.0);
     let s_at = |j: usize| {
         if n_out > 1 {
@@ -58,8 +74,16 @@ pub fn outside_samples(n_out: usize, n_uniform: usize, far: &[f32], jitter: Opti
             let s = match jitter {
                 None => s_at(j),
                 Some(u) => {
-                    let lower = if j == 0 { s_at(0) } else { 0.5 * (s_at(j - 1) + s_at(j)) };
-                    let upper = if j + 1 == n_out { s_at(j) } else { 0.5 * (s_at(j) + s_at(j + 1)) };
+                    let lower = if j == 0 {
+                        s_at(0)
+                    } else {
+                        0.5 * (s_at(j - 1) + s_at(j))
+                    };
+                    let upper = if j + 1 == n_out {
+                        s_at(j)
+                    } else {
+                        0.5 * (s_at(j) + s_at(j + 1))
+                    };
                     lower + (upper - lower) * u[ray * n_out + j]
                 }
             };
@@ -76,9 +100,17 @@ pub fn last_section_length(n_uniform: usize) -> f32 {
 /// Section lengths δ_k = t_{k+1} − t_k (the last one `last_delta`) and sample positions mid_k = t_k + δ_k/2, where the
 /// fields are evaluated (METHOD.md §1.7).
 pub fn sections(n: usize, t: &[f32], last_delta: f32, delta: &mut [f32], mid: &mut [f32]) {
-    for ((t_ray, delta_ray), mid_ray) in t.chunks_exact(n).zip(delta.chunks_exact_mut(n)).zip(mid.chunks_exact_mut(n)) {
+    for ((t_ray, delta_ray), mid_ray) in t
+        .chunks_exact(n)
+        .zip(delta.chunks_exact_mut(n))
+        .zip(mid.chunks_exact_mut(n))
+    {
         for k in 0..n {
-            let d = if k + 1 < n { t_ray[k + 1] - t_ray[k] } else { last_delta };
+            let d = if k + 1 < n {
+                t_ray[k + 1] - t_ray[k]
+            } else {
+                last_delta
+            };
             delta_ray[k] = d;
             mid_ray[k] = t_ray[k] + 0.5 * d;
         }
@@ -86,8 +118,18 @@ pub fn sections(n: usize, t: &[f32], last_delta: f32, delta: &mut [f32], mid: &m
 }
 
 /// The points o + t·d of every sample.
-pub fn sample_points(n: usize, origins: &[[f32; 3]], dirs: &[[f32; 3]], t: &[f32], points: &mut [[f32; 3]]) {
-    for (ray, (t_ray, p_ray)) in t.chunks_exact(n).zip(points.chunks_exact_mut(n)).enumerate() {
+pub fn sample_points(
+    n: usize,
+    origins: &[[f32; 3]],
+    dirs: &[[f32; 3]],
+    t: &[f32],
+    points: &mut [[f32; 3]],
+) {
+    for (ray, (t_ray, p_ray)) in t
+        .chunks_exact(n)
+        .zip(points.chunks_exact_mut(n))
+        .enumerate()
+    {
         let (o, d) = (origins[ray], dirs[ray]);
         for (p, &t) in p_ray.iter_mut().zip(t_ray) {
             *p = [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]];
@@ -97,7 +139,14 @@ pub fn sample_points(n: usize, origins: &[[f32; 3]], dirs: &[[f32; 3]], t: &[f32
 
 /// 1.0 where the sample point o + t·d lies strictly inside the ball of `radius`, else 0.0; a multiplicative mask
 /// (ROI_RADIUS for the inside-sphere rule, EIKONAL_RADIUS for the eikonal loss).
-pub fn radius_mask(n: usize, origins: &[[f32; 3]], dirs: &[[f32; 3]], t: &[f32], radius: f32, mask: &mut [f32]) {
+pub fn radius_mask(
+    n: usize,
+    origins: &[[f32; 3]],
+    dirs: &[[f32; 3]],
+    t: &[f32],
+    radius: f32,
+    mask: &mut [f32],
+) {
     let r2 = radius * radius;
     for (ray, (t_ray, m_ray)) in t.chunks_exact(n).zip(mask.chunks_exact_mut(n)).enumerate() {
         let (o, d) = (origins[ray], dirs[ray]);
@@ -126,7 +175,11 @@ mod tests {
         // The closest point to the origin along ray 1 is at t_mid; check it is the minimiser of |o + t d|.
         let t_mid = 0.5 * (near[1] + far[1]);
         let dist = |t: f32| {
-            let p = [origins[1][0] + t * dirs[1][0], origins[1][1] + t * dirs[1][1], origins[1][2] + t * dirs[1][2]];
+            let p = [
+                origins[1][0] + t * dirs[1][0],
+                origins[1][1] + t * dirs[1][1],
+                origins[1][2] + t * dirs[1][2],
+            ];
             (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()
         };
         assert!(dist(t_mid) < dist(t_mid + 1e-2) && dist(t_mid) < dist(t_mid - 1e-2));
@@ -173,10 +226,24 @@ mod tests {
         assert_eq!(delta, [0.5, 1.0, 0.5, 2.0 / 64.0]);
         assert_eq!(mid[1], 1.0);
         let mut mask = [0.0; 4];
-        radius_mask(4, &[[0.0, 0.0, -1.2]], &[[0.0, 0.0, 1.0]], &mid, ROI_RADIUS, &mut mask);
+        radius_mask(
+            4,
+            &[[0.0, 0.0, -1.2]],
+            &[[0.0, 0.0, 1.0]],
+            &mid,
+            ROI_RADIUS,
+            &mut mask,
+        );
         // mid = 0.25, 1.0, 1.75, 2.0 + 1/64 → z = −0.95, −0.2, 0.55, 0.8156.
         assert_eq!(mask, [1.0, 1.0, 1.0, 1.0]);
-        radius_mask(4, &[[0.0, 0.0, -1.2]], &[[0.0, 0.0, 1.0]], &t, 0.5, &mut mask);
+        radius_mask(
+            4,
+            &[[0.0, 0.0, -1.2]],
+            &[[0.0, 0.0, 1.0]],
+            &t,
+            0.5,
+            &mut mask,
+        );
         assert_eq!(mask, [0.0, 0.0, 1.0, 0.0]);
         let mut points = [[0.0; 3]; 4];
         sample_points(4, &[[1.0, 0.0, 0.0]], &[[0.0, 2.0, 0.0]], &t, &mut points);

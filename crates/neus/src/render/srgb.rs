@@ -21,7 +21,11 @@ impl SurfaceCurve {
             Self::Srgb => (linear_to_srgb(x), linear_to_srgb_derivative(x)),
             Self::Linear => (x, 1.0),
         };
-        if (0.0..=1.0).contains(&y) { (y, dy) } else { (y.clamp(0.0, 1.0), 0.0) }
+        if (0.0..=1.0).contains(&y) {
+            (y, dy)
+        } else {
+            (y.clamp(0.0, 1.0), 0.0)
+        }
     }
 }
 
@@ -31,7 +35,12 @@ pub fn display_srgb(x: f32) -> f32 {
 }
 
 /// Surface colour of every point from its linear diffuse colour (3) and grey specular value (1).
-pub fn surface_colour_forward(curve: SurfaceCurve, diffuse: &[[f32; 3]], specular: &[f32], out: &mut [[f32; 3]]) {
+pub fn surface_colour_forward(
+    curve: SurfaceCurve,
+    diffuse: &[[f32; 3]],
+    specular: &[f32],
+    out: &mut [[f32; 3]],
+) {
     for ((o, d), &s) in out.iter_mut().zip(diffuse).zip(specular) {
         *o = [0, 1, 2].map(|ch| curve.eval(d[ch] + s).0);
     }
@@ -47,7 +56,13 @@ pub fn surface_colour_backward(
     d_diffuse: &mut [[f32; 3]],
     d_specular: &mut [f32],
 ) {
-    for ((((d, &s), g), dd), ds) in diffuse.iter().zip(specular).zip(d_out).zip(d_diffuse.iter_mut()).zip(d_specular.iter_mut()) {
+    for ((((d, &s), g), dd), ds) in diffuse
+        .iter()
+        .zip(specular)
+        .zip(d_out)
+        .zip(d_diffuse.iter_mut())
+        .zip(d_specular.iter_mut())
+    {
         for ch in 0..3 {
             let slope = curve.eval(d[ch] + s).1 * g[ch];
             dd[ch] += slope;
@@ -73,7 +88,10 @@ mod tests {
             let loss = |diffuse: &[[f32; 3]], specular: &[f32]| {
                 let mut out = [[0.0; 3]; 2];
                 surface_colour_forward(curve, diffuse, specular, &mut out);
-                (0..2).flat_map(|r| (0..3).map(move |c| (r, c))).map(|(r, c)| d_out[r][c] as f64 * out[r][c] as f64).sum()
+                (0..2)
+                    .flat_map(|r| (0..3).map(move |c| (r, c)))
+                    .map(|(r, c)| d_out[r][c] as f64 * out[r][c] as f64)
+                    .sum()
             };
             // f32 curve: a step of 1e-4 keeps round-off below the tolerance and stays off the kinks.
             let h = 1e-4;
@@ -88,7 +106,12 @@ mod tests {
                         diffuse[r][c] as f64,
                         h,
                     );
-                    assert_close(dd[r][c] as f64, fd, 2e-3, &format!("{curve:?} dL/dc_d[{r}][{c}]"));
+                    assert_close(
+                        dd[r][c] as f64,
+                        fd,
+                        2e-3,
+                        &format!("{curve:?} dL/dc_d[{r}][{c}]"),
+                    );
                 }
                 let fd = central_difference(
                     |x| {

@@ -18,7 +18,11 @@ pub const NO_SURFACE_COLOUR: f64 = 1.0;
 /// k* = the first sample with f < 0 on each ray, valid only when k* ≥ 1 and at least one sample of the ray lies inside
 /// the unit sphere (`inside` is the 0/1 mask of the sample midpoints); `None` otherwise (METHOD.md §1.8 step 1).
 pub fn surface_brackets<R: Real>(n: usize, sdf: &[R], inside: &[R], brackets: &mut [Option<u32>]) {
-    for ((f_ray, in_ray), bracket) in sdf.chunks_exact(n).zip(inside.chunks_exact(n)).zip(brackets.iter_mut()) {
+    for ((f_ray, in_ray), bracket) in sdf
+        .chunks_exact(n)
+        .zip(inside.chunks_exact(n))
+        .zip(brackets.iter_mut())
+    {
         let any_inside = in_ray.iter().any(|&m| m > R::ZERO);
         let first_negative = f_ray.iter().position(|&f| f < R::ZERO);
         *bracket = match first_negative {
@@ -31,7 +35,12 @@ pub fn surface_brackets<R: Real>(n: usize, sdf: &[R], inside: &[R], brackets: &m
 /// Blend weights (w_a + 1e-5, w_b + 1e-5) of one bracket from the inside-only alphas α_in = α·inside; writes T_in of
 /// samples 0..=k* into `transmittance`.
 #[inline]
-fn bracket_weights<R: Real>(k_star: usize, alpha: &[R], inside: &[R], transmittance: &mut [R]) -> (R, R) {
+fn bracket_weights<R: Real>(
+    k_star: usize,
+    alpha: &[R],
+    inside: &[R],
+    transmittance: &mut [R],
+) -> (R, R) {
     let eps = R::lit(TRANSMITTANCE_EPS);
     let mut trans = R::ONE;
     for k in 0..=k_star {
@@ -62,7 +71,12 @@ pub fn surface_blend_forward<R: Real>(
             continue;
         };
         let span = ray * n..(ray + 1) * n;
-        let (w_a, w_b) = bracket_weights(k as usize, &alpha[span.clone()], &inside[span.clone()], &mut transmittance[span]);
+        let (w_a, w_b) = bracket_weights(
+            k as usize,
+            &alpha[span.clone()],
+            &inside[span.clone()],
+            &mut transmittance[span],
+        );
         let (c_a, c_b) = (bracket_colour[2 * ray], bracket_colour[2 * ray + 1]);
         let inv = R::ONE / (w_a + w_b);
         out[ray] = [0, 1, 2].map(|ch| (w_a * c_a[ch] + w_b * c_b[ch]) * inv);
@@ -88,9 +102,17 @@ pub fn surface_blend_backward<R: Real>(
         let Some(k) = *bracket else { continue };
         let (b, a) = (k as usize, k as usize - 1);
         let base = ray * n;
-        let (al, ins, tr) = (&alpha[base..base + n], &inside[base..base + n], &transmittance[base..base + n]);
+        let (al, ins, tr) = (
+            &alpha[base..base + n],
+            &inside[base..base + n],
+            &transmittance[base..base + n],
+        );
         let (w_a, w_b) = (al[a] * ins[a] * tr[a] + eps, al[b] * ins[b] * tr[b] + eps);
-        let (c_a, c_b, d) = (bracket_colour[2 * ray], bracket_colour[2 * ray + 1], d_out[ray]);
+        let (c_a, c_b, d) = (
+            bracket_colour[2 * ray],
+            bracket_colour[2 * ray + 1],
+            d_out[ray],
+        );
         let inv = R::ONE / (w_a + w_b);
         let (mut g_a, mut g_b) = (R::ZERO, R::ZERO);
         for ch in 0..3 {
@@ -110,13 +132,25 @@ pub fn surface_blend_backward<R: Real>(
             }
         };
         let da = &mut d_alpha[base..base + n];
-        weights_backward_ray(b + 1, |j| al[j] * ins[j], tr, d_weight, |j, g| da[j] += g * ins[j]);
+        weights_backward_ray(
+            b + 1,
+            |j| al[j] * ins[j],
+            tr,
+            d_weight,
+            |j, g| da[j] += g * ins[j],
+        );
     }
 }
 
 /// The linearly interpolated zero crossing t* = (f_a t_b − f_b t_a)/(f_a − f_b + 1e-10) between the bracket samples of
 /// each valid ray (stages 2–3; `t` are the sample positions, i.e. the section midpoints); `None` for invalid rays.
-pub fn interpolated_crossing(n: usize, brackets: &[Option<u32>], t: &[f32], sdf: &[f32], t_star: &mut [Option<f32>]) {
+pub fn interpolated_crossing(
+    n: usize,
+    brackets: &[Option<u32>],
+    t: &[f32],
+    sdf: &[f32],
+    t_star: &mut [Option<f32>],
+) {
     for (ray, (bracket, out)) in brackets.iter().zip(t_star.iter_mut()).enumerate() {
         *out = bracket.map(|k| {
             let (b, a) = (ray * n + k as usize, ray * n + k as usize - 1);
@@ -138,7 +172,7 @@ mod tests {
             [0.3, 0.2, 0.1, -0.1, -0.2, 0.1, -0.3, 0.2f32], // first negative at 3
             [-0.3, -0.2, 0.1, 0.1, 0.2, 0.1, 0.3, 0.2],     // starts inside: k* = 0 is invalid
             [0.3, 0.2, 0.1, 0.1, 0.2, 0.1, 0.3, 0.0],       // no f < 0 (0 is not negative)
-            [0.3, 0.2, 0.1, -0.1, -0.2, 0.1, -0.3, 0.2],    // crossing but no sample inside the sphere
+            [0.3, 0.2, 0.1, -0.1, -0.2, 0.1, -0.3, 0.2], // crossing but no sample inside the sphere
         ]
         .concat();
         let mut inside = vec![1.0f32; 4 * N];
@@ -172,8 +206,12 @@ mod tests {
             brackets: vec![Some(4), None, Some(6)],
             alpha: (0..rays * N).map(|_| u.next(0.05, 0.7)).collect(),
             inside,
-            colour: (0..2 * rays).map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)]).collect(),
-            d_out: (0..rays).map(|_| [u.next(-1.0, 1.0), u.next(-1.0, 1.0), u.next(-1.0, 1.0)]).collect(),
+            colour: (0..2 * rays)
+                .map(|_| [u.next(0.0, 1.0), u.next(0.0, 1.0), u.next(0.0, 1.0)])
+                .collect(),
+            d_out: (0..rays)
+                .map(|_| [u.next(-1.0, 1.0), u.next(-1.0, 1.0), u.next(-1.0, 1.0)])
+                .collect(),
         }
     }
 
@@ -181,7 +219,10 @@ mod tests {
         let rays = c.brackets.len();
         let (mut t, mut out) = (vec![0.0; rays * N], vec![[0.0; 3]; rays]);
         surface_blend_forward(N, &c.brackets, alpha, &c.inside, colour, &mut t, &mut out);
-        (0..rays).filter(|&r| c.brackets[r].is_some()).map(|r| (0..3).map(|i| c.d_out[r][i] * out[r][i]).sum::<f64>()).sum()
+        (0..rays)
+            .filter(|&r| c.brackets[r].is_some())
+            .map(|r| (0..3).map(|i| c.d_out[r][i] * out[r][i]).sum::<f64>())
+            .sum()
     }
 
     #[test]
@@ -189,10 +230,28 @@ mod tests {
         let c = case();
         let rays = c.brackets.len();
         let (mut t, mut out) = (vec![0.0; rays * N], vec![[0.0; 3]; rays]);
-        surface_blend_forward(N, &c.brackets, &c.alpha, &c.inside, &c.colour, &mut t, &mut out);
+        surface_blend_forward(
+            N,
+            &c.brackets,
+            &c.alpha,
+            &c.inside,
+            &c.colour,
+            &mut t,
+            &mut out,
+        );
         assert_eq!(out[1], [1.0; 3]);
         let (mut dc, mut da) = (vec![[0.0; 3]; 2 * rays], vec![0.0; rays * N]);
-        surface_blend_backward(N, &c.brackets, &c.alpha, &c.inside, &t, &c.colour, &c.d_out, &mut dc, &mut da);
+        surface_blend_backward(
+            N,
+            &c.brackets,
+            &c.alpha,
+            &c.inside,
+            &t,
+            &c.colour,
+            &c.d_out,
+            &mut dc,
+            &mut da,
+        );
         for i in 0..rays * N {
             let numeric = central_difference(
                 |x| {
@@ -206,7 +265,10 @@ mod tests {
             assert_close(da[i], numeric, 1e-7, &format!("dL/dalpha[{i}]"));
         }
         assert_eq!(da[7], 0.0, "samples behind k* do not influence the blend");
-        assert_eq!(da[0], 0.0, "outside-sphere samples do not influence the blend");
+        assert_eq!(
+            da[0], 0.0,
+            "outside-sphere samples do not influence the blend"
+        );
         for i in 0..2 * rays {
             for ch in 0..3 {
                 let numeric = central_difference(

@@ -41,8 +41,11 @@ pub fn upsample_step(
     t_new: &mut [f32],
 ) {
     let cdf = &mut scratch[..n];
-    for (ray, ((t_ray, f_ray), new_ray)) in
-        t.chunks_exact(n).zip(sdf.chunks_exact(n)).zip(t_new.chunks_exact_mut(n_new)).enumerate()
+    for (ray, ((t_ray, f_ray), new_ray)) in t
+        .chunks_exact(n)
+        .zip(sdf.chunks_exact(n))
+        .zip(t_new.chunks_exact_mut(n_new))
+        .enumerate()
     {
         section_cdf(origins[ray], dirs[ray], t_ray, f_ray, inv_s, cdf);
         invert_cdf(t_ray, cdf, new_ray);
@@ -95,7 +98,11 @@ fn invert_cdf(bins: &[f32], cdf: &[f32], out: &mut [f32]) {
     let (n, m) = (cdf.len(), out.len());
     let mut above = 0usize;
     for (j, sample) in out.iter_mut().enumerate() {
-        let u = if m > 1 { 0.5 / m as f32 + (1.0 - 1.0 / m as f32) * (j as f32 / (m - 1) as f32) } else { 0.5 };
+        let u = if m > 1 {
+            0.5 / m as f32 + (1.0 - 1.0 / m as f32) * (j as f32 / (m - 1) as f32)
+        } else {
+            0.5
+        };
         // searchsorted(right = true): the first index whose CDF exceeds u; u ascends, so the search resumes.
         while above < n && cdf[above] <= u {
             above += 1;
@@ -111,10 +118,20 @@ fn invert_cdf(bins: &[f32], cdf: &[f32], out: &mut [f32]) {
 
 /// Merges two sorted lists per ray (`na` and `nb` entries) into `merged` (`na + nb` per ray) and records where each
 /// entry came from in `source`: i < na is a[i], otherwise b[i − na]. Ties keep a first.
-pub fn merge_sorted(na: usize, nb: usize, a: &[f32], b: &[f32], merged: &mut [f32], source: &mut [u32]) {
+pub fn merge_sorted(
+    na: usize,
+    nb: usize,
+    a: &[f32],
+    b: &[f32],
+    merged: &mut [f32],
+    source: &mut [u32],
+) {
     let nm = na + nb;
-    for (((a_ray, b_ray), m_ray), s_ray) in
-        a.chunks_exact(na).zip(b.chunks_exact(nb)).zip(merged.chunks_exact_mut(nm)).zip(source.chunks_exact_mut(nm))
+    for (((a_ray, b_ray), m_ray), s_ray) in a
+        .chunks_exact(na)
+        .zip(b.chunks_exact(nb))
+        .zip(merged.chunks_exact_mut(nm))
+        .zip(source.chunks_exact_mut(nm))
     {
         let (mut i, mut j) = (0usize, 0usize);
         for (m, s) in m_ray.iter_mut().zip(s_ray.iter_mut()) {
@@ -132,10 +149,20 @@ pub fn merge_sorted(na: usize, nb: usize, a: &[f32], b: &[f32], merged: &mut [f3
 }
 
 /// Reorders values that belong to the two inputs of [`merge_sorted`] the same way: out[i] = a or b at source[i].
-pub fn gather_merged<T: Copy>(na: usize, nb: usize, a: &[T], b: &[T], source: &[u32], out: &mut [T]) {
+pub fn gather_merged<T: Copy>(
+    na: usize,
+    nb: usize,
+    a: &[T],
+    b: &[T],
+    source: &[u32],
+    out: &mut [T],
+) {
     let nm = na + nb;
-    for (((a_ray, b_ray), s_ray), o_ray) in
-        a.chunks_exact(na).zip(b.chunks_exact(nb)).zip(source.chunks_exact(nm)).zip(out.chunks_exact_mut(nm))
+    for (((a_ray, b_ray), s_ray), o_ray) in a
+        .chunks_exact(na)
+        .zip(b.chunks_exact(nb))
+        .zip(source.chunks_exact(nm))
+        .zip(out.chunks_exact_mut(nm))
     {
         for (o, &s) in o_ray.iter_mut().zip(s_ray) {
             let s = s as usize;
@@ -189,20 +216,48 @@ impl HierarchicalSampler {
         self.sdf[..rays * n].copy_from_slice(sdf);
         let (mut cur, mut count) = (0usize, n);
         for step in 0..steps {
-            let (t_cur, f_cur) = (&self.t[cur..cur + rays * count], &self.sdf[cur..cur + rays * count]);
+            let (t_cur, f_cur) = (
+                &self.t[cur..cur + rays * count],
+                &self.sdf[cur..cur + rays * count],
+            );
             let t_new = &mut self.t_new[..];
-            upsample_step(count, per_step, origins, dirs, t_cur, f_cur, step_inv_s(step), &mut self.scratch, t_new);
+            upsample_step(
+                count,
+                per_step,
+                origins,
+                dirs,
+                t_cur,
+                f_cur,
+                step_inv_s(step),
+                &mut self.scratch,
+                t_new,
+            );
             let next = half - cur;
             let merged = count + per_step;
             let (lo, hi) = self.t.split_at_mut(half);
-            let (src_t, dst_t) = if cur == 0 { (&lo[..], &mut hi[..]) } else { (&hi[..], &mut lo[..]) };
+            let (src_t, dst_t) = if cur == 0 {
+                (&lo[..], &mut hi[..])
+            } else {
+                (&hi[..], &mut lo[..])
+            };
             let source = &mut self.source[..rays * merged];
-            merge_sorted(count, per_step, &src_t[..rays * count], &self.t_new, &mut dst_t[..rays * merged], source);
+            merge_sorted(
+                count,
+                per_step,
+                &src_t[..rays * count],
+                &self.t_new,
+                &mut dst_t[..rays * merged],
+                source,
+            );
             if step + 1 < steps {
                 sample_points(per_step, origins, dirs, &self.t_new, &mut self.points);
                 eval_sdf(&self.points, &mut self.sdf_new);
                 let (lo, hi) = self.sdf.split_at_mut(half);
-                let (src_f, dst_f) = if cur == 0 { (&lo[..], &mut hi[..]) } else { (&hi[..], &mut lo[..]) };
+                let (src_f, dst_f) = if cur == 0 {
+                    (&lo[..], &mut hi[..])
+                } else {
+                    (&hi[..], &mut lo[..])
+                };
                 gather_merged(
                     count,
                     per_step,
@@ -258,19 +313,31 @@ mod tests {
         assert_eq!(all.len(), rays * 128);
         for ray in 0..rays {
             let t_ray = &all[ray * 128..(ray + 1) * 128];
-            assert!(t_ray.windows(2).all(|w| w[0] <= w[1]), "ray {ray} not sorted");
+            assert!(
+                t_ray.windows(2).all(|w| w[0] <= w[1]),
+                "ray {ray} not sorted"
+            );
             // First crossing of the radius-0.5 sphere along a ray towards the centre.
             let o = origins[ray];
             let dist = (o[0] * o[0] + o[1] * o[1] + o[2] * o[2]).sqrt();
             let crossing = dist - 0.5;
             // The 64 uniform samples are spaced 2/63 ≈ 0.032; the final step's samples must sit much closer.
-            let near_count = t_ray.iter().filter(|&&t| (t - crossing).abs() < 0.01).count();
-            assert!(near_count >= 32, "ray {ray}: only {near_count} samples within 0.01 of the crossing");
+            let near_count = t_ray
+                .iter()
+                .filter(|&&t| (t - crossing).abs() < 0.01)
+                .count();
+            assert!(
+                near_count >= 32,
+                "ray {ray}: only {near_count} samples within 0.01 of the crossing"
+            );
         }
         // Last step alone (inv_s = 512): its 16 samples are the logistic quantiles 1/32..31/32 around the crossing,
         // ±ln(31)/512 ≈ ±0.0067, centred on it.
         let last_step_t = &sampler.t_new[..16];
-        assert!(last_step_t.iter().all(|&t| (t - 2.0).abs() < 8e-3), "last step: {last_step_t:?}");
+        assert!(
+            last_step_t.iter().all(|&t| (t - 2.0).abs() < 8e-3),
+            "last step: {last_step_t:?}"
+        );
         let centre = last_step_t.iter().sum::<f32>() / 16.0;
         assert!((centre - 2.0).abs() < 1e-3, "last step centred at {centre}");
     }
@@ -295,7 +362,17 @@ mod tests {
         let t: Vec<f32> = (0..n).map(|k| k as f32).collect();
         let sdf = vec![5.0; n];
         let mut out = [0.0; 4];
-        upsample_step(n, 4, &[[0.0, 10.0, 0.0]], &[[1.0, 0.0, 0.0]], &t, &sdf, 64.0, &mut [0.0; 9], &mut out);
+        upsample_step(
+            n,
+            4,
+            &[[0.0, 10.0, 0.0]],
+            &[[1.0, 0.0, 0.0]],
+            &t,
+            &sdf,
+            64.0,
+            &mut [0.0; 9],
+            &mut out,
+        );
         for (j, &x) in out.iter().enumerate() {
             let expected = 8.0 * (0.125 + 0.25 * j as f32);
             assert!((x - expected).abs() < 1e-3, "sample {j}: {x} vs {expected}");
