@@ -246,4 +246,21 @@ mod tests {
         assert_eq!(d_sdf_colour[1], dc[1]);
         assert_eq!(d_bg_colour[N_IN], dc[N_IN]);
     }
+
+    #[test]
+    fn outside_samples_follow_all_inner_samples_so_the_merged_list_is_a_concatenation() {
+        use crate::render::sphere::{near_far_unit_sphere, outside_samples, uniform_samples};
+        use crate::render::upsample::merge_sorted;
+        let (origins, dirs) = ([[0.3f32, -0.2, -2.0]], [[0.0f32, 0.0, 1.0]]);
+        let (mut near, mut far) = ([0.0], [0.0]);
+        near_far_unit_sphere(&origins, &dirs, &mut near, &mut far);
+        let (mut t_in, mut t_out) = ([0.0; 64], [0.0; 32]);
+        // The largest jitter puts the last inner sample at far + 1/64, as close to the outside samples as it gets.
+        uniform_samples(64, &near, &far, Some(&[0.999_999]), &mut t_in);
+        outside_samples(32, 64, &far, Some(&[0.0; 32]), &mut t_out);
+        let (mut merged, mut source) = ([0.0; 96], [0u32; 96]);
+        merge_sorted(64, 32, &t_in, &t_out, &mut merged, &mut source);
+        assert!(source.iter().enumerate().all(|(i, &s)| s as usize == i), "merge reordered: {source:?}");
+        assert!(t_out[0] > t_in[63] + 0.05);
+    }
 }
