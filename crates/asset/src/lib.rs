@@ -1,1 +1,10 @@
 //! Asset export: marching cubes, mesh cleaning, texture baking and PLY/OBJ/glTF/env-map writers.
+
+pub mod clean;
+pub mod components;
+pub mod marching_cubes;
+mod mc_tables;
+pub mod measure;
+pub mod raster;
+pub mod sampling;
+pub mod transform;
