@@ -9,12 +9,17 @@ const RADIUS: f64 = 0.7;
 const BATCH: usize = 1 << 16;
 
 fn main() {
-    let resolution = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(DEFAULT_RESOLUTION);
-    let spec = GridSpec::spanning(DVec3::splat(-1.0), DVec3::splat(1.0), resolution).expect("valid grid");
+    let resolution = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(DEFAULT_RESOLUTION);
+    let spec =
+        GridSpec::spanning(DVec3::splat(-1.0), DVec3::splat(1.0), resolution).expect("valid grid");
     let start = Instant::now();
-    let grid =
-        ScalarGrid::from_batched_field(spec, BATCH, |p| p.iter().map(|q| (q.length() - RADIUS) as f32).collect())
-            .expect("field returns one value per point");
+    let grid = ScalarGrid::from_batched_field(spec, BATCH, |p| {
+        p.iter().map(|q| (q.length() - RADIUS) as f32).collect()
+    })
+    .expect("field returns one value per point");
     let filled = start.elapsed();
     let start = Instant::now();
     let mesh = marching_cubes(&grid).expect("grid is valid");

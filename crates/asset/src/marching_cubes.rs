@@ -55,7 +55,9 @@ pub enum MeshingError {
         got: usize,
     },
     /// The surface has more vertices than 32-bit triangle indices can address.
-    #[error("surface has {count} vertices, more than 32-bit indices can address; lower the resolution")]
+    #[error(
+        "surface has {count} vertices, more than 32-bit indices can address; lower the resolution"
+    )]
     TooManyVertices {
         /// Vertices the surface would need.
         count: usize,
@@ -81,7 +83,11 @@ impl GridSpec {
         if resolution < 2 {
             return Err(MeshingError::GridTooSmall { dims });
         }
-        let spec = Self { origin: min, spacing: (max - min) / (resolution - 1) as f64, dims };
+        let spec = Self {
+            origin: min,
+            spacing: (max - min) / (resolution - 1) as f64,
+            dims,
+        };
         spec.validate()?;
         Ok(spec)
     }
@@ -103,7 +109,9 @@ impl GridSpec {
             return Err(MeshingError::GridTooSmall { dims: self.dims });
         }
         if !(self.spacing.is_finite() && self.spacing.min_element() > 0.0) {
-            return Err(MeshingError::BadSpacing { spacing: self.spacing });
+            return Err(MeshingError::BadSpacing {
+                spacing: self.spacing,
+            });
         }
         Ok(())
     }
@@ -124,30 +132,46 @@ impl ScalarGrid {
         spec.validate()?;
         let expected = spec.sample_count();
         if values.len() != expected {
-            return Err(MeshingError::ValueCount { dims: spec.dims, expected, got: values.len() });
+            return Err(MeshingError::ValueCount {
+                dims: spec.dims,
+                expected,
+                got: values.len(),
+            });
         }
         Ok(Self { spec, values })
     }
 
     /// Evaluates a batched field at every sample, `batch_len` points per call, batches spread over threads.
     /// The field gets sample positions and must return one value per position.
-    pub fn from_batched_field<F>(spec: GridSpec, batch_len: usize, field: F) -> Result<Self, MeshingError>
+    pub fn from_batched_field<F>(
+        spec: GridSpec,
+        batch_len: usize,
+        field: F,
+    ) -> Result<Self, MeshingError>
     where
         F: Fn(&[DVec3]) -> Vec<f32> + Sync,
     {
         spec.validate()?;
         let batch_len = batch_len.max(1);
         let mut values = vec![0.0f32; spec.sample_count()];
-        values.par_chunks_mut(batch_len).enumerate().try_for_each(|(batch, out)| {
-            let start = batch * batch_len;
-            let points: Vec<DVec3> = (start..start + out.len()).map(|i| spec.sample_position(i)).collect();
-            let got = field(&points);
-            if got.len() != out.len() {
-                return Err(MeshingError::FieldBatch { expected: out.len(), got: got.len() });
-            }
-            out.copy_from_slice(&got);
-            Ok(())
-        })?;
+        values
+            .par_chunks_mut(batch_len)
+            .enumerate()
+            .try_for_each(|(batch, out)| {
+                let start = batch * batch_len;
+                let points: Vec<DVec3> = (start..start + out.len())
+                    .map(|i| spec.sample_position(i))
+                    .collect();
+                let got = field(&points);
+                if got.len() != out.len() {
+                    return Err(MeshingError::FieldBatch {
+                        expected: out.len(),
+                        got: got.len(),
+                    });
+                }
+                out.copy_from_slice(&got);
+                Ok(())
+            })?;
         Ok(Self { spec, values })
     }
 }
@@ -175,10 +199,17 @@ pub fn marching_cubes(grid: &ScalarGrid) -> Result<TriMesh, MeshingError> {
     spec.validate()?;
     let expected = spec.sample_count();
     if grid.values.len() != expected {
-        return Err(MeshingError::ValueCount { dims: spec.dims, expected, got: grid.values.len() });
+        return Err(MeshingError::ValueCount {
+            dims: spec.dims,
+            expected,
+            got: grid.values.len(),
+        });
     }
     let [nx, ny, nz] = spec.dims;
-    let slices: Vec<SliceVertices> = (0..nz).into_par_iter().map(|z| crossing_edges(grid, z)).collect();
+    let slices: Vec<SliceVertices> = (0..nz)
+        .into_par_iter()
+        .map(|z| crossing_edges(grid, z))
+        .collect();
 
     let mut slice_offsets = Vec::with_capacity(nz + 1);
     let mut total = 0usize;
@@ -201,8 +232,16 @@ pub fn marching_cubes(grid: &ScalarGrid) -> Result<TriMesh, MeshingError> {
             let layers = task * LAYERS_PER_TASK..((task + 1) * LAYERS_PER_TASK).min(layer_count);
             let mut lower = vec![NO_VERTEX; nx * ny * AXES];
             let mut upper = vec![NO_VERTEX; nx * ny * AXES];
-            fill_lookup(&mut lower, &slices[layers.start], slice_offsets[layers.start]);
-            fill_lookup(&mut upper, &slices[layers.start + 1], slice_offsets[layers.start + 1]);
+            fill_lookup(
+                &mut lower,
+                &slices[layers.start],
+                slice_offsets[layers.start],
+            );
+            fill_lookup(
+                &mut upper,
+                &slices[layers.start + 1],
+                slice_offsets[layers.start + 1],
+            );
             let mut triangles = Vec::new();
             for z in layers.clone() {
                 if z > layers.start {
@@ -211,7 +250,14 @@ pub fn marching_cubes(grid: &ScalarGrid) -> Result<TriMesh, MeshingError> {
                     clear_lookup(&mut upper, &slices[z - 1]);
                     fill_lookup(&mut upper, &slices[z + 1], slice_offsets[z + 1]);
                 }
-                triangulate_layer(grid, z, &corner_deltas, &edge_slots, [&lower, &upper], &mut triangles);
+                triangulate_layer(
+                    grid,
+                    z,
+                    &corner_deltas,
+                    &edge_slots,
+                    [&lower, &upper],
+                    &mut triangles,
+                );
             }
             triangles
         })
@@ -219,7 +265,10 @@ pub fn marching_cubes(grid: &ScalarGrid) -> Result<TriMesh, MeshingError> {
 
     let positions = slices.into_iter().flat_map(|s| s.positions).collect();
     let triangles = triangle_chunks.concat();
-    Ok(TriMesh { positions, triangles })
+    Ok(TriMesh {
+        positions,
+        triangles,
+    })
 }
 
 /// Pass 1: the vertices on the +x, +y and +z edges leaving the samples of slice `z`.
@@ -263,8 +312,13 @@ fn edge_slots(nx: usize) -> [EdgeSlot; 12] {
     EDGE_CORNERS.map(|[a, b]| {
         let (ca, cb) = (CORNER_OFFSETS[a], CORNER_OFFSETS[b]);
         let low = [ca[0].min(cb[0]), ca[1].min(cb[1]), ca[2].min(cb[2])];
-        let axis = (0..AXES).find(|&i| ca[i] != cb[i]).expect("a cube edge joins corners that differ on one axis");
-        EdgeSlot { slice: low[2], key_offset: (low[1] * nx + low[0]) * AXES + axis }
+        let axis = (0..AXES)
+            .find(|&i| ca[i] != cb[i])
+            .expect("a cube edge joins corners that differ on one axis");
+        EdgeSlot {
+            slice: low[2],
+            key_offset: (low[1] * nx + low[0]) * AXES + axis,
+        }
     })
 }
 
@@ -328,8 +382,10 @@ mod tests {
 
     fn unit_box_grid(resolution: usize, field: impl Fn(DVec3) -> f64 + Sync) -> ScalarGrid {
         let spec = GridSpec::spanning(DVec3::splat(-1.0), DVec3::splat(1.0), resolution).unwrap();
-        ScalarGrid::from_batched_field(spec, 1000, |points| points.iter().map(|&p| field(p) as f32).collect())
-            .unwrap()
+        ScalarGrid::from_batched_field(spec, 1000, |points| {
+            points.iter().map(|&p| field(p) as f32).collect()
+        })
+        .unwrap()
     }
 
     /// Every directed edge appears once and its opposite once: closed, manifold along edges, consistently wound.
@@ -342,7 +398,11 @@ mod tests {
         }
         for (&(a, b), &n) in &directed {
             assert_eq!(n, 1, "directed edge {a}->{b} used {n} times");
-            assert_eq!(directed.get(&(b, a)), Some(&1), "edge {a}-{b} has no opposite half-edge");
+            assert_eq!(
+                directed.get(&(b, a)),
+                Some(&1),
+                "edge {a}-{b} has no opposite half-edge"
+            );
         }
     }
 
@@ -351,13 +411,28 @@ mod tests {
         let grid = unit_box_grid(64, |p| p.length() - RADIUS);
         let cell = grid.spec.spacing.x;
         let mesh = marching_cubes(&grid).unwrap();
-        assert!(mesh.triangles.len() > 5000, "only {} triangles", mesh.triangles.len());
-        let worst = mesh.positions.iter().map(|p| (p.length() - RADIUS).abs()).fold(0.0, f64::max);
-        assert!(worst < 0.02 * cell, "vertex off the sphere by {} cells", worst / cell);
+        assert!(
+            mesh.triangles.len() > 5000,
+            "only {} triangles",
+            mesh.triangles.len()
+        );
+        let worst = mesh
+            .positions
+            .iter()
+            .map(|p| (p.length() - RADIUS).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 0.02 * cell,
+            "vertex off the sphere by {} cells",
+            worst / cell
+        );
         assert_closed_and_oriented(&mesh);
         let exact = 4.0 / 3.0 * std::f64::consts::PI * RADIUS.powi(3);
         let volume = enclosed_volume(&mesh);
-        assert!((volume / exact - 1.0).abs() < 0.01, "volume {volume} vs {exact}");
+        assert!(
+            (volume / exact - 1.0).abs() < 0.01,
+            "volume {volume} vs {exact}"
+        );
         let mut mean_alignment = 0.0;
         for t in 0..mesh.triangles.len() {
             let [a, b, c] = triangle_corners(&mesh, t);
@@ -366,10 +441,16 @@ mod tests {
                 continue;
             }
             let alignment = normal.normalize().dot(((a + b + c) / 3.0).normalize());
-            assert!(alignment > 0.5, "triangle {t} faces inward or sideways: {alignment}");
+            assert!(
+                alignment > 0.5,
+                "triangle {t} faces inward or sideways: {alignment}"
+            );
             mean_alignment += alignment / mesh.triangles.len() as f64;
         }
-        assert!(mean_alignment > 0.99, "mean normal alignment {mean_alignment}");
+        assert!(
+            mean_alignment > 0.99,
+            "mean normal alignment {mean_alignment}"
+        );
     }
 
     #[test]
@@ -383,7 +464,10 @@ mod tests {
         }
         for t in 0..mesh.triangles.len() {
             let [a, b, c] = triangle_corners(&mesh, t);
-            assert!((b - a).cross(c - a).x > 0.0, "triangle {t} does not face +x");
+            assert!(
+                (b - a).cross(c - a).x > 0.0,
+                "triangle {t} does not face +x"
+            );
         }
     }
 
@@ -391,7 +475,11 @@ mod tests {
     fn random_fields_give_closed_oriented_surfaces_for_every_case() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(7);
         let n = 26;
-        let spec = GridSpec { origin: DVec3::ZERO, spacing: DVec3::ONE, dims: [n; 3] };
+        let spec = GridSpec {
+            origin: DVec3::ZERO,
+            spacing: DVec3::ONE,
+            dims: [n; 3],
+        };
         let mut values = vec![1.0f32; n * n * n];
         for z in 1..n - 1 {
             for y in 1..n - 1 {
@@ -406,13 +494,17 @@ mod tests {
                 for x in 0..n - 1 {
                     let mut case = 0;
                     for (c, [dx, dy, dz]) in CORNER_OFFSETS.iter().enumerate() {
-                        case |= usize::from(values[x + dx + n * (y + dy + n * (z + dz))] < 0.0) << c;
+                        case |=
+                            usize::from(values[x + dx + n * (y + dy + n * (z + dz))] < 0.0) << c;
                     }
                     seen[case] = true;
                 }
             }
         }
-        assert!(seen.iter().all(|&s| s), "not every case occurs; pick another seed");
+        assert!(
+            seen.iter().all(|&s| s),
+            "not every case occurs; pick another seed"
+        );
         let mesh = marching_cubes(&ScalarGrid::new(spec, values).unwrap()).unwrap();
         assert_closed_and_oriented(&mesh);
         assert!(enclosed_volume(&mesh) > 0.0, "surface wound inward");
@@ -420,18 +512,38 @@ mod tests {
 
     #[test]
     fn bad_grids_are_reported() {
-        let spec = GridSpec { origin: DVec3::ZERO, spacing: DVec3::ONE, dims: [3, 3, 3] };
+        let spec = GridSpec {
+            origin: DVec3::ZERO,
+            spacing: DVec3::ONE,
+            dims: [3, 3, 3],
+        };
         assert_eq!(
             ScalarGrid::new(spec, vec![0.0; 26]).unwrap_err(),
-            MeshingError::ValueCount { dims: [3, 3, 3], expected: 27, got: 26 }
+            MeshingError::ValueCount {
+                dims: [3, 3, 3],
+                expected: 27,
+                got: 26
+            }
         );
         assert_eq!(
             GridSpec::spanning(DVec3::ZERO, DVec3::ONE, 1).unwrap_err(),
             MeshingError::GridTooSmall { dims: [1, 1, 1] }
         );
-        let flat = GridSpec { spacing: DVec3::new(1.0, 0.0, 1.0), ..spec };
-        assert!(matches!(ScalarGrid::new(flat, vec![0.0; 27]), Err(MeshingError::BadSpacing { .. })));
+        let flat = GridSpec {
+            spacing: DVec3::new(1.0, 0.0, 1.0),
+            ..spec
+        };
+        assert!(matches!(
+            ScalarGrid::new(flat, vec![0.0; 27]),
+            Err(MeshingError::BadSpacing { .. })
+        ));
         let short = ScalarGrid::from_batched_field(spec, 10, |p| vec![0.0; p.len() - 1]);
-        assert_eq!(short.unwrap_err(), MeshingError::FieldBatch { expected: 10, got: 9 });
+        assert_eq!(
+            short.unwrap_err(),
+            MeshingError::FieldBatch {
+                expected: 10,
+                got: 9
+            }
+        );
     }
 }
