@@ -260,7 +260,10 @@ mod tests {
         outside_samples(32, 64, &far, Some(&[0.0; 32]), &mut t_out);
         let (mut merged, mut source) = ([0.0; 96], [0u32; 96]);
         merge_sorted(64, 32, &t_in, &t_out, &mut merged, &mut source);
-        assert!(source.iter().enumerate().all(|(i, &s)| s as usize == i), "merge reordered: {source:?}");
+        assert!(
+            source.iter().enumerate().all(|(i, &s)| s as usize == i),
+            "merge reordered: {source:?}"
+        );
         assert!(t_out[0] > t_in[63] + 0.05);
     }
 }

@@ -47,15 +47,20 @@ fn bracket_weights<R: Real>(
         transmittance[k] = trans;
         trans = trans * (R::ONE - alpha[k] * inside[k] + eps);
     }
-    let w = |k: usize| alpha[k] * inside[k] * transmittance[k] + R::lit(BLEND_WEIGHT_EPS);
+    let w = |k| blend_weight(alpha, inside, transmittance, k);
     (w(k_star - 1), w(k_star))
+}
+
+/// w_in + 1e-5 of sample k, with w_in = α_k·inside_k·T_in,k.
+#[inline]
+fn blend_weight<R: Real>(alpha: &[R], inside: &[R], transmittance: &[R], k: usize) -> R {
+    alpha[k] * inside[k] * transmittance[k] + R::lit(BLEND_WEIGHT_EPS)
 }
 
 /// C_surf = (w_a c_a + w_b c_b)/(w_a + w_b) of each valid ray (METHOD.md §1.8 step 3), [`NO_SURFACE_COLOUR`] elsewhere.
 /// `alpha` is the SDF alpha of the `n` inner samples, `inside` their 0/1 inside-sphere mask; `transmittance`
 /// (`n` per ray) receives the inside-only T that backward needs. Call it again with the diffuse or specular colours
 /// for those images.
-#[allow(clippy::too_many_arguments)]
 pub fn surface_blend_forward<R: Real>(
     n: usize,
     brackets: &[Option<u32>],
@@ -97,7 +102,6 @@ pub fn surface_blend_backward<R: Real>(
     d_bracket_colour: &mut [[R; 3]],
     d_alpha: &mut [R],
 ) {
-    let eps = R::lit(BLEND_WEIGHT_EPS);
     for (ray, bracket) in brackets.iter().enumerate() {
         let Some(k) = *bracket else { continue };
         let (b, a) = (k as usize, k as usize - 1);
@@ -107,7 +111,7 @@ pub fn surface_blend_backward<R: Real>(
             &inside[base..base + n],
             &transmittance[base..base + n],
         );
-        let (w_a, w_b) = (al[a] * ins[a] * tr[a] + eps, al[b] * ins[b] * tr[b] + eps);
+        let (w_a, w_b) = (blend_weight(al, ins, tr, a), blend_weight(al, ins, tr, b));
         let (c_a, c_b, d) = (
             bracket_colour[2 * ray],
             bracket_colour[2 * ray + 1],
