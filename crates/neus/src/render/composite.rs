@@ -76,6 +76,19 @@ pub fn composite_forward<R: Real>(
     opacity: &mut [R],
 ) {
     weights_forward(n, alpha, transmittance, weights);
+    weighted_sum_forward(n, weights, colour, out_colour, opacity);
+}
+
+/// C = Σ w_k c_k and opacity Σ w_k of each ray from given weights: the second half of [`composite_forward`], for a
+/// caller that computes the weights first and evaluates colours only where they matter (the skipped samples' colours
+/// are zero, here and in [`composite_backward`]).
+pub fn weighted_sum_forward<R: Real>(
+    n: usize,
+    weights: &[R],
+    colour: &[[R; 3]],
+    out_colour: &mut [[R; 3]],
+    opacity: &mut [R],
+) {
     for (((w_ray, c_ray), out), op) in weights
         .chunks_exact(n)
         .zip(colour.chunks_exact(n))
