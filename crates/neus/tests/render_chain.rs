@@ -3,14 +3,15 @@
 use neus::render::alpha::{
     InvS, neus_alpha_backward, neus_alpha_forward, true_cos_backward, true_cos_forward,
 };
+use neus::render::background::{background_alpha_forward, merge_background_forward};
 use neus::render::composite::{composite_backward, composite_forward};
 use neus::render::loss::{
     EIKONAL_WEIGHT, MASK_LOSS_WEIGHT, colour_l1_backward, colour_l1_loss, eikonal_backward,
     eikonal_loss, mask_bce_backward, mask_bce_loss, surface_l1_backward, surface_l1_loss,
 };
 use neus::render::sphere::{
-    ROI_RADIUS, last_section_length, near_far_unit_sphere, radius_mask, sample_points, sections,
-    uniform_samples,
+    ROI_RADIUS, last_section_length, near_far_unit_sphere, outside_samples, radius_mask,
+    sample_points, sections, uniform_samples,
 };
 use neus::render::surface::{
     interpolated_crossing, surface_blend_backward, surface_blend_forward, surface_brackets,
@@ -29,14 +30,29 @@ fn normalised(v: [f32; 3]) -> [f32; 3] {
     [v[0] / l, v[1] / l, v[2] / l]
 }
 
-#[test]
-fn analytic_sphere_renders_opaque_with_the_field_colour_and_misses_stay_empty() {
-    // Rays from 2.5 units away aimed at points at lateral offsets 0 … 0.75 from the centre: the first four hit the
-    // radius-0.5 sphere, the last two miss it.
-    let offsets = [0.0f32, 0.15, 0.3, 0.4, 0.62, 0.75];
+/// Rays of the sphere tests after sampling, up-sampling and the NeuS alpha of the analytic sphere SDF.
+struct SphereRays {
+    origins: Vec<[f32; 3]>,
+    dirs: Vec<[f32; 3]>,
+    far: Vec<f32>,
+    t: Vec<f32>,
+    mid: Vec<f32>,
+    sdf: Vec<f32>,
+    alpha: Vec<f32>,
+}
+
+const N_UNIFORM: usize = 64;
+const N_INNER: usize = 128;
+
+/// Rays from 2.5 units away aimed at points at lateral offsets 0 … 0.75 from the centre: the first four hit the
+/// radius-0.5 sphere, the last two miss it.
+const OFFSETS: [f32; 6] = [0.0, 0.15, 0.3, 0.4, 0.62, 0.75];
+
+fn sphere_rays() -> SphereRays {
+    let offsets = OFFSETS;
     let origins: Vec<[f32; 3]> = offsets.iter().map(|_| [0.0, 0.0, -2.5]).collect();
     let dirs: Vec<[f32; 3]> = offsets.iter().map(|&x| normalised([x, 0.0, 2.5])).collect();
-    let (rays, n0) = (offsets.len(), 64);
+    let (rays, n0) = (offsets.len(), N_UNIFORM);
     let (mut near, mut far) = (vec![0.0; rays], vec![0.0; rays]);
     near_far_unit_sphere(&origins, &dirs, &mut near, &mut far);
     let mut t0 = vec![0.0; rays * n0];
@@ -51,7 +67,7 @@ fn analytic_sphere_renders_opaque_with_the_field_colour_and_misses_stay_empty() 
             out.iter_mut().zip(p).for_each(|(o, &p)| *o = sphere_sdf(p));
         })
         .to_vec();
-    let n = 128;
+    let n = N_INNER;
     let (mut delta, mut mid) = (vec![0.0; rays * n], vec![0.0; rays * n]);
     sections(n, &t, last_section_length(n0), &mut delta, &mut mid);
     let mut points = vec![[0.0; 3]; rays * n];
@@ -64,6 +80,28 @@ fn analytic_sphere_renders_opaque_with_the_field_colour_and_misses_stay_empty() 
     let inv_s = InvS::from_variance(0.6f32);
     let mut alpha = vec![0.0; rays * n];
     neus_alpha_forward(&sdf, &cos, &delta, inv_s.value, 1.0, &mut alpha);
+    SphereRays {
+        origins,
+        dirs,
+        far,
+        t,
+        mid,
+        sdf,
+        alpha,
+    }
+}
+
+#[test]
+fn analytic_sphere_renders_opaque_with_the_field_colour_and_misses_stay_empty() {
+    let SphereRays {
+        origins,
+        dirs,
+        mid,
+        sdf,
+        alpha,
+        ..
+    } = sphere_rays();
+    let (rays, n) = (OFFSETS.len(), N_INNER);
     let colour = vec![FIELD_COLOUR; rays * n];
     let (mut trans, mut weights) = (vec![0.0; rays * n], vec![0.0; rays * n]);
     let (mut rendered, mut opacity) = (vec![[0.0; 3]; rays], vec![0.0; rays]);
@@ -125,6 +163,83 @@ fn analytic_sphere_renders_opaque_with_the_field_colour_and_misses_stay_empty() 
                 opacity[ray]
             );
             assert_eq!(brackets[ray], None, "ray {ray} misses but has a bracket");
+        }
+    }
+}
+
+#[test]
+fn womask_composition_shows_the_background_around_an_opaque_sphere() {
+    let SphereRays {
+        origins,
+        dirs,
+        far,
+        t,
+        mid,
+        alpha,
+        ..
+    } = sphere_rays();
+    let (rays, n_out) = (OFFSETS.len(), 32);
+    let n_all = N_INNER + n_out;
+    let mut t_out = vec![0.0; rays * n_out];
+    outside_samples(n_out, N_UNIFORM, &far, None, &mut t_out);
+    // Inner samples first, then the outside ones: the sorted merged list (see `background`).
+    let t_all: Vec<f32> = (0..rays)
+        .flat_map(|r| {
+            t[r * N_INNER..(r + 1) * N_INNER]
+                .iter()
+                .chain(&t_out[r * n_out..(r + 1) * n_out])
+        })
+        .copied()
+        .collect();
+    let (mut delta_all, mut mid_all) = (vec![0.0; rays * n_all], vec![0.0; rays * n_all]);
+    sections(
+        n_all,
+        &t_all,
+        last_section_length(N_UNIFORM),
+        &mut delta_all,
+        &mut mid_all,
+    );
+    // A uniform background medium of density softplus(−4) ≈ 0.018 with a constant colour: thin over the few
+    // hundredths of a unit of inner chord outside the ROI, opaque over the outside samples' ~1000 units.
+    let background = [0.9f32, 0.1, 0.3];
+    let mut bg_alpha = vec![0.0; rays * n_all];
+    background_alpha_forward(&vec![-4.0; rays * n_all], &delta_all, &mut bg_alpha);
+    let mut inside = vec![0.0; rays * N_INNER];
+    radius_mask(N_INNER, &origins, &dirs, &mid, ROI_RADIUS, &mut inside);
+    let (mut merged_alpha, mut merged_colour) =
+        (vec![0.0; rays * n_all], vec![[0.0; 3]; rays * n_all]);
+    merge_background_forward(
+        N_INNER,
+        n_out,
+        &inside,
+        &alpha,
+        &vec![FIELD_COLOUR; rays * N_INNER],
+        &bg_alpha,
+        &vec![background; rays * n_all],
+        &mut merged_alpha,
+        &mut merged_colour,
+    );
+    let (mut trans, mut weights) = (vec![0.0; rays * n_all], vec![0.0; rays * n_all]);
+    let (mut rendered, mut opacity) = (vec![[0.0; 3]; rays], vec![0.0; rays]);
+    composite_forward(
+        n_all,
+        &merged_alpha,
+        &merged_colour,
+        &mut trans,
+        &mut weights,
+        &mut rendered,
+        &mut opacity,
+    );
+    for ray in 0..rays {
+        // The outside samples reach ~1000·far, so every ray ends up opaque.
+        assert!(opacity[ray] > 0.999, "ray {ray}: opacity {}", opacity[ray]);
+        let expected = if ray < 4 { FIELD_COLOUR } else { background };
+        for ch in 0..3 {
+            assert!(
+                (rendered[ray][ch] - expected[ch]).abs() < 0.01,
+                "ray {ray}: colour {:?}, expected {expected:?}",
+                rendered[ray]
+            );
         }
     }
 }
