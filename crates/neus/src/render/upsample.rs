@@ -343,6 +343,43 @@ mod tests {
     }
 
     #[test]
+    fn section_weights_follow_the_min_cos_and_clip_rules() {
+        // An SDF dip that reaches 0.02 without crossing, sampled every 0.1 inside the sphere.
+        let t = [0.0f32, 0.1, 0.2, 0.3, 0.4];
+        let f = [0.3f32, 0.1, 0.02, 0.1, 0.3];
+        let mut cdf = [0.0; 5];
+        section_cdf([0.0, 0.0, -0.2], [0.0, 0.0, 1.0], &t, &f, 64.0, &mut cdf);
+        // Raw slopes (Δf/(0.1 + 1e-5)) −2, −0.8, +0.8, +2; after min with the previous one and the clip to ≤ 0:
+        // −2, −2, −0.8, 0. Section 2 keeps a falling estimate thanks to the min rule.
+        let slope = |df: f64| df / (0.1 + 1e-5);
+        let cos = [slope(-0.2), slope(-0.2), slope(-0.08), 0.0];
+        let sigmoid = |x: f64| 1.0 / (1.0 + (-64.0 * x).exp());
+        let (mut trans, mut weights) = (1.0, [0.0f64; 4]);
+        for k in 0..4 {
+            let mid = 0.5 * (f[k] + f[k + 1]) as f64;
+            let (prev, next) = (sigmoid(mid - cos[k] * 0.05), sigmoid(mid + cos[k] * 0.05));
+            let alpha = (prev - next + 1e-5) / (prev + 1e-5);
+            weights[k] = alpha * trans + 1e-5;
+            trans *= 1.0 - alpha + 1e-7;
+        }
+        let total: f64 = weights.iter().sum();
+        let mut acc = 0.0;
+        for k in 0..4 {
+            acc += weights[k] / total;
+            assert!(
+                (cdf[k + 1] as f64 - acc).abs() < 1e-5,
+                "cdf[{}] = {} vs {acc}",
+                k + 1,
+                cdf[k + 1]
+            );
+        }
+        assert!(
+            weights[2] > 1e-3,
+            "the min-cos rule gives the rising section a real weight"
+        );
+    }
+
+    #[test]
     fn merge_keeps_order_and_gather_follows_it() {
         let (a, b) = ([0.0, 1.0, 3.0], [0.5, 3.0]);
         let (mut m, mut s) = ([0.0; 5], [0u32; 5]);
