@@ -39,13 +39,22 @@ pub fn bounding_sphere(points: &[DVec3]) -> Result<BoundingSphere, EvalError> {
         return Err(EvalError::Empty("bounding sphere points"));
     }
     if let Some(index) = points.iter().position(|p| !p.is_finite()) {
-        return Err(EvalError::NotFinite { what: "bounding sphere points", index });
+        return Err(EvalError::NotFinite {
+            what: "bounding sphere points",
+            index,
+        });
     }
-    let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &p| (lo.min(p), hi.max(p)));
-    let tolerance = RELATIVE_TOLERANCE * (hi - lo).length().max(hi.abs().max(lo.abs()).max_element());
+    let (lo, hi) = points.iter().fold((points[0], points[0]), |(lo, hi), &p| {
+        (lo.min(p), hi.max(p))
+    });
+    let tolerance =
+        RELATIVE_TOLERANCE * (hi - lo).length().max(hi.abs().max(lo.abs()).max_element());
     let mut order = points.to_vec();
     order.shuffle(&mut Pcg64::seed_from_u64(SHUFFLE_SEED));
-    let mut sphere = BoundingSphere { centre: order[0], radius: 0.0 };
+    let mut sphere = BoundingSphere {
+        centre: order[0],
+        radius: 0.0,
+    };
     for i in 1..order.len() {
         if !sphere.contains(order[i], tolerance) {
             sphere = with_one(&order[..i], order[i], tolerance);
@@ -56,7 +65,10 @@ pub fn bounding_sphere(points: &[DVec3]) -> Result<BoundingSphere, EvalError> {
 
 /// Smallest sphere enclosing `points` with `q` on its boundary.
 fn with_one(points: &[DVec3], q: DVec3, tolerance: f64) -> BoundingSphere {
-    let mut sphere = BoundingSphere { centre: q, radius: 0.0 };
+    let mut sphere = BoundingSphere {
+        centre: q,
+        radius: 0.0,
+    };
     for (j, &p) in points.iter().enumerate() {
         if !sphere.contains(p, tolerance) {
             sphere = with_two(&points[..j], q, p, tolerance);
@@ -88,7 +100,10 @@ fn with_three(points: &[DVec3], q1: DVec3, q2: DVec3, q3: DVec3, tolerance: f64)
 }
 
 fn diametral(a: DVec3, b: DVec3) -> BoundingSphere {
-    BoundingSphere { centre: (a + b) / 2.0, radius: a.distance(b) / 2.0 }
+    BoundingSphere {
+        centre: (a + b) / 2.0,
+        radius: a.distance(b) / 2.0,
+    }
 }
 
 /// The smallest sphere through three points (centred on their circumcircle); collinear points give the
@@ -103,8 +118,12 @@ fn circumscribed_three(a: DVec3, b: DVec3, c: DVec3) -> BoundingSphere {
             .max_by(|x, y| x.radius.total_cmp(&y.radius))
             .expect("three candidates");
     }
-    let offset = (ac.length_squared() * n.cross(ab) + ab.length_squared() * ac.cross(n)) / (2.0 * n2);
-    BoundingSphere { centre: a + offset, radius: offset.length() }
+    let offset =
+        (ac.length_squared() * n.cross(ab) + ab.length_squared() * ac.cross(n)) / (2.0 * n2);
+    BoundingSphere {
+        centre: a + offset,
+        radius: offset.length(),
+    }
 }
 
 /// The sphere through four points; when they are (numerically) coplanar, the smallest sphere on two or three of
@@ -114,11 +133,17 @@ fn circumscribed_four(q: [DVec3; 4], tolerance: f64) -> BoundingSphere {
     let rows = DMat3::from_cols(u, v, w).transpose();
     let det = rows.determinant();
     if det.abs() > COPLANAR * u.length() * v.length() * w.length() {
-        let offset = rows.inverse() * (0.5 * DVec3::new(u.length_squared(), v.length_squared(), w.length_squared()));
-        return BoundingSphere { centre: q[0] + offset, radius: offset.length() };
+        let offset = rows.inverse()
+            * (0.5 * DVec3::new(u.length_squared(), v.length_squared(), w.length_squared()));
+        return BoundingSphere {
+            centre: q[0] + offset,
+            radius: offset.length(),
+        };
     }
-    let pairs = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)].map(|(i, j)| diametral(q[i], q[j]));
-    let triples = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)].map(|(i, j, k)| circumscribed_three(q[i], q[j], q[k]));
+    let pairs =
+        [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)].map(|(i, j)| diametral(q[i], q[j]));
+    let triples = [(0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)]
+        .map(|(i, j, k)| circumscribed_three(q[i], q[j], q[k]));
     pairs
         .into_iter()
         .chain(triples)
@@ -134,11 +159,20 @@ mod tests {
 
     #[test]
     fn cube_corners_give_the_circumscribed_sphere() {
-        let corners: Vec<DVec3> =
-            (0..8).map(|i| DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64)).collect();
+        let corners: Vec<DVec3> = (0..8)
+            .map(|i| DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
+            .collect();
         let s = bounding_sphere(&corners).unwrap();
-        assert!((s.centre - DVec3::splat(0.5)).length() < 1e-12, "centre {}", s.centre);
-        assert!((s.radius - 3f64.sqrt() / 2.0).abs() < 1e-12, "radius {}", s.radius);
+        assert!(
+            (s.centre - DVec3::splat(0.5)).length() < 1e-12,
+            "centre {}",
+            s.centre
+        );
+        assert!(
+            (s.radius - 3f64.sqrt() / 2.0).abs() < 1e-12,
+            "radius {}",
+            s.radius
+        );
     }
 
     #[test]
@@ -146,11 +180,20 @@ mod tests {
         let mut rng = Pcg64::seed_from_u64(11);
         for _ in 0..20 {
             let points: Vec<DVec3> = (0..9)
-                .map(|_| DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-2.0..2.0), rng.random_range(0.0..0.5)))
+                .map(|_| {
+                    DVec3::new(
+                        rng.random_range(-1.0..1.0),
+                        rng.random_range(-2.0..2.0),
+                        rng.random_range(0.0..0.5),
+                    )
+                })
                 .collect();
             let s = bounding_sphere(&points).unwrap();
             let tol = 1e-9;
-            assert!(points.iter().all(|&p| s.contains(p, tol)), "a point lies outside");
+            assert!(
+                points.iter().all(|&p| s.contains(p, tol)),
+                "a point lies outside"
+            );
             // The minimal sphere is determined by at most four points: no candidate that encloses all is smaller.
             let n = points.len();
             let mut best = f64::INFINITY;
@@ -160,7 +203,10 @@ mod tests {
                     for c in b + 1..n {
                         candidates.push(circumscribed_three(points[a], points[b], points[c]));
                         for d in c + 1..n {
-                            candidates.push(circumscribed_four([points[a], points[b], points[c], points[d]], tol));
+                            candidates.push(circumscribed_four(
+                                [points[a], points[b], points[c], points[d]],
+                                tol,
+                            ));
                         }
                     }
                     for cand in candidates {
@@ -170,7 +216,11 @@ mod tests {
                     }
                 }
             }
-            assert!((s.radius - best).abs() < 1e-9, "welzl {} vs brute force {best}", s.radius);
+            assert!(
+                (s.radius - best).abs() < 1e-9,
+                "welzl {} vs brute force {best}",
+                s.radius
+            );
         }
     }
 
@@ -180,14 +230,24 @@ mod tests {
         let centre = DVec3::new(100.0, -50.0, 20.0);
         let points: Vec<DVec3> = (0..20_000)
             .map(|_| {
-                let d = DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                let d = DVec3::new(
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                    rng.random_range(-1.0..1.0),
+                );
                 centre + 30.0 * d.normalize()
             })
             .collect();
         let s = bounding_sphere(&points).unwrap();
         assert!((s.radius - 30.0).abs() < 0.05, "radius {}", s.radius);
         assert!((s.centre - centre).length() < 0.05, "centre {}", s.centre);
-        assert_eq!(bounding_sphere(&[]).unwrap_err(), EvalError::Empty("bounding sphere points"));
-        assert!(matches!(bounding_sphere(&[DVec3::NAN]), Err(EvalError::NotFinite { index: 0, .. })));
+        assert_eq!(
+            bounding_sphere(&[]).unwrap_err(),
+            EvalError::Empty("bounding sphere points")
+        );
+        assert!(matches!(
+            bounding_sphere(&[DVec3::NAN]),
+            Err(EvalError::NotFinite { index: 0, .. })
+        ));
     }
 }

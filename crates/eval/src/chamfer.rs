@@ -63,18 +63,32 @@ pub fn nearest_distances(queries: &[DVec3], targets: &[DVec3]) -> Result<Vec<f64
     check_points("nearest-distance queries", queries)?;
     check_points("nearest-distance targets", targets)?;
     let coordinates: Vec<[f64; 3]> = targets.iter().map(|p| p.to_array()).collect();
-    let tree: ImmutableKdTree<f64, 3> =
-        ImmutableKdTree::new_from_slice(&coordinates).map_err(|_| EvalError::Empty("nearest-distance targets"))?;
+    let tree: ImmutableKdTree<f64, 3> = ImmutableKdTree::new_from_slice(&coordinates)
+        .map_err(|_| EvalError::Empty("nearest-distance targets"))?;
     Ok(queries
         .par_iter()
-        .map(|p| tree.query(&p.to_array()).nearest_one::<SquaredEuclidean<f64>>().execute().distance.sqrt())
+        .map(|p| {
+            tree.query(&p.to_array())
+                .nearest_one::<SquaredEuclidean<f64>>()
+                .execute()
+                .distance
+                .sqrt()
+        })
         .collect())
 }
 
 /// Chamfer distance and F-score at `threshold` between two point sets.
-pub fn chamfer(prediction: &[DVec3], ground_truth: &[DVec3], threshold: f64) -> Result<ChamferReport, EvalError> {
+pub fn chamfer(
+    prediction: &[DVec3],
+    ground_truth: &[DVec3],
+    threshold: f64,
+) -> Result<ChamferReport, EvalError> {
     if !(threshold.is_finite() && threshold >= 0.0) {
-        return Err(EvalError::BadParameter { what: "F-score threshold", rule: "finite and >= 0", value: threshold });
+        return Err(EvalError::BadParameter {
+            what: "F-score threshold",
+            rule: "finite and >= 0",
+            value: threshold,
+        });
     }
     let to_gt = nearest_distances(prediction, ground_truth)?;
     let to_prediction = nearest_distances(ground_truth, prediction)?;
@@ -82,7 +96,11 @@ pub fn chamfer(prediction: &[DVec3], ground_truth: &[DVec3], threshold: f64) -> 
     let within = |d: &[f64]| d.iter().filter(|&&x| x < threshold).count() as f64 / d.len() as f64;
     let (accuracy, completeness) = (mean(&to_gt), mean(&to_prediction));
     let (precision, recall) = (within(&to_gt), within(&to_prediction));
-    let f_score = if precision + recall > 0.0 { 2.0 * precision * recall / (precision + recall) } else { 0.0 };
+    let f_score = if precision + recall > 0.0 {
+        2.0 * precision * recall / (precision + recall)
+    } else {
+        0.0
+    };
     Ok(ChamferReport {
         accuracy,
         completeness,
@@ -111,8 +129,16 @@ pub fn mesh_chamfer(
             value: sphere.radius,
         });
     }
-    let world = chamfer(prediction_samples, ground_truth_samples, threshold_fraction * sphere.radius)?;
-    Ok(MeshChamfer { world, normalised: world.in_units_of(sphere.radius), gt_bounding_sphere: sphere })
+    let world = chamfer(
+        prediction_samples,
+        ground_truth_samples,
+        threshold_fraction * sphere.radius,
+    )?;
+    Ok(MeshChamfer {
+        world,
+        normalised: world.in_units_of(sphere.radius),
+        gt_bounding_sphere: sphere,
+    })
 }
 
 fn check_points(what: &'static str, points: &[DVec3]) -> Result<(), EvalError> {
@@ -164,7 +190,11 @@ mod tests {
         // An outlier 10 units from the lattice's corner: accuracy grows by 10 / (n + 1), completeness stays 0.
         prediction.push(DVec3::new(14.0, 4.0, 4.0));
         let r = chamfer(&prediction, &gt, 0.5).unwrap();
-        assert!((r.accuracy - 10.0 / prediction.len() as f64).abs() < 1e-12, "{}", r.accuracy);
+        assert!(
+            (r.accuracy - 10.0 / prediction.len() as f64).abs() < 1e-12,
+            "{}",
+            r.accuracy
+        );
         assert_eq!(r.completeness, 0.0);
         assert!((r.precision - 125.0 / 126.0).abs() < 1e-12);
         assert_eq!(r.recall, 1.0);
@@ -174,25 +204,41 @@ mod tests {
     fn mesh_protocol_normalises_by_the_gt_radius() {
         let gt = lattice(6, 2.0);
         let prediction: Vec<DVec3> = gt.iter().map(|&p| p + DVec3::new(0.0, 0.0, 0.3)).collect();
-        let corners: Vec<DVec3> = gt.iter().copied().filter(|p| p.max_element() <= 10.0).collect();
+        let corners: Vec<DVec3> = gt
+            .iter()
+            .copied()
+            .filter(|p| p.max_element() <= 10.0)
+            .collect();
         let m = mesh_chamfer(&prediction, &gt, &corners, 0.1).unwrap();
         let radius = (3.0f64 * 100.0).sqrt() / 2.0;
         assert!((m.gt_bounding_sphere.radius - radius).abs() < 1e-9);
         assert!((m.world.chamfer - 0.3).abs() < 1e-12);
         assert!((m.normalised.chamfer - 0.3 / radius).abs() < 1e-12);
-        assert!((m.world.threshold - 0.1 * radius).abs() < 1e-12 && (m.normalised.threshold - 0.1).abs() < 1e-12);
+        assert!(
+            (m.world.threshold - 0.1 * radius).abs() < 1e-12
+                && (m.normalised.threshold - 0.1).abs() < 1e-12
+        );
         assert_eq!(m.world.f_score, 1.0);
     }
 
     #[test]
     fn bad_point_sets_are_reported() {
         let gt = lattice(2, 1.0);
-        assert_eq!(chamfer(&[], &gt, 0.1).unwrap_err(), EvalError::Empty("nearest-distance queries"));
+        assert_eq!(
+            chamfer(&[], &gt, 0.1).unwrap_err(),
+            EvalError::Empty("nearest-distance queries")
+        );
         let bad = vec![DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 0.0)];
         assert_eq!(
             chamfer(&bad, &gt, 0.1).unwrap_err(),
-            EvalError::NotFinite { what: "nearest-distance queries", index: 1 }
+            EvalError::NotFinite {
+                what: "nearest-distance queries",
+                index: 1
+            }
         );
-        assert!(matches!(chamfer(&gt, &gt, -1.0), Err(EvalError::BadParameter { .. })));
+        assert!(matches!(
+            chamfer(&gt, &gt, -1.0),
+            Err(EvalError::BadParameter { .. })
+        ));
     }
 }

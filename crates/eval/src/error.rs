@@ -36,6 +36,9 @@ pub enum EvalError {
         /// Image height.
         height: usize,
     },
+    /// The data admit no answer, e.g. a scale fit to an all-zero channel.
+    #[error("{0}")]
+    Degenerate(&'static str),
     /// A parameter is out of its range.
     #[error("{what} must be {rule}, got {value}")]
     BadParameter {
@@ -49,6 +52,18 @@ pub enum EvalError {
 }
 
 /// Fails with [`EvalError::Length`] unless `got == expected`.
-pub(crate) fn check_length(what: &'static str, expected: usize, got: usize) -> Result<(), EvalError> {
-    if expected == got { Ok(()) } else { Err(EvalError::Length { what, expected, got }) }
+pub(crate) fn check_length(
+    what: &'static str,
+    expected: usize,
+    got: usize,
+) -> Result<(), EvalError> {
+    if expected == got {
+        Ok(())
+    } else {
+        Err(EvalError::Length {
+            what,
+            expected,
+            got,
+        })
+    }
 }
