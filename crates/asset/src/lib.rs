@@ -1,4 +1,5 @@
 //! Asset export: marching cubes, mesh cleaning, texture baking and PLY/OBJ/glTF/env-map writers.
+#![warn(missing_docs)]
 
 pub mod clean;
 pub mod components;

@@ -181,6 +181,8 @@ struct SliceVertices {
     /// `(y * nx + x) * 3 + axis` of each crossing edge.
     keys: Vec<u32>,
     positions: Vec<DVec3>,
+    /// Whether any crossing edge leaves each sample row `y`; a cell row whose four sample rows have none is empty.
+    active_rows: Vec<bool>,
 }
 
 /// Where a cube edge's vertex lives relative to the cell's lowest sample.
@@ -256,6 +258,7 @@ pub fn marching_cubes(grid: &ScalarGrid) -> Result<TriMesh, MeshingError> {
                     &corner_deltas,
                     &edge_slots,
                     [&lower, &upper],
+                    [&slices[z].active_rows, &slices[z + 1].active_rows],
                     &mut triangles,
                 );
             }
@@ -280,7 +283,20 @@ fn crossing_edges(grid: &ScalarGrid, z: usize) -> SliceVertices {
     let limits = [nx, ny, nz];
     let mut keys = Vec::new();
     let mut positions = Vec::new();
+    let mut active_rows = vec![false; ny];
     for y in 0..ny {
+        let start = nx * (y + ny * z);
+        let row = &values[start..start + nx];
+        let neighbour_row = |stride: usize| values.get(start + stride..start + stride + nx);
+        // A branch-free scan first: most rows of a fine grid are far from the surface.
+        let crosses = any_sign_change(&row[..nx - 1], &row[1..])
+            || (y + 1 < ny && neighbour_row(nx).is_some_and(|next| any_sign_change(row, next)))
+            || (z + 1 < nz
+                && neighbour_row(nx * ny).is_some_and(|next| any_sign_change(row, next)));
+        if !crosses {
+            continue;
+        }
+        active_rows[y] = true;
         for x in 0..nx {
             let index = x + nx * (y + ny * z);
             let here = values[index];
@@ -304,7 +320,18 @@ fn crossing_edges(grid: &ScalarGrid, z: usize) -> SliceVertices {
             }
         }
     }
-    SliceVertices { keys, positions }
+    SliceVertices {
+        keys,
+        positions,
+        active_rows,
+    }
+}
+
+/// Whether any pair `(a[i], b[i])` lies on opposite sides of the iso-level (written to vectorise).
+fn any_sign_change(a: &[f32], b: &[f32]) -> bool {
+    a.iter()
+        .zip(b)
+        .fold(false, |acc, (&p, &q)| acc | ((p < 0.0) != (q < 0.0)))
 }
 
 /// For each of the 12 cube edges, which slice its vertex lives in and its key offset there.
@@ -341,11 +368,19 @@ fn triangulate_layer(
     corner_deltas: &[usize; 8],
     edge_slots: &[EdgeSlot; 12],
     lookups: [&[u32]; 2],
+    active_rows: [&[bool]; 2],
     triangles: &mut Vec<[u32; 3]>,
 ) {
     let [nx, ny, _] = grid.spec.dims;
     let values = &grid.values;
     for y in 0..ny - 1 {
+        if !(active_rows[0][y]
+            || active_rows[0][y + 1]
+            || active_rows[1][y]
+            || active_rows[1][y + 1])
+        {
+            continue;
+        }
         for x in 0..nx - 1 {
             let base = x + nx * (y + ny * z);
             let mut case = 0usize;

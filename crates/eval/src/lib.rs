@@ -2,6 +2,7 @@
 //!
 //! Inputs are plain slices and glam types so that any crate can call these without sharing types: point sets as
 //! `&[DVec3]`, images as row-major `&[[f32; 3]]` pixels (see [`image_metrics::RgbImage`]), masks as `&[bool]`.
+#![warn(missing_docs)]
 
 pub mod albedo;
 pub mod bounding_sphere;
