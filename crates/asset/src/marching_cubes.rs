@@ -284,7 +284,7 @@ fn crossing_edges(grid: &ScalarGrid, z: usize) -> SliceVertices {
     let mut keys = Vec::new();
     let mut positions = Vec::new();
     let mut active_rows = vec![false; ny];
-    for y in 0..ny {
+    for (y, active) in active_rows.iter_mut().enumerate() {
         let start = nx * (y + ny * z);
         let row = &values[start..start + nx];
         let neighbour_row = |stride: usize| values.get(start + stride..start + stride + nx);
@@ -296,7 +296,7 @@ fn crossing_edges(grid: &ScalarGrid, z: usize) -> SliceVertices {
         if !crosses {
             continue;
         }
-        active_rows[y] = true;
+        *active = true;
         for x in 0..nx {
             let index = x + nx * (y + ny * z);
             let here = values[index];
