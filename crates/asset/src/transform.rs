@@ -1,6 +1,6 @@
 //! Similarity transforms of meshes, e.g. from the normalised unit-sphere frame to world units.
 
-use glam::DVec3;
+use glam::{DMat4, DVec3};
 use scene::mesh::TriMesh;
 
 /// Errors building a transform.
@@ -12,7 +12,13 @@ pub enum TransformError {
     /// The translation must be finite.
     #[error("similarity translation must be finite, got {0}")]
     BadTranslation(DVec3),
+    /// The matrix has rotation, shear, non-uniform scale or projective parts.
+    #[error("matrix is not a uniform scale plus translation: {0}")]
+    NotSimilarity(Box<DMat4>),
 }
+
+/// Relative tolerance when reading a uniform scale from a matrix (entries are often stored as text).
+const MATRIX_TOLERANCE: f64 = 1e-9;
 
 /// `p ↦ scale · p + translation`, the normalised → world map of NeuS-style datasets (`scale_mat`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +37,21 @@ impl Similarity {
             return Err(TransformError::BadTranslation(translation));
         }
         Ok(Self { scale, translation })
+    }
+
+    /// Reads a `scale_mat`-style 4 × 4 matrix `[[s,0,0,tx],[0,s,0,ty],[0,0,s,tz],[0,0,0,1]]`.
+    pub fn from_matrix(m: DMat4) -> Result<Self, TransformError> {
+        let s = m.x_axis.x;
+        let expected = DMat4::from_cols_array(&[
+            s, 0.0, 0.0, 0.0, 0.0, s, 0.0, 0.0, 0.0, 0.0, s, 0.0, 0.0, 0.0, 0.0, 1.0,
+        ]);
+        let linear_part = DMat4::from_cols(m.x_axis, m.y_axis, m.z_axis, glam::DVec4::W);
+        if !linear_part.abs_diff_eq(expected, MATRIX_TOLERANCE * s.abs().max(1.0))
+            || m.w_axis.w != 1.0
+        {
+            return Err(TransformError::NotSimilarity(Box::new(m)));
+        }
+        Self::new(s, m.w_axis.truncate())
     }
 
     /// The uniform scale.
@@ -93,5 +114,16 @@ mod tests {
             TransformError::BadScale(-1.0)
         );
         assert!(Similarity::new(1.0, DVec3::splat(f64::NAN)).is_err());
+        let matrix = DMat4::from_scale_rotation_translation(
+            DVec3::splat(3.0),
+            glam::DQuat::IDENTITY,
+            map.translation(),
+        );
+        assert_eq!(Similarity::from_matrix(matrix).unwrap(), map);
+        let stretched = DMat4::from_scale(DVec3::new(1.0, 2.0, 1.0));
+        assert_eq!(
+            Similarity::from_matrix(stretched).unwrap_err(),
+            TransformError::NotSimilarity(Box::new(stretched))
+        );
     }
 }
