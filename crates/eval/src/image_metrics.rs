@@ -76,7 +76,7 @@ pub fn mse(
     Ok(sum / (3 * count) as f64)
 }
 
-/// PSNR in dB for data with peak 1: −10·log10(MSE); +∞ for identical data.
+/// PSNR in dB for data with peak 1: −10·log10(MSE); +∞ for identical data (serde_json writes it as `null`).
 pub fn psnr_from_mse(mse: f64) -> f64 {
     -10.0 * mse.log10()
 }
