@@ -136,7 +136,10 @@ impl Intrinsics {
 
     /// True when pixel coordinates `p` fall on the image.
     pub fn contains(&self, p: DVec2) -> bool {
-        p.x >= -0.5 && p.y >= -0.5 && p.x < f64::from(self.width) - 0.5 && p.y < f64::from(self.height) - 0.5
+        p.x >= -0.5
+            && p.y >= -0.5
+            && p.x < f64::from(self.width) - 0.5
+            && p.y < f64::from(self.height) - 0.5
     }
 
     /// The 3×3 matrix K (no skew).
@@ -154,7 +157,12 @@ pub fn look_at_pose(eye: DVec3, target: DVec3, up: DVec3) -> DMat4 {
     let forward = (target - eye).normalize();
     let right = forward.cross(up).normalize();
     let down = forward.cross(right);
-    DMat4::from_cols(right.extend(0.0), down.extend(0.0), forward.extend(0.0), eye.extend(1.0))
+    DMat4::from_cols(
+        right.extend(0.0),
+        down.extend(0.0),
+        forward.extend(0.0),
+        eye.extend(1.0),
+    )
 }
 
 /// A camera: intrinsics, optional distortion and a camera-to-world pose in OpenCV axes.
@@ -205,17 +213,24 @@ impl Camera {
 
     /// The world-space ray through pixel coordinates `pixel` (pixel (i, j)'s centre is at (i, j)).
     pub fn ray(&self, pixel: DVec2) -> Ray {
-        Ray { origin: self.centre(), direction: self.rotation() * self.camera_direction(pixel) }
+        Ray {
+            origin: self.centre(),
+            direction: self.rotation() * self.camera_direction(pixel),
+        }
     }
 
     /// The same camera for an image box-filtered down by `k` (see [`Intrinsics::downscaled`]).
     pub fn downscaled(&self, k: u32) -> Self {
-        Self { intrinsics: self.intrinsics.downscaled(k), ..*self }
+        Self {
+            intrinsics: self.intrinsics.downscaled(k),
+            ..*self
+        }
     }
 
     /// True when the point projects inside the image (pixel centres span [−½, W−½] × [−½, H−½]).
     pub fn sees(&self, world: DVec3) -> bool {
-        self.project(world).is_some_and(|p| self.intrinsics.contains(p))
+        self.project(world)
+            .is_some_and(|p| self.intrinsics.contains(p))
     }
 }
 
@@ -226,8 +241,21 @@ mod tests {
     /// The fox's intrinsics from its transforms.json (cx, cy shifted to the OpenCV centre convention).
     fn fox_camera() -> Camera {
         Camera {
-            intrinsics: Intrinsics { fx: 1375.52, fy: 1374.49, cx: 554.058, cy: 964.768, width: 1080, height: 1920 },
-            distortion: Some(Distortion { k1: 0.0578421, k2: -0.0805099, p1: -0.000980296, p2: 0.00015575, k3: 0.0 }),
+            intrinsics: Intrinsics {
+                fx: 1375.52,
+                fy: 1374.49,
+                cx: 554.058,
+                cy: 964.768,
+                width: 1080,
+                height: 1920,
+            },
+            distortion: Some(Distortion {
+                k1: 0.0578421,
+                k2: -0.0805099,
+                p1: -0.000980296,
+                p2: 0.00015575,
+                k3: 0.0,
+            }),
             camera_to_world: look_at_pose(DVec3::new(0.0, -3.0, 1.0), DVec3::ZERO, DVec3::Z),
         }
     }
@@ -249,13 +277,26 @@ mod tests {
 
     #[test]
     fn distortion_jacobian_matches_central_differences() {
-        let d = Distortion { k1: 0.1, k2: -0.05, p1: 0.01, p2: -0.02, k3: 0.003 };
+        let d = Distortion {
+            k1: 0.1,
+            k2: -0.05,
+            p1: 0.01,
+            p2: -0.02,
+            k3: 0.003,
+        };
         let h = 1e-6;
-        for p in [DVec2::new(0.3, -0.2), DVec2::new(-0.5, 0.4), DVec2::new(0.05, 0.6)] {
+        for p in [
+            DVec2::new(0.3, -0.2),
+            DVec2::new(-0.5, 0.4),
+            DVec2::new(0.05, 0.6),
+        ] {
             let j = d.jacobian(p);
             let dx = (d.distort(p + DVec2::X * h) - d.distort(p - DVec2::X * h)) / (2.0 * h);
             let dy = (d.distort(p + DVec2::Y * h) - d.distort(p - DVec2::Y * h)) / (2.0 * h);
-            assert!((j.x_axis - dx).length() < 1e-8 && (j.y_axis - dy).length() < 1e-8, "at {p}: {j} vs {dx} {dy}");
+            assert!(
+                (j.x_axis - dx).length() < 1e-8 && (j.y_axis - dy).length() < 1e-8,
+                "at {p}: {j} vs {dx} {dy}"
+            );
         }
     }
 
@@ -274,7 +315,10 @@ mod tests {
         let full = DVec2::new(4.0 * i + 1.5, 4.0 * j + 1.5);
         let p = cam.ray(full).at(3.0);
         assert!((small.project(p).unwrap() - DVec2::new(i, j)).length() < 1e-9);
-        assert_eq!((small.intrinsics.width, small.intrinsics.height), (270, 480));
+        assert_eq!(
+            (small.intrinsics.width, small.intrinsics.height),
+            (270, 480)
+        );
     }
 
     #[test]

@@ -95,7 +95,15 @@ pub struct LoadOptions {
 
 impl Default for LoadOptions {
     fn default() -> Self {
-        Self { format: None, downscale: 1, holdout: Vec::new(), strict: false, roi: None, masks: true, pixels: true }
+        Self {
+            format: None,
+            downscale: 1,
+            holdout: Vec::new(),
+            strict: false,
+            roi: None,
+            masks: true,
+            pixels: true,
+        }
     }
 }
 
@@ -124,11 +132,17 @@ impl Dataset {
             None => formats::detect(root)?,
         };
         let raw = formats::read(root, format, options.strict)?;
-        let decoded: Vec<Decoded> = raw.frames.par_iter().map(|f| decode_frame(f, options)).collect::<Result<_>>()?;
+        let decoded: Vec<Decoded> = raw
+            .frames
+            .par_iter()
+            .map(|f| decode_frame(f, options))
+            .collect::<Result<_>>()?;
         let mut warnings = raw.warnings;
         let colour_space = decoded[0].colour_space;
         if decoded.iter().any(|d| d.colour_space != colour_space) {
-            warnings.push("images mix sRGB and linear encodings; all are treated as linear inside".into());
+            warnings.push(
+                "images mix sRGB and linear encodings; all are treated as linear inside".into(),
+            );
         }
         let mut frames = Vec::with_capacity(raw.frames.len());
         for (raw_frame, d) in raw.frames.into_iter().zip(decoded) {
@@ -136,15 +150,29 @@ impl Dataset {
         }
         for &i in &options.holdout {
             let n = frames.len();
-            let frame = frames
-                .get_mut(i)
-                .ok_or_else(|| SceneError::new(root, format!("holdout index {i} but the dataset has {n} frames")))?;
+            let frame = frames.get_mut(i).ok_or_else(|| {
+                SceneError::new(
+                    root,
+                    format!("holdout index {i} but the dataset has {n} frames"),
+                )
+            })?;
             frame.split = Split::Test;
         }
         let cameras: Vec<Camera> = frames.iter().map(|f| f.camera).collect();
-        let (sphere, roi_source) =
-            choose_roi(options.roi, &frames, &cameras, raw.scale_mat, &raw.sparse_points, &mut warnings)
-                .ok_or_else(|| SceneError::new(root, "cannot estimate a region of interest (cameras are parallel); pass --roi"))?;
+        let (sphere, roi_source) = choose_roi(
+            options.roi,
+            &frames,
+            &cameras,
+            raw.scale_mat,
+            &raw.sparse_points,
+            &mut warnings,
+        )
+        .ok_or_else(|| {
+            SceneError::new(
+                root,
+                "cannot estimate a region of interest (cameras are parallel); pass --roi",
+            )
+        })?;
         let names: Vec<&str> = frames.iter().map(|f| f.name.as_str()).collect();
         warnings.extend(roi::roi_warnings(&names, &cameras, sphere));
         Ok(Self {
@@ -161,7 +189,9 @@ impl Dataset {
 
     /// Indices of the frames in `split`.
     pub fn indices(&self, split: Split) -> Vec<usize> {
-        (0..self.frames.len()).filter(|&i| self.frames[i].split == split).collect()
+        (0..self.frames.len())
+            .filter(|&i| self.frames[i].split == split)
+            .collect()
     }
 
     /// True when every frame has a mask.
@@ -171,12 +201,16 @@ impl Dataset {
 
     /// The ROI as a world-space sphere.
     pub fn roi(&self) -> Sphere {
-        Sphere { center: self.normalization.center, radius: self.normalization.scale }
+        Sphere {
+            center: self.normalization.center,
+            radius: self.normalization.scale,
+        }
     }
 
     /// Frame `index`'s camera posed in normalised space.
     pub fn normalized_camera(&self, index: usize) -> Camera {
-        self.normalization.to_normalized_camera(&self.frames[index].camera)
+        self.normalization
+            .to_normalized_camera(&self.frames[index].camera)
     }
 
     /// The normalised-space ray through pixel coordinates `pixel` of frame `index` (undistorted per call; use
@@ -197,10 +231,22 @@ fn decode_frame(frame: &RawFrame, options: &LoadOptions) -> Result<Decoded> {
     let (image, alpha, size, colour_space) = if options.pixels || need_alpha {
         let d = image::read_image(&frame.image_path)?;
         let size = (d.rgb.width, d.rgb.height);
-        (options.pixels.then_some(d.rgb), d.alpha, size, d.colour_space)
+        (
+            options.pixels.then_some(d.rgb),
+            d.alpha,
+            size,
+            d.colour_space,
+        )
     } else {
-        let linear = frame.image_path.extension().is_some_and(|e| e.eq_ignore_ascii_case("exr") || e.eq_ignore_ascii_case("hdr"));
-        let space = if linear { ColourSpace::Linear } else { ColourSpace::Srgb };
+        let linear = frame
+            .image_path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("exr") || e.eq_ignore_ascii_case("hdr"));
+        let space = if linear {
+            ColourSpace::Linear
+        } else {
+            ColourSpace::Srgb
+        };
         (None, None, image::image_size(&frame.image_path)?, space)
     };
     let mask = match (&frame.mask_path, options.masks) {
@@ -209,7 +255,14 @@ fn decode_frame(frame: &RawFrame, options: &LoadOptions) -> Result<Decoded> {
             if (m.width, m.height) != size {
                 return Err(SceneError::new(
                     path,
-                    format!("mask is {}×{} but image {} is {}×{}", m.width, m.height, frame.image_path.display(), size.0, size.1),
+                    format!(
+                        "mask is {}×{} but image {} is {}×{}",
+                        m.width,
+                        m.height,
+                        frame.image_path.display(),
+                        size.0,
+                        size.1
+                    ),
                 ));
             }
             Some(m)
@@ -217,7 +270,12 @@ fn decode_frame(frame: &RawFrame, options: &LoadOptions) -> Result<Decoded> {
         (None, true) => alpha,
         (_, false) => None,
     };
-    Ok(Decoded { image, mask, size, colour_space })
+    Ok(Decoded {
+        image,
+        mask,
+        size,
+        colour_space,
+    })
 }
 
 /// Checks the camera against the image size and applies the downscale.
@@ -229,18 +287,35 @@ fn finish_frame(raw: RawFrame, d: Decoded, k: u32) -> Result<Frame> {
     } else if (intrinsics.width, intrinsics.height) != d.size {
         return Err(SceneError::new(
             &raw.image_path,
-            format!("image is {}×{} but its camera says {}×{}", d.size.0, d.size.1, intrinsics.width, intrinsics.height),
+            format!(
+                "image is {}×{} but its camera says {}×{}",
+                d.size.0, d.size.1, intrinsics.width, intrinsics.height
+            ),
         ));
     }
     if d.size.0 < k || d.size.1 < k {
-        return Err(SceneError::new(&raw.image_path, format!("image is smaller than the downscale factor {k}")));
+        return Err(SceneError::new(
+            &raw.image_path,
+            format!("image is smaller than the downscale factor {k}"),
+        ));
     }
     let (camera, image, mask) = if k == 1 {
         (camera, d.image, d.mask)
     } else {
-        (camera.downscaled(k), d.image.map(|i| i.downscaled(k)), d.mask.map(|m| m.downscaled(k)))
+        (
+            camera.downscaled(k),
+            d.image.map(|i| i.downscaled(k)),
+            d.mask.map(|m| m.downscaled(k)),
+        )
     };
-    Ok(Frame { name: raw.name, split: raw.split, camera, image_path: raw.image_path, image, mask })
+    Ok(Frame {
+        name: raw.name,
+        split: raw.split,
+        camera,
+        image_path: raw.image_path,
+        image,
+        mask,
+    })
 }
 
 /// Picks the ROI by the documented order of preference.
@@ -255,7 +330,10 @@ fn choose_roi(
     if let Some(s) = user {
         return Some((s, RoiSource::Override));
     }
-    let scale_sphere = scale_mat.map(|n| Sphere { center: n.center, radius: n.scale });
+    let scale_sphere = scale_mat.map(|n| Sphere {
+        center: n.center,
+        radius: n.scale,
+    });
     let fallback = scale_sphere
         .map(|s| (s, RoiSource::ScaleMat))
         .or_else(|| roi::sparse_points_sphere(sparse).map(|s| (s, RoiSource::SparsePoints)))
@@ -263,10 +341,19 @@ fn choose_roi(
     let masks: Option<Vec<&Mask>> = frames.iter().map(|f| f.mask.as_ref()).collect();
     if let (Some(masks), Some((bounds, _))) = (masks, fallback) {
         // Carve inside a generous region around the fallback ROI: masks decide the final extent.
-        let carve_bounds = if scale_sphere.is_some() { bounds } else { Sphere { radius: 2.0 * bounds.radius, ..bounds } };
+        let carve_bounds = if scale_sphere.is_some() {
+            bounds
+        } else {
+            Sphere {
+                radius: 2.0 * bounds.radius,
+                ..bounds
+            }
+        };
         match roi::visual_hull_sphere(cameras, &masks, carve_bounds) {
             Some(s) => return Some((s, RoiSource::VisualHull)),
-            None => warnings.push("the masks carve away the whole region; the ROI falls back to the cameras".into()),
+            None => warnings.push(
+                "the masks carve away the whole region; the ROI falls back to the cameras".into(),
+            ),
         }
     }
     fallback

@@ -15,7 +15,10 @@ pub struct SceneError {
 impl SceneError {
     /// An error about `path`.
     pub fn new(path: &Path, message: impl Into<String>) -> Self {
-        Self { path: path.to_path_buf(), message: message.into() }
+        Self {
+            path: path.to_path_buf(),
+            message: message.into(),
+        }
     }
 }
 
@@ -28,14 +31,17 @@ pub fn write_atomically(
     path: &Path,
     write: impl FnOnce(&Path) -> std::result::Result<(), String>,
 ) -> Result<()> {
-    let name = path.file_name().ok_or_else(|| SceneError::new(path, "output path has no file name"))?;
+    let name = path
+        .file_name()
+        .ok_or_else(|| SceneError::new(path, "output path has no file name"))?;
     let tmp = path.with_file_name(format!(".{}.tmp", name.to_string_lossy()));
     if let Err(message) = write(&tmp) {
         // The temporary may not exist if `write` failed before creating it; nothing else to clean up.
         let _ = std::fs::remove_file(&tmp);
         return Err(SceneError::new(path, message));
     }
-    std::fs::rename(&tmp, path).map_err(|e| SceneError::new(path, format!("cannot rename temporary file: {e}")))
+    std::fs::rename(&tmp, path)
+        .map_err(|e| SceneError::new(path, format!("cannot rename temporary file: {e}")))
 }
 
 /// Reads a whole text file, naming it on failure.

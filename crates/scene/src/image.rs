@@ -61,7 +61,11 @@ pub struct DecodedImage {
 impl RgbImage {
     /// A black image.
     pub fn new(width: u32, height: u32) -> Self {
-        Self { width, height, data: vec![0.0; 3 * width as usize * height as usize] }
+        Self {
+            width,
+            height,
+            data: vec![0.0; 3 * width as usize * height as usize],
+        }
     }
 
     /// The linear RGB at (x, y).
@@ -79,7 +83,11 @@ impl RgbImage {
     /// Box-filters the image down by an integer factor in linear space (size floored).
     pub fn downscaled(&self, k: u32) -> Self {
         let (data, width, height) = box_downscale(&self.data, self.width, self.height, 3, k);
-        Self { width, height, data }
+        Self {
+            width,
+            height,
+            data,
+        }
     }
 
     /// Composites over a constant background using `mask` as coverage: c·m + bg·(1 − m).
@@ -97,7 +105,11 @@ impl RgbImage {
 impl Mask {
     /// A mask of constant coverage.
     pub fn filled(width: u32, height: u32, coverage: f32) -> Self {
-        Self { width, height, data: vec![coverage; width as usize * height as usize] }
+        Self {
+            width,
+            height,
+            data: vec![coverage; width as usize * height as usize],
+        }
     }
 
     /// Coverage at (x, y).
@@ -113,12 +125,22 @@ impl Mask {
     /// Box-filters the coverage down by an integer factor (size floored).
     pub fn downscaled(&self, k: u32) -> Self {
         let (data, width, height) = box_downscale(&self.data, self.width, self.height, 1, k);
-        Self { width, height, data }
+        Self {
+            width,
+            height,
+            data,
+        }
     }
 }
 
 /// Averages each k×k block of a row-major image with `channels` interleaved channels.
-fn box_downscale(data: &[f32], width: u32, height: u32, channels: usize, k: u32) -> (Vec<f32>, u32, u32) {
+fn box_downscale(
+    data: &[f32],
+    width: u32,
+    height: u32,
+    channels: usize,
+    k: u32,
+) -> (Vec<f32>, u32, u32) {
     let (w, h) = (width / k, height / k);
     let k = k as usize;
     let inv = 1.0 / (k * k) as f32;
@@ -148,9 +170,16 @@ fn decode(path: &Path) -> Result<(DynamicImage, ColourSpace)> {
     let space = match reader.format() {
         Some(ImageFormat::OpenExr | ImageFormat::Hdr) => ColourSpace::Linear,
         Some(_) => ColourSpace::Srgb,
-        None => return Err(SceneError::new(path, "not a recognised image format (PNG, JPEG, EXR or HDR)")),
+        None => {
+            return Err(SceneError::new(
+                path,
+                "not a recognised image format (PNG, JPEG, EXR or HDR)",
+            ));
+        }
     };
-    let image = reader.decode().map_err(|e| SceneError::new(path, format!("cannot decode image: {e}")))?;
+    let image = reader
+        .decode()
+        .map_err(|e| SceneError::new(path, format!("cannot decode image: {e}")))?;
     Ok((image, space))
 }
 
@@ -163,24 +192,51 @@ pub fn read_image(path: &Path) -> Result<DecodedImage> {
     let (rgb, alpha) = match colour_space {
         ColourSpace::Linear => {
             let raw = image.into_rgba32f().into_raw();
-            split_rgba(raw.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]), has_alpha)
+            split_rgba(
+                raw.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]),
+                has_alpha,
+            )
         }
         ColourSpace::Srgb if sixteen_bit => {
             let raw = image.into_rgba16().into_raw();
             let unit = |v: u16| f32::from(v) / 65535.0;
-            let texel = |p: &[u16]| [srgb_to_linear(unit(p[0])), srgb_to_linear(unit(p[1])), srgb_to_linear(unit(p[2])), unit(p[3])];
+            let texel = |p: &[u16]| {
+                [
+                    srgb_to_linear(unit(p[0])),
+                    srgb_to_linear(unit(p[1])),
+                    srgb_to_linear(unit(p[2])),
+                    unit(p[3]),
+                ]
+            };
             split_rgba(raw.chunks_exact(4).map(texel), has_alpha)
         }
         ColourSpace::Srgb => {
-            let lut: Vec<f32> = (0..=255u8).map(|v| srgb_to_linear(f32::from(v) / 255.0)).collect();
+            let lut: Vec<f32> = (0..=255u8)
+                .map(|v| srgb_to_linear(f32::from(v) / 255.0))
+                .collect();
             let raw = image.into_rgba8().into_raw();
-            let texel = |p: &[u8]| [lut[p[0] as usize], lut[p[1] as usize], lut[p[2] as usize], f32::from(p[3]) / 255.0];
+            let texel = |p: &[u8]| {
+                [
+                    lut[p[0] as usize],
+                    lut[p[1] as usize],
+                    lut[p[2] as usize],
+                    f32::from(p[3]) / 255.0,
+                ]
+            };
             split_rgba(raw.chunks_exact(4).map(texel), has_alpha)
         }
     };
     Ok(DecodedImage {
-        rgb: RgbImage { width, height, data: rgb },
-        alpha: has_alpha.then_some(Mask { width, height, data: alpha }),
+        rgb: RgbImage {
+            width,
+            height,
+            data: rgb,
+        },
+        alpha: has_alpha.then_some(Mask {
+            width,
+            height,
+            data: alpha,
+        }),
         colour_space,
     })
 }
@@ -205,13 +261,21 @@ pub fn read_mask(path: &Path) -> Result<Mask> {
     let rgba = image.into_rgba32f().into_raw();
     let alpha_used = rgba.chunks_exact(4).any(|px| px[3] < 1.0);
     let channel = if alpha_used { 3 } else { 0 };
-    let data = rgba.chunks_exact(4).map(|px| px[channel].clamp(0.0, 1.0)).collect();
-    Ok(Mask { width, height, data })
+    let data = rgba
+        .chunks_exact(4)
+        .map(|px| px[channel].clamp(0.0, 1.0))
+        .collect();
+    Ok(Mask {
+        width,
+        height,
+        data,
+    })
 }
 
 /// Reads only an image's size from its header.
 pub fn image_size(path: &Path) -> Result<(u32, u32)> {
-    image::image_dimensions(path).map_err(|e| SceneError::new(path, format!("cannot read image size: {e}")))
+    image::image_dimensions(path)
+        .map_err(|e| SceneError::new(path, format!("cannot read image size: {e}")))
 }
 
 /// Writes an 8-bit sRGB PNG (values clipped to [0, 1]); with a mask it becomes the alpha channel.
@@ -231,14 +295,22 @@ pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<
                 .zip(&mask.data)
                 .flat_map(|(px, &a)| [encode(px[0]), encode(px[1]), encode(px[2]), to_byte(a)])
                 .collect();
-            DynamicImage::ImageRgba8(image::RgbaImage::from_raw(image.width, image.height, bytes).expect("sized"))
+            DynamicImage::ImageRgba8(
+                image::RgbaImage::from_raw(image.width, image.height, bytes).expect("sized"),
+            )
         }
         None => {
             let bytes = image.data.iter().map(|&v| encode(v)).collect();
-            DynamicImage::ImageRgb8(image::RgbImage::from_raw(image.width, image.height, bytes).expect("sized"))
+            DynamicImage::ImageRgb8(
+                image::RgbImage::from_raw(image.width, image.height, bytes).expect("sized"),
+            )
         }
     };
-    write_atomically(path, |tmp| dynamic.save_with_format(tmp, ImageFormat::Png).map_err(|e| e.to_string()))
+    write_atomically(path, |tmp| {
+        dynamic
+            .save_with_format(tmp, ImageFormat::Png)
+            .map_err(|e| e.to_string())
+    })
 }
 
 /// Writes a linear float EXR.
@@ -246,15 +318,27 @@ pub fn write_exr(path: &Path, image: &RgbImage) -> Result<()> {
     let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
         .ok_or_else(|| SceneError::new(path, "image buffer does not match its size"))?;
     let dynamic = DynamicImage::ImageRgb32F(buffer);
-    write_atomically(path, |tmp| dynamic.save_with_format(tmp, ImageFormat::OpenExr).map_err(|e| e.to_string()))
+    write_atomically(path, |tmp| {
+        dynamic
+            .save_with_format(tmp, ImageFormat::OpenExr)
+            .map_err(|e| e.to_string())
+    })
 }
 
 /// Writes a mask as an 8-bit grey PNG (white = object).
 pub fn write_mask_png(path: &Path, mask: &Mask) -> Result<()> {
-    let bytes = mask.data.iter().map(|&v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
+    let bytes = mask
+        .data
+        .iter()
+        .map(|&v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
+        .collect();
     let buffer = image::GrayImage::from_raw(mask.width, mask.height, bytes)
         .ok_or_else(|| SceneError::new(path, "mask buffer does not match its size"))?;
-    write_atomically(path, |tmp| buffer.save_with_format(tmp, ImageFormat::Png).map_err(|e| e.to_string()))
+    write_atomically(path, |tmp| {
+        buffer
+            .save_with_format(tmp, ImageFormat::Png)
+            .map_err(|e| e.to_string())
+    })
 }
 
 #[cfg(test)]
@@ -265,7 +349,11 @@ mod tests {
         let mut img = RgbImage::new(width, height);
         for y in 0..height {
             for x in 0..width {
-                img.set_pixel(x, y, [x as f32 / width as f32, y as f32 / height as f32, 0.25]);
+                img.set_pixel(
+                    x,
+                    y,
+                    [x as f32 / width as f32, y as f32 / height as f32, 0.25],
+                );
             }
         }
         img
@@ -282,7 +370,10 @@ mod tests {
         let back = read_image(&path).unwrap();
         assert_eq!(back.colour_space, ColourSpace::Srgb);
         for (a, b) in img.data.iter().zip(&back.rgb.data) {
-            assert!((linear_to_srgb(*a) - linear_to_srgb(*b)).abs() <= 0.5 / 255.0 + 1e-6, "{a} vs {b}");
+            assert!(
+                (linear_to_srgb(*a) - linear_to_srgb(*b)).abs() <= 0.5 / 255.0 + 1e-6,
+                "{a} vs {b}"
+            );
         }
         assert_eq!(back.alpha.unwrap().data, mask.data);
         assert_eq!(read_mask(&path).unwrap().data, mask.data);
@@ -305,9 +396,18 @@ mod tests {
         let img = gradient(9, 5);
         let small = img.downscaled(2);
         assert_eq!((small.width, small.height), (4, 2));
-        let expected: f32 = (0..2).flat_map(|y| (0..2).map(move |x| (x, y))).map(|(x, y)| img.pixel(2 + x, 2 + y)[0]).sum::<f32>() / 4.0;
+        let expected: f32 = (0..2)
+            .flat_map(|y| (0..2).map(move |x| (x, y)))
+            .map(|(x, y)| img.pixel(2 + x, 2 + y)[0])
+            .sum::<f32>()
+            / 4.0;
         assert!((small.pixel(1, 1)[0] - expected).abs() < 1e-7);
-        let m = Mask { width: 2, height: 2, data: vec![1.0, 0.0, 0.0, 1.0] }.downscaled(2);
+        let m = Mask {
+            width: 2,
+            height: 2,
+            data: vec![1.0, 0.0, 0.0, 1.0],
+        }
+        .downscaled(2);
         assert_eq!(m.data, vec![0.5]);
     }
 

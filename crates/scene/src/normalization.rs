@@ -19,11 +19,17 @@ pub struct Normalization {
 
 impl Normalization {
     /// The identity map (world and normalised space coincide).
-    pub const IDENTITY: Self = Self { scale: 1.0, center: DVec3::ZERO };
+    pub const IDENTITY: Self = Self {
+        scale: 1.0,
+        center: DVec3::ZERO,
+    };
 
     /// The similarity that maps the unit sphere onto the sphere of `radius` around `center`.
     pub fn from_sphere(center: DVec3, radius: f64) -> Self {
-        Self { scale: radius, center }
+        Self {
+            scale: radius,
+            center,
+        }
     }
 
     /// The 4×4 normalised→world matrix (NeuS's `scale_mat`: diag(s,s,s,1) with the centre as translation).
@@ -58,12 +64,18 @@ impl Normalization {
 
     /// A normalised ray → world ray; the direction is unchanged, so world t = scale · normalised t.
     pub fn to_world_ray(&self, ray: &Ray) -> Ray {
-        Ray { origin: self.to_world_point(ray.origin), direction: ray.direction }
+        Ray {
+            origin: self.to_world_point(ray.origin),
+            direction: ray.direction,
+        }
     }
 
     /// A world ray → normalised ray; the direction is unchanged, so normalised t = world t / scale.
     pub fn to_normalized_ray(&self, ray: &Ray) -> Ray {
-        Ray { origin: self.to_normalized_point(ray.origin), direction: ray.direction }
+        Ray {
+            origin: self.to_normalized_point(ray.origin),
+            direction: ray.direction,
+        }
     }
 
     fn map_camera_centre(&self, camera: &Camera, map: impl Fn(DVec3) -> DVec3) -> Camera {
@@ -85,7 +97,14 @@ mod tests {
         let w = n.to_world_point(p);
         assert!((n.to_world_matrix().transform_point3(p) - w).length() < 1e-12);
         assert!((n.to_normalized_point(w) - p).length() < 1e-12);
-        let intrinsics = Intrinsics { fx: 100.0, fy: 100.0, cx: 49.5, cy: 39.5, width: 100, height: 80 };
+        let intrinsics = Intrinsics {
+            fx: 100.0,
+            fy: 100.0,
+            cx: 49.5,
+            cy: 39.5,
+            width: 100,
+            height: 80,
+        };
         let cam = Camera {
             intrinsics,
             distortion: None,
@@ -96,10 +115,17 @@ mod tests {
         let pn = cam.project(p).unwrap();
         let pw = world_cam.project(w).unwrap();
         assert!((pn - pw).length() < 1e-9);
-        assert!(n.to_normalized_camera(&world_cam).camera_to_world.abs_diff_eq(cam.camera_to_world, 1e-12));
+        assert!(
+            n.to_normalized_camera(&world_cam)
+                .camera_to_world
+                .abs_diff_eq(cam.camera_to_world, 1e-12)
+        );
         let ray = cam.ray(glam::DVec2::new(10.0, 20.0));
         let back = n.to_normalized_ray(&n.to_world_ray(&ray));
-        assert!((back.origin - ray.origin).length() < 1e-12 && (back.direction - ray.direction).length() < 1e-15);
+        assert!(
+            (back.origin - ray.origin).length() < 1e-12
+                && (back.direction - ray.direction).length() < 1e-15
+        );
         // A point at normalised t lies at world t·scale along the world ray.
         let t = 0.8;
         let wr = n.to_world_ray(&ray);

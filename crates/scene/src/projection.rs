@@ -50,7 +50,11 @@ pub fn decompose(p: &Projection) -> Result<DecomposedProjection, String> {
         [p[0][2], p[1][2], p[2][2]],
     ]);
     let mut last = DVec3::new(p[0][3], p[1][3], p[2][3]);
-    let size = m.row(0).length().max(m.row(1).length()).max(m.row(2).length());
+    let size = m
+        .row(0)
+        .length()
+        .max(m.row(1).length())
+        .max(m.row(2).length());
     // P and −P are the same projection; pick the sign that makes R a rotation.
     if m.determinant() < 0.0 {
         m = -m;
@@ -76,7 +80,11 @@ pub fn decompose(p: &Projection) -> Result<DecomposedProjection, String> {
         return Err("projection matrix is singular (its 3×3 block has rank < 3)".into());
     }
     let r0 = v0 / k00;
-    let k = DMat3::from_cols(DVec3::new(k00, 0.0, 0.0), DVec3::new(k01, k11, 0.0), DVec3::new(k02, k12, k22)) / k22;
+    let k = DMat3::from_cols(
+        DVec3::new(k00, 0.0, 0.0),
+        DVec3::new(k01, k11, 0.0),
+        DVec3::new(k02, k12, k22),
+    ) / k22;
     let world_to_camera = DMat3::from_cols(r0, r1, r2).transpose();
     // t = K⁻¹·p₄ (in the unnormalised K), c = −Rᵀt.
     let t = (k * k22).inverse() * last;
@@ -84,7 +92,11 @@ pub fn decompose(p: &Projection) -> Result<DecomposedProjection, String> {
     if !centre.is_finite() {
         return Err("projection matrix gives a non-finite camera centre".into());
     }
-    Ok(DecomposedProjection { k, world_to_camera, centre })
+    Ok(DecomposedProjection {
+        k,
+        world_to_camera,
+        centre,
+    })
 }
 
 /// P = K·[R | −R·c] for a pinhole camera (distortion is not part of P).
@@ -104,7 +116,14 @@ pub fn compose(camera: &Camera) -> Projection {
 /// The camera a decomposition describes, for an image of `width`×`height` (skew dropped).
 pub fn to_camera(d: &DecomposedProjection, width: u32, height: u32) -> Camera {
     Camera {
-        intrinsics: Intrinsics { fx: d.k.x_axis.x, fy: d.k.y_axis.y, cx: d.k.z_axis.x, cy: d.k.z_axis.y, width, height },
+        intrinsics: Intrinsics {
+            fx: d.k.x_axis.x,
+            fy: d.k.y_axis.y,
+            cx: d.k.z_axis.x,
+            cy: d.k.z_axis.y,
+            width,
+            height,
+        },
         distortion: None,
         camera_to_world: d.camera_to_world(),
     }
@@ -135,24 +154,49 @@ mod tests {
     #[test]
     fn decomposition_inverts_composition_up_to_scale_and_sign() {
         let camera = Camera {
-            intrinsics: Intrinsics { fx: 2892.3, fy: 2883.2, cx: 823.2, cy: 619.1, width: 1600, height: 1200 },
+            intrinsics: Intrinsics {
+                fx: 2892.3,
+                fy: 2883.2,
+                cx: 823.2,
+                cy: 619.1,
+                width: 1600,
+                height: 1200,
+            },
             distortion: None,
-            camera_to_world: look_at_pose(DVec3::new(300.0, -120.0, 500.0), DVec3::new(10.0, 5.0, 20.0), DVec3::NEG_Y),
+            camera_to_world: look_at_pose(
+                DVec3::new(300.0, -120.0, 500.0),
+                DVec3::new(10.0, 5.0, 20.0),
+                DVec3::NEG_Y,
+            ),
         };
         let mut p = compose(&camera);
         p.iter_mut().flatten().for_each(|v| *v *= -3.7);
         let d = decompose(&p).unwrap();
         let back = to_camera(&d, 1600, 1200);
-        assert!(back.camera_to_world.abs_diff_eq(camera.camera_to_world, 1e-9), "{back:?}");
-        assert!((back.intrinsics.fx - 2892.3).abs() < 1e-9 && (back.intrinsics.cy - 619.1).abs() < 1e-9);
+        assert!(
+            back.camera_to_world
+                .abs_diff_eq(camera.camera_to_world, 1e-9),
+            "{back:?}"
+        );
+        assert!(
+            (back.intrinsics.fx - 2892.3).abs() < 1e-9 && (back.intrinsics.cy - 619.1).abs() < 1e-9
+        );
         assert!(d.relative_skew().abs() < 1e-12);
     }
 
     #[test]
     fn singular_and_non_finite_matrices_are_rejected() {
-        let singular = [[1.0, 2.0, 3.0, 4.0], [2.0, 4.0, 6.0, 8.0], [0.0, 0.0, 1.0, 1.0]];
+        let singular = [
+            [1.0, 2.0, 3.0, 4.0],
+            [2.0, 4.0, 6.0, 8.0],
+            [0.0, 0.0, 1.0, 1.0],
+        ];
         assert!(decompose(&singular).unwrap_err().contains("singular"));
-        let nan = [[f64::NAN, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+        let nan = [
+            [f64::NAN, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ];
         assert!(decompose(&nan).unwrap_err().contains("non-finite"));
     }
 }

@@ -38,14 +38,31 @@ impl PixelRays {
                 let camera = dataset.normalized_camera(i);
                 let table = camera.distortion.map(|d| {
                     let k = camera.intrinsics;
-                    let key = [k.fx, k.fy, k.cx, k.cy, f64::from(k.width), f64::from(k.height), d.k1, d.k2, d.p1, d.p2, d.k3]
-                        .map(f64::to_bits);
+                    let key = [
+                        k.fx,
+                        k.fy,
+                        k.cx,
+                        k.cy,
+                        f64::from(k.width),
+                        f64::from(k.height),
+                        d.k1,
+                        d.k2,
+                        d.p1,
+                        d.p2,
+                        d.k3,
+                    ]
+                    .map(f64::to_bits);
                     *table_of.entry(key).or_insert_with(|| {
                         tables.push(direction_table(&camera));
                         tables.len() - 1
                     })
                 });
-                FrameRays { rotation: camera.rotation(), origin: camera.centre(), intrinsics: camera.intrinsics, table }
+                FrameRays {
+                    rotation: camera.rotation(),
+                    origin: camera.centre(),
+                    intrinsics: camera.intrinsics,
+                    table,
+                }
             })
             .collect();
         Self { frames, tables }
@@ -57,14 +74,32 @@ impl PixelRays {
         let k = &f.intrinsics;
         let local = match f.table {
             Some(t) => self.tables[t][y as usize * k.width as usize + x as usize].as_dvec3(),
-            None => DVec3::new((f64::from(x) - k.cx) / k.fx, (f64::from(y) - k.cy) / k.fy, 1.0).normalize(),
+            None => DVec3::new(
+                (f64::from(x) - k.cx) / k.fx,
+                (f64::from(y) - k.cy) / k.fy,
+                1.0,
+            )
+            .normalize(),
         };
-        Ray { origin: f.origin, direction: f.rotation * local }
+        Ray {
+            origin: f.origin,
+            direction: f.rotation * local,
+        }
     }
 }
 
 /// Undistorted camera-space unit directions of every pixel centre, row-major.
 fn direction_table(camera: &Camera) -> Vec<Vec3> {
-    let (w, h) = (camera.intrinsics.width as usize, camera.intrinsics.height as usize);
-    (0..w * h).into_par_iter().map(|i| camera.camera_direction(DVec2::new((i % w) as f64, (i / w) as f64)).as_vec3()).collect()
+    let (w, h) = (
+        camera.intrinsics.width as usize,
+        camera.intrinsics.height as usize,
+    );
+    (0..w * h)
+        .into_par_iter()
+        .map(|i| {
+            camera
+                .camera_direction(DVec2::new((i % w) as f64, (i / w) as f64))
+                .as_vec3()
+        })
+        .collect()
 }

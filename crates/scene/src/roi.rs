@@ -21,7 +21,9 @@ pub const HULL_MARGIN: f64 = 1.1;
 const SPARSE_PERCENTILE: f64 = 0.9;
 /// The look-at ROI fills this fraction of the narrowest half field of view at the median camera distance.
 const LOOK_AT_FILL: f64 = 0.5;
-/// Fraction of frames above which an ROI reaching past the image border is reported.
+/// A frame counts as "the ROI leaves the image" when more than this fraction of the ROI's outline is off the image.
+const OUTLINE_OFF_IMAGE_FRACTION: f64 = 0.5;
+/// Fraction of frames above which that is reported.
 const CLIPPED_FRACTION: f64 = 0.5;
 
 /// A sphere in world units.
@@ -63,7 +65,8 @@ impl RoiSource {
 }
 
 /// Bounding sphere (times [`HULL_MARGIN`]) of the visual hull of `masks` seen by `cameras`, carved inside `bounds`.
-/// A voxel survives when at least one camera sees it and every camera that sees it sees foreground there.
+/// A voxel survives when it projects inside every image onto foreground: the object is assumed in view everywhere,
+/// so supports that reach past the image borders (DTU's bricks) do not inflate the hull.
 /// Returns `None` when nothing survives.
 pub fn visual_hull_sphere(cameras: &[Camera], masks: &[&Mask], bounds: Sphere) -> Option<Sphere> {
     let mut lo = bounds.center - DVec3::splat(bounds.radius);
@@ -76,15 +79,26 @@ pub fn visual_hull_sphere(cameras: &[Camera], masks: &[&Mask], bounds: Sphere) -
         if kept.is_empty() {
             return None;
         }
-        let (min, max) = kept.iter().fold((DVec3::MAX, DVec3::MIN), |(a, b), p| (a.min(*p), b.max(*p)));
+        let (min, max) = kept
+            .iter()
+            .fold((DVec3::MAX, DVec3::MIN), |(a, b), p| (a.min(*p), b.max(*p)));
         // One voxel of slack: the surface may lie anywhere within a surviving voxel's neighbours.
         lo = min - voxel;
         hi = max + voxel;
     }
-    let (min, max) = kept.iter().fold((DVec3::MAX, DVec3::MIN), |(a, b), p| (a.min(*p), b.max(*p)));
+    let (min, max) = kept
+        .iter()
+        .fold((DVec3::MAX, DVec3::MIN), |(a, b), p| (a.min(*p), b.max(*p)));
     let center = 0.5 * (min + max);
-    let reach = kept.iter().map(|p| (*p - center).length()).fold(0.0, f64::max) + 0.5 * voxel.length();
-    Some(Sphere { center, radius: reach * HULL_MARGIN })
+    let reach = kept
+        .iter()
+        .map(|p| (*p - center).length())
+        .fold(0.0, f64::max)
+        + 0.5 * voxel.length();
+    Some(Sphere {
+        center,
+        radius: reach * HULL_MARGIN,
+    })
 }
 
 /// Centres of the voxels of a `HULL_GRID`³ grid from `lo` that survive carving.
@@ -107,16 +121,15 @@ fn carve(cameras: &[Camera], masks: &[&Mask], lo: DVec3, voxel: DVec3) -> Vec<DV
 }
 
 fn survives(cameras: &[Camera], masks: &[&Mask], p: DVec3) -> bool {
-    let mut seen = false;
-    for (camera, mask) in cameras.iter().zip(masks) {
-        let Some(px) = camera.project(p).filter(|q| camera.intrinsics.contains(*q)) else { continue };
-        let (x, y) = ((px.x + 0.5) as u32, (px.y + 0.5) as u32);
-        if x >= mask.width || y >= mask.height || !mask.is_foreground(x, y) {
-            return false;
-        }
-        seen = true;
-    }
-    seen
+    cameras.iter().zip(masks).all(|(camera, mask)| {
+        camera
+            .project(p)
+            .filter(|q| camera.intrinsics.contains(*q))
+            .is_some_and(|px| {
+                let (x, y) = ((px.x + 0.5) as u32, (px.y + 0.5) as u32);
+                x < mask.width && y < mask.height && mask.is_foreground(x, y)
+            })
+    })
 }
 
 /// Robust sphere of a sparse point cloud: per-axis median centre, radius holding [`SPARSE_PERCENTILE`] of the points.
@@ -151,13 +164,18 @@ pub fn look_at_sphere(cameras: &[Camera]) -> Option<Sphere> {
         return None;
     }
     let center = a.inverse() * b;
-    let mut distances: Vec<f64> = cameras.iter().map(|c| (c.centre() - center).length()).collect();
+    let mut distances: Vec<f64> = cameras
+        .iter()
+        .map(|c| (c.centre() - center).length())
+        .collect();
     distances.sort_by(f64::total_cmp);
     let half_fov = cameras
         .iter()
         .map(|c| {
             let k = &c.intrinsics;
-            (0.5 * f64::from(k.width) / k.fx).atan().min((0.5 * f64::from(k.height) / k.fy).atan())
+            (0.5 * f64::from(k.width) / k.fx)
+                .atan()
+                .min((0.5 * f64::from(k.height) / k.fy).atan())
         })
         .fold(f64::INFINITY, f64::min);
     let radius = distances[distances.len() / 2] * (LOOK_AT_FILL * half_fov).sin();
@@ -167,7 +185,12 @@ pub fn look_at_sphere(cameras: &[Camera]) -> Option<Sphere> {
 /// Warnings about an ROI: cameras that do not see its centre, and an ROI that reaches past most image borders.
 pub fn roi_warnings(names: &[&str], cameras: &[Camera], roi: Sphere) -> Vec<String> {
     let mut warnings = Vec::new();
-    let away: Vec<&str> = names.iter().zip(cameras).filter(|(_, c)| !c.sees(roi.center)).map(|(n, _)| *n).collect();
+    let away: Vec<&str> = names
+        .iter()
+        .zip(cameras)
+        .filter(|(_, c)| !c.sees(roi.center))
+        .map(|(n, _)| *n)
+        .collect();
     if !away.is_empty() {
         warnings.push(format!(
             "{} of {} cameras look away from the region of interest (its centre is outside their image): {}",
@@ -176,10 +199,14 @@ pub fn roi_warnings(names: &[&str], cameras: &[Camera], roi: Sphere) -> Vec<Stri
             away.join(", ")
         ));
     }
-    let clipped = cameras.iter().filter(|c| !sphere_inside_image(c, roi)).count();
+    let clipped = cameras
+        .iter()
+        .filter(|c| outline_off_image(c, roi) > OUTLINE_OFF_IMAGE_FRACTION)
+        .count();
     if clipped as f64 > CLIPPED_FRACTION * cameras.len() as f64 {
         warnings.push(format!(
-            "the region of interest reaches past the image border in {clipped} of {} frames; pass --roi to tighten it",
+            "the region of interest leaves the image (most of its outline is off the image) in {clipped} of {} frames; \
+             pass --roi to tighten it",
             cameras.len()
         ));
     }
@@ -207,11 +234,14 @@ pub fn silhouette(camera: &Camera, sphere: Sphere, samples: usize) -> Vec<DVec3>
         .collect()
 }
 
-/// True when the whole silhouette of the sphere lies inside the image.
-fn sphere_inside_image(camera: &Camera, roi: Sphere) -> bool {
-    const SAMPLES: usize = 32;
+/// Fraction of the sphere's outline that falls off the image (1 when the camera is inside the sphere).
+fn outline_off_image(camera: &Camera, roi: Sphere) -> f64 {
+    const SAMPLES: usize = 64;
     let outline = silhouette(camera, roi, SAMPLES);
-    !outline.is_empty() && outline.iter().all(|p| camera.sees(*p))
+    if outline.is_empty() {
+        return 1.0;
+    }
+    outline.iter().filter(|p| !camera.sees(**p)).count() as f64 / outline.len() as f64
 }
 
 #[cfg(test)]
@@ -225,7 +255,14 @@ mod tests {
                 let a = std::f64::consts::TAU * i as f64 / n as f64;
                 let eye = target + DVec3::new(4.0 * a.cos(), 4.0 * a.sin(), 1.5);
                 Camera {
-                    intrinsics: Intrinsics { fx: 80.0, fy: 80.0, cx: 39.5, cy: 29.5, width: 80, height: 60 },
+                    intrinsics: Intrinsics {
+                        fx: 80.0,
+                        fy: 80.0,
+                        cx: 39.5,
+                        cy: 29.5,
+                        width: 80,
+                        height: 60,
+                    },
                     distortion: None,
                     camera_to_world: look_at_pose(eye, target, DVec3::Z),
                 }
@@ -252,11 +289,22 @@ mod tests {
 
     #[test]
     fn visual_hull_of_a_sphere_recovers_it() {
-        let truth = Sphere { center: DVec3::new(0.3, -0.2, 0.1), radius: 0.6 };
+        let truth = Sphere {
+            center: DVec3::new(0.3, -0.2, 0.1),
+            radius: 0.6,
+        };
         let cameras = ring(12, truth.center);
         let masks: Vec<Mask> = cameras.iter().map(|c| sphere_mask(c, truth)).collect();
         let refs: Vec<&Mask> = masks.iter().collect();
-        let s = visual_hull_sphere(&cameras, &refs, Sphere { center: DVec3::ZERO, radius: 2.0 }).unwrap();
+        let s = visual_hull_sphere(
+            &cameras,
+            &refs,
+            Sphere {
+                center: DVec3::ZERO,
+                radius: 2.0,
+            },
+        )
+        .unwrap();
         assert!((s.center - truth.center).length() < 0.08, "{s:?}");
         let r = s.radius / HULL_MARGIN;
         // A 12-view hull is a little larger than the sphere, never smaller.
@@ -269,19 +317,38 @@ mod tests {
         let s = look_at_sphere(&ring(8, target)).unwrap();
         assert!((s.center - target).length() < 1e-9, "{s:?}");
         assert!(roi_warnings(&["a"; 8], &ring(8, target), s).is_empty());
-        let mut points: Vec<DVec3> = (0..100).map(|i| target + DVec3::new((i % 10) as f64, (i / 10) as f64, 0.0) * 0.01).collect();
+        let mut points: Vec<DVec3> = (0..100)
+            .map(|i| target + DVec3::new((i % 10) as f64, (i / 10) as f64, 0.0) * 0.01)
+            .collect();
         points.push(DVec3::splat(1e6));
         let sp = sparse_points_sphere(&points).unwrap();
-        assert!((sp.center - target).length() < 0.1 && sp.radius < 0.2, "{sp:?}");
+        assert!(
+            (sp.center - target).length() < 0.1 && sp.radius < 0.2,
+            "{sp:?}"
+        );
     }
 
     #[test]
     fn cameras_looking_away_are_reported() {
         let cameras = ring(4, DVec3::ZERO);
-        let far = Sphere { center: DVec3::new(0.0, 0.0, 50.0), radius: 0.1 };
+        let far = Sphere {
+            center: DVec3::new(0.0, 0.0, 50.0),
+            radius: 0.1,
+        };
         let w = roi_warnings(&["a", "b", "c", "d"], &cameras, far);
-        assert!(w.iter().any(|w| w.contains("4 of 4 cameras look away") && w.contains("a, b, c, d")), "{w:?}");
-        let huge = Sphere { center: DVec3::ZERO, radius: 3.0 };
-        assert!(roi_warnings(&["a"; 4], &cameras, huge).iter().any(|w| w.contains("image border in 4 of 4")));
+        assert!(
+            w.iter()
+                .any(|w| w.contains("4 of 4 cameras look away") && w.contains("a, b, c, d")),
+            "{w:?}"
+        );
+        let huge = Sphere {
+            center: DVec3::ZERO,
+            radius: 3.0,
+        };
+        assert!(
+            roi_warnings(&["a"; 4], &cameras, huge)
+                .iter()
+                .any(|w| w.contains("leaves the image") && w.contains("in 4 of 4"))
+        );
     }
 }

@@ -12,8 +12,11 @@ use crate::error::{Result, SceneError};
 const EXTENSIONS: [&str; 2] = ["png", "exr"];
 
 /// The split files and the split each one feeds.
-const SPLIT_FILES: [(&str, Split); 3] =
-    [("transforms_train.json", Split::Train), ("transforms_val.json", Split::Val), ("transforms_test.json", Split::Test)];
+const SPLIT_FILES: [(&str, Split); 3] = [
+    ("transforms_train.json", Split::Train),
+    ("transforms_val.json", Split::Val),
+    ("transforms_test.json", Split::Test),
+];
 
 pub(crate) fn read(root: &Path) -> Result<RawDataset> {
     let mut raw = RawDataset::default();
@@ -26,15 +29,22 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         }
     }
     if !found {
-        return Err(SceneError::new(root, "no transforms_train.json, transforms_val.json or transforms_test.json"));
+        return Err(SceneError::new(
+            root,
+            "no transforms_train.json, transforms_val.json or transforms_test.json",
+        ));
     }
     Ok(raw)
 }
 
 pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
     for (file, split) in SPLIT_FILES {
-        let indices: Vec<usize> = (0..dataset.frames.len()).filter(|&i| dataset.frames[i].split == split).collect();
-        let Some(&first) = indices.first() else { continue };
+        let indices: Vec<usize> = (0..dataset.frames.len())
+            .filter(|&i| dataset.frames[i].split == split)
+            .collect();
+        let Some(&first) = indices.first() else {
+            continue;
+        };
         let folder = split.name();
         create_dir(&dir.join(folder))?;
         let mut frames = Vec::with_capacity(indices.len());

@@ -36,14 +36,23 @@ impl Encoding {
 }
 
 /// The supported camera models: (COLMAP model id, name, parameter count).
-const MODELS: [(i32, &str, usize); 5] =
-    [(0, "SIMPLE_PINHOLE", 3), (1, "PINHOLE", 4), (2, "SIMPLE_RADIAL", 4), (3, "RADIAL", 5), (4, "OPENCV", 8)];
+const MODELS: [(i32, &str, usize); 5] = [
+    (0, "SIMPLE_PINHOLE", 3),
+    (1, "PINHOLE", 4),
+    (2, "SIMPLE_RADIAL", 4),
+    (3, "RADIAL", 5),
+    (4, "OPENCV", 8),
+];
 
 /// The folder holding `cameras.{bin,txt}`, if any.
 pub fn model_dir(root: &Path) -> Option<PathBuf> {
-    [root.join("sparse").join("0"), root.join("sparse"), root.to_path_buf()]
-        .into_iter()
-        .find(|d| d.join("cameras.bin").is_file() || d.join("cameras.txt").is_file())
+    [
+        root.join("sparse").join("0"),
+        root.join("sparse"),
+        root.to_path_buf(),
+    ]
+    .into_iter()
+    .find(|d| d.join("cameras.bin").is_file() || d.join("cameras.txt").is_file())
 }
 
 /// A COLMAP camera before the pose is known.
@@ -60,21 +69,72 @@ struct ColmapImage {
     name: String,
 }
 
-fn camera_from_params(model: &str, width: u64, height: u64, p: &[f64]) -> std::result::Result<ColmapCamera, String> {
+fn camera_from_params(
+    model: &str,
+    width: u64,
+    height: u64,
+    p: &[f64],
+) -> std::result::Result<ColmapCamera, String> {
     let (fx, fy, cx, cy, d) = match model {
         "SIMPLE_PINHOLE" => (p[0], p[0], p[1], p[2], Distortion::default()),
         "PINHOLE" => (p[0], p[1], p[2], p[3], Distortion::default()),
-        "SIMPLE_RADIAL" => (p[0], p[0], p[1], p[2], Distortion { k1: p[3], ..Distortion::default() }),
-        "RADIAL" => (p[0], p[0], p[1], p[2], Distortion { k1: p[3], k2: p[4], ..Distortion::default() }),
-        "OPENCV" => (p[0], p[1], p[2], p[3], Distortion { k1: p[4], k2: p[5], p1: p[6], p2: p[7], k3: 0.0 }),
+        "SIMPLE_RADIAL" => (
+            p[0],
+            p[0],
+            p[1],
+            p[2],
+            Distortion {
+                k1: p[3],
+                ..Distortion::default()
+            },
+        ),
+        "RADIAL" => (
+            p[0],
+            p[0],
+            p[1],
+            p[2],
+            Distortion {
+                k1: p[3],
+                k2: p[4],
+                ..Distortion::default()
+            },
+        ),
+        "OPENCV" => (
+            p[0],
+            p[1],
+            p[2],
+            p[3],
+            Distortion {
+                k1: p[4],
+                k2: p[5],
+                p1: p[6],
+                p2: p[7],
+                k3: 0.0,
+            },
+        ),
         other => return Err(format!("camera model {other} is not supported")),
     };
     if p.iter().any(|v| !v.is_finite()) || fx <= 0.0 || fy <= 0.0 {
-        return Err(format!("camera parameters {p:?} are not finite positive focal lengths"));
+        return Err(format!(
+            "camera parameters {p:?} are not finite positive focal lengths"
+        ));
     }
-    let (width, height) = (u32::try_from(width).map_err(|_| "width too large")?, u32::try_from(height).map_err(|_| "height too large")?);
-    let intrinsics = Intrinsics { fx, fy, cx: cx - PIXEL_CENTRE_SHIFT, cy: cy - PIXEL_CENTRE_SHIFT, width, height };
-    Ok(ColmapCamera { intrinsics, distortion: (!d.is_identity()).then_some(d) })
+    let (width, height) = (
+        u32::try_from(width).map_err(|_| "width too large")?,
+        u32::try_from(height).map_err(|_| "height too large")?,
+    );
+    let intrinsics = Intrinsics {
+        fx,
+        fy,
+        cx: cx - PIXEL_CENTRE_SHIFT,
+        cy: cy - PIXEL_CENTRE_SHIFT,
+        width,
+        height,
+    };
+    Ok(ColmapCamera {
+        intrinsics,
+        distortion: (!d.is_identity()).then_some(d),
+    })
 }
 
 /// World→camera (q, t) → camera-to-world pose.
@@ -86,17 +146,31 @@ fn pose_from_colmap(q: [f64; 4], t: [f64; 3]) -> std::result::Result<DMat4, Stri
     let world_to_camera = DMat3::from_quat(quat.normalize());
     let centre = -(world_to_camera.transpose() * DVec3::from_array(t));
     let r = world_to_camera.transpose();
-    Ok(DMat4::from_cols(r.x_axis.extend(0.0), r.y_axis.extend(0.0), r.z_axis.extend(0.0), centre.extend(1.0)))
+    Ok(DMat4::from_cols(
+        r.x_axis.extend(0.0),
+        r.y_axis.extend(0.0),
+        r.z_axis.extend(0.0),
+        centre.extend(1.0),
+    ))
 }
 
 pub(crate) fn read(root: &Path) -> Result<RawDataset> {
-    let dir = model_dir(root).ok_or_else(|| SceneError::new(root, "no COLMAP model (cameras.bin or cameras.txt)"))?;
-    let encoding = if dir.join("cameras.bin").is_file() { Encoding::Binary } else { Encoding::Text };
+    let dir = model_dir(root)
+        .ok_or_else(|| SceneError::new(root, "no COLMAP model (cameras.bin or cameras.txt)"))?;
+    let encoding = if dir.join("cameras.bin").is_file() {
+        Encoding::Binary
+    } else {
+        Encoding::Text
+    };
     let file = |stem: &str| dir.join(format!("{stem}.{}", encoding.extension()));
-    let (cameras_path, images_path, points_path) = (file("cameras"), file("images"), file("points3D"));
+    let (cameras_path, images_path, points_path) =
+        (file("cameras"), file("images"), file("points3D"));
     let (cameras, images) = match encoding {
         Encoding::Text => (text::cameras(&cameras_path)?, text::images(&images_path)?),
-        Encoding::Binary => (binary::cameras(&cameras_path)?, binary::images(&images_path)?),
+        Encoding::Binary => (
+            binary::cameras(&cameras_path)?,
+            binary::images(&images_path)?,
+        ),
     };
     let mut raw = RawDataset::default();
     if points_path.is_file() {
@@ -105,21 +179,39 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             Encoding::Binary => binary::points(&points_path)?,
         };
     } else {
-        raw.warnings.push(format!("{}: missing; no sparse points for the ROI", points_path.display()));
+        raw.warnings.push(format!(
+            "{}: missing; no sparse points for the ROI",
+            points_path.display()
+        ));
     }
     let image_dir = root.join("images");
     let mask_dir = root.join("masks");
     for image in images {
         let camera = cameras.get(&image.camera_id).ok_or_else(|| {
-            SceneError::new(&images_path, format!("image {} refers to camera {} which cameras file lacks", image.name, image.camera_id))
+            SceneError::new(
+                &images_path,
+                format!(
+                    "image {} refers to camera {} which cameras file lacks",
+                    image.name, image.camera_id
+                ),
+            )
         })?;
         let pose = pose_from_colmap(image.quaternion, image.translation)
             .map_err(|e| SceneError::new(&images_path, format!("image {}: {e}", image.name)))?;
-        let mask_path = [mask_dir.join(format!("{}.png", image.name)), mask_dir.join(&image.name)].into_iter().find(|p| p.is_file());
+        let mask_path = [
+            mask_dir.join(format!("{}.png", image.name)),
+            mask_dir.join(&image.name),
+        ]
+        .into_iter()
+        .find(|p| p.is_file());
         raw.frames.push(RawFrame {
             name: super::neus::stem(Path::new(&image.name)),
             split: Split::Train,
-            camera: Camera { intrinsics: camera.intrinsics, distortion: camera.distortion, camera_to_world: pose },
+            camera: Camera {
+                intrinsics: camera.intrinsics,
+                distortion: camera.distortion,
+                camera_to_world: pose,
+            },
             image_path: image_dir.join(&image.name),
             mask_path,
         });
@@ -135,11 +227,26 @@ mod text {
     /// Non-comment lines with their 1-based line numbers (empty lines kept: an image's point list may be empty).
     fn lines(path: &Path) -> Result<Vec<(usize, String)>> {
         let text = crate::error::read_text(path)?;
-        Ok(text.lines().enumerate().filter(|(_, l)| !l.starts_with('#')).map(|(i, l)| (i + 1, l.trim().to_string())).collect())
+        Ok(text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.starts_with('#'))
+            .map(|(i, l)| (i + 1, l.trim().to_string()))
+            .collect())
     }
 
-    fn number<T: std::str::FromStr>(path: &Path, line: usize, field: &str, what: &str) -> Result<T> {
-        field.parse().map_err(|_| SceneError::new(path, format!("line {line}: {what} `{field}` is not a number")))
+    fn number<T: std::str::FromStr>(
+        path: &Path,
+        line: usize,
+        field: &str,
+        what: &str,
+    ) -> Result<T> {
+        field.parse().map_err(|_| {
+            SceneError::new(
+                path,
+                format!("line {line}: {what} `{field}` is not a number"),
+            )
+        })
     }
 
     pub(super) fn cameras(path: &Path) -> Result<HashMap<i64, ColmapCamera>> {
@@ -147,17 +254,38 @@ mod text {
         for (n, line) in lines(path)?.into_iter().filter(|(_, l)| !l.is_empty()) {
             let f: Vec<&str> = line.split_whitespace().collect();
             if f.len() < 4 {
-                return Err(SceneError::new(path, format!("line {n}: expected CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]")));
+                return Err(SceneError::new(
+                    path,
+                    format!("line {n}: expected CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]"),
+                ));
             }
             let &(_, _, count) = MODELS.iter().find(|m| m.1 == f[1]).ok_or_else(|| {
-                SceneError::new(path, format!("line {n}: camera model {} is not supported", f[1]))
+                SceneError::new(
+                    path,
+                    format!("line {n}: camera model {} is not supported", f[1]),
+                )
             })?;
             if f.len() != 4 + count {
-                return Err(SceneError::new(path, format!("line {n}: {} needs {count} parameters, found {}", f[1], f.len() - 4)));
+                return Err(SceneError::new(
+                    path,
+                    format!(
+                        "line {n}: {} needs {count} parameters, found {}",
+                        f[1],
+                        f.len() - 4
+                    ),
+                ));
             }
-            let params = f[4..].iter().map(|v| number(path, n, v, "parameter")).collect::<Result<Vec<f64>>>()?;
-            let camera = camera_from_params(f[1], number(path, n, f[2], "width")?, number(path, n, f[3], "height")?, &params)
-                .map_err(|e| SceneError::new(path, format!("line {n}: {e}")))?;
+            let params = f[4..]
+                .iter()
+                .map(|v| number(path, n, v, "parameter"))
+                .collect::<Result<Vec<f64>>>()?;
+            let camera = camera_from_params(
+                f[1],
+                number(path, n, f[2], "width")?,
+                number(path, n, f[3], "height")?,
+                &params,
+            )
+            .map_err(|e| SceneError::new(path, format!("line {n}: {e}")))?;
             out.insert(number(path, n, f[0], "camera id")?, camera);
         }
         Ok(out)
@@ -173,7 +301,12 @@ mod text {
             }
             let f: Vec<&str> = line.split_whitespace().collect();
             if f.len() < 10 {
-                return Err(SceneError::new(path, format!("line {n}: expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME (file truncated?)")));
+                return Err(SceneError::new(
+                    path,
+                    format!(
+                        "line {n}: expected IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME (file truncated?)"
+                    ),
+                ));
             }
             let v = |i: usize, what: &str| number::<f64>(path, *n, f[i], what);
             out.push(ColmapImage {
@@ -193,9 +326,18 @@ mod text {
         for (n, line) in lines(path)?.into_iter().filter(|(_, l)| !l.is_empty()) {
             let f: Vec<&str> = line.split_whitespace().collect();
             if f.len() < 8 {
-                return Err(SceneError::new(path, format!("line {n}: expected POINT3D_ID X Y Z R G B ERROR TRACK[] (file truncated?)")));
+                return Err(SceneError::new(
+                    path,
+                    format!(
+                        "line {n}: expected POINT3D_ID X Y Z R G B ERROR TRACK[] (file truncated?)"
+                    ),
+                ));
             }
-            out.push(DVec3::new(number(path, n, f[1], "X")?, number(path, n, f[2], "Y")?, number(path, n, f[3], "Z")?));
+            out.push(DVec3::new(
+                number(path, n, f[1], "X")?,
+                number(path, n, f[2], "Y")?,
+                number(path, n, f[3], "Z")?,
+            ));
         }
         Ok(out)
     }
@@ -214,13 +356,17 @@ mod binary {
 
     impl<'a> Reader<'a> {
         fn open(path: &'a Path) -> Result<Self> {
-            let bytes = std::fs::read(path).map_err(|e| SceneError::new(path, format!("cannot read: {e}")))?;
+            let bytes = std::fs::read(path)
+                .map_err(|e| SceneError::new(path, format!("cannot read: {e}")))?;
             Ok(Self { path, bytes, at: 0 })
         }
 
         fn take<const N: usize>(&mut self) -> Result<[u8; N]> {
             let slice = self.bytes.get(self.at..self.at + N).ok_or_else(|| {
-                SceneError::new(self.path, format!("truncated: needs {N} more bytes at offset {}", self.at))
+                SceneError::new(
+                    self.path,
+                    format!("truncated: needs {N} more bytes at offset {}", self.at),
+                )
             })?;
             self.at += N;
             Ok(slice.try_into().expect("length checked"))
@@ -241,14 +387,20 @@ mod binary {
             let n = self.u64()?;
             let left = (self.bytes.len() - self.at) as u64;
             if n.saturating_mul(min_record as u64) > left {
-                return Err(SceneError::new(self.path, format!("truncated: {n} records announced at offset {}", self.at - 8)));
+                return Err(SceneError::new(
+                    self.path,
+                    format!("truncated: {n} records announced at offset {}", self.at - 8),
+                ));
             }
             Ok(n as usize)
         }
 
         fn skip(&mut self, n: usize) -> Result<()> {
             if self.bytes.len() - self.at < n {
-                return Err(SceneError::new(self.path, format!("truncated: needs {n} more bytes at offset {}", self.at)));
+                return Err(SceneError::new(
+                    self.path,
+                    format!("truncated: needs {n} more bytes at offset {}", self.at),
+                ));
             }
             self.at += n;
             Ok(())
@@ -256,7 +408,10 @@ mod binary {
 
         fn name(&mut self) -> Result<String> {
             let rest = &self.bytes[self.at..];
-            let end = rest.iter().position(|&b| b == 0).ok_or_else(|| SceneError::new(self.path, "truncated: unterminated image name"))?;
+            let end = rest
+                .iter()
+                .position(|&b| b == 0)
+                .ok_or_else(|| SceneError::new(self.path, "truncated: unterminated image name"))?;
             let name = String::from_utf8_lossy(&rest[..end]).into_owned();
             self.at += end + 1;
             Ok(name)
@@ -270,12 +425,15 @@ mod binary {
             let id = r.i32()?;
             let model_id = r.i32()?;
             let (width, height) = (r.u64()?, r.u64()?);
-            let &(_, name, count) = MODELS
-                .iter()
-                .find(|m| m.0 == model_id)
-                .ok_or_else(|| SceneError::new(path, format!("camera {id}: model id {model_id} is not supported")))?;
+            let &(_, name, count) = MODELS.iter().find(|m| m.0 == model_id).ok_or_else(|| {
+                SceneError::new(
+                    path,
+                    format!("camera {id}: model id {model_id} is not supported"),
+                )
+            })?;
             let params = (0..count).map(|_| r.f64()).collect::<Result<Vec<f64>>>()?;
-            let camera = camera_from_params(name, width, height, &params).map_err(|e| SceneError::new(path, format!("camera {id}: {e}")))?;
+            let camera = camera_from_params(name, width, height, &params)
+                .map_err(|e| SceneError::new(path, format!("camera {id}: {e}")))?;
             out.insert(i64::from(id), camera);
         }
         Ok(out)
@@ -293,7 +451,12 @@ mod binary {
             let name = r.name()?;
             let points = r.count(24)?;
             r.skip(points * 24)?;
-            out.push(ColmapImage { quaternion, translation, camera_id, name });
+            out.push(ColmapImage {
+                quaternion,
+                translation,
+                camera_id,
+                name,
+            });
         }
         Ok(out)
     }
@@ -319,7 +482,11 @@ fn model_of(camera: &Camera) -> (i32, &'static str, Vec<f64>) {
     let (cx, cy) = (k.cx + PIXEL_CENTRE_SHIFT, k.cy + PIXEL_CENTRE_SHIFT);
     match &camera.distortion {
         None => (1, "PINHOLE", vec![k.fx, k.fy, cx, cy]),
-        Some(d) => (4, "OPENCV", vec![k.fx, k.fy, cx, cy, d.k1, d.k2, d.p1, d.p2]),
+        Some(d) => (
+            4,
+            "OPENCV",
+            vec![k.fx, k.fy, cx, cy, d.k1, d.k2, d.p1, d.p2],
+        ),
     }
 }
 
@@ -339,37 +506,78 @@ pub fn write(dataset: &Dataset, dir: &Path, encoding: Encoding) -> Result<()> {
     let mut names = Vec::with_capacity(dataset.frames.len());
     for (i, frame) in dataset.frames.iter().enumerate() {
         if frame.camera.distortion.is_some_and(|d| d.k3 != 0.0) {
-            return Err(SceneError::new(&model, format!("frame {}: k3 has no place in COLMAP's OPENCV model", frame.name)));
+            return Err(SceneError::new(
+                &model,
+                format!(
+                    "frame {}: k3 has no place in COLMAP's OPENCV model",
+                    frame.name
+                ),
+            ));
         }
-        names.push(write_frame_image(dataset, i, &dir.join("images"), &frame.name, false)?);
+        names.push(write_frame_image(
+            dataset,
+            i,
+            &dir.join("images"),
+            &frame.name,
+            false,
+        )?);
     }
     let file = |stem: &str| model.join(format!("{stem}.{}", encoding.extension()));
     let (cameras, images, points) = match encoding {
         Encoding::Text => text_files(dataset, &names),
         Encoding::Binary => binary_files(dataset, &names),
     };
-    for (path, bytes) in [(file("cameras"), cameras), (file("images"), images), (file("points3D"), points)] {
-        write_atomically(&path, |tmp| std::fs::write(tmp, bytes).map_err(|e| e.to_string()))?;
+    for (path, bytes) in [
+        (file("cameras"), cameras),
+        (file("images"), images),
+        (file("points3D"), points),
+    ] {
+        write_atomically(&path, |tmp| {
+            std::fs::write(tmp, bytes).map_err(|e| e.to_string())
+        })?;
     }
     Ok(())
 }
 
 fn text_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
     let mut cameras = String::from("# CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]\n");
-    let mut images = String::from("# IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME\n# POINTS2D[] as (X, Y, POINT3D_ID)\n");
+    let mut images = String::from(
+        "# IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME\n# POINTS2D[] as (X, Y, POINT3D_ID)\n",
+    );
     for (i, (frame, name)) in dataset.frames.iter().zip(names).enumerate() {
         let (_, model, params) = model_of(&frame.camera);
         let k = &frame.camera.intrinsics;
         let params: Vec<String> = params.iter().map(f64::to_string).collect();
-        cameras += &format!("{} {model} {} {} {}\n", i + 1, k.width, k.height, params.join(" "));
+        cameras += &format!(
+            "{} {model} {} {} {}\n",
+            i + 1,
+            k.width,
+            k.height,
+            params.join(" ")
+        );
         let (q, t) = colmap_pose(&frame.camera);
-        images += &format!("{} {} {} {} {} {} {} {} {} {name}\n\n", i + 1, q[0], q[1], q[2], q[3], t[0], t[1], t[2], i + 1);
+        images += &format!(
+            "{} {} {} {} {} {} {} {} {} {name}\n\n",
+            i + 1,
+            q[0],
+            q[1],
+            q[2],
+            q[3],
+            t[0],
+            t[1],
+            t[2],
+            i + 1
+        );
     }
     let mut points = String::from("# POINT3D_ID X Y Z R G B ERROR TRACK[]\n");
     for (i, p) in dataset.sparse_points.iter().enumerate() {
         points += &format!("{} {} {} {} 128 128 128 0\n", i + 1, p.x, p.y, p.z);
     }
-    (cameras.into_bytes(), images.into_bytes(), points.into_bytes())
+    (
+        cameras.into_bytes(),
+        images.into_bytes(),
+        points.into_bytes(),
+    )
 }
 
 fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
@@ -381,11 +589,18 @@ fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u
         let (model_id, _, params) = model_of(&frame.camera);
         let k = &frame.camera.intrinsics;
         cameras.extend(id.iter().chain(&model_id.to_le_bytes()));
-        cameras.extend(u64::from(k.width).to_le_bytes().iter().chain(&u64::from(k.height).to_le_bytes()));
+        cameras.extend(
+            u64::from(k.width)
+                .to_le_bytes()
+                .iter()
+                .chain(&u64::from(k.height).to_le_bytes()),
+        );
         params.iter().for_each(|p| cameras.extend(p.to_le_bytes()));
         let (q, t) = colmap_pose(&frame.camera);
         images.extend(id);
-        q.iter().chain(&t).for_each(|v| images.extend(v.to_le_bytes()));
+        q.iter()
+            .chain(&t)
+            .for_each(|v| images.extend(v.to_le_bytes()));
         images.extend(id);
         images.extend(name.as_bytes());
         images.push(0);
@@ -394,7 +609,9 @@ fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u
     let mut points = count(dataset.sparse_points.len()).to_vec();
     for (i, p) in dataset.sparse_points.iter().enumerate() {
         points.extend((i as u64 + 1).to_le_bytes());
-        p.to_array().iter().for_each(|v| points.extend(v.to_le_bytes()));
+        p.to_array()
+            .iter()
+            .for_each(|v| points.extend(v.to_le_bytes()));
         points.extend([128u8; 3]);
         points.extend(0.0f64.to_le_bytes());
         points.extend(count(0));

@@ -116,11 +116,18 @@ pub(crate) fn read(root: &Path, format: DatasetFormat, strict: bool) -> Result<R
         DatasetFormat::Colmap => colmap::read(root)?,
     };
     let listed = raw.frames.len();
-    let (present, missing): (Vec<RawFrame>, Vec<RawFrame>) = raw.frames.into_iter().partition(|f| f.image_path.is_file());
+    let (present, missing): (Vec<RawFrame>, Vec<RawFrame>) =
+        raw.frames.into_iter().partition(|f| f.image_path.is_file());
     if !missing.is_empty() {
-        let names: Vec<String> = missing.iter().map(|f| f.image_path.display().to_string()).collect();
-        let message =
-            format!("{} of {listed} listed frames have no image file: {}", missing.len(), names.join(", "));
+        let names: Vec<String> = missing
+            .iter()
+            .map(|f| f.image_path.display().to_string())
+            .collect();
+        let message = format!(
+            "{} of {listed} listed frames have no image file: {}",
+            missing.len(),
+            names.join(", ")
+        );
         if strict || present.is_empty() {
             return Err(SceneError::new(root, message));
         }
@@ -146,19 +153,33 @@ pub fn write(dataset: &Dataset, dir: &Path, format: DatasetFormat) -> Result<()>
 
 /// Creates a sub-folder for writing, naming it on failure.
 pub(crate) fn create_dir(dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(|e| SceneError::new(dir, format!("cannot create folder: {e}")))
+    std::fs::create_dir_all(dir)
+        .map_err(|e| SceneError::new(dir, format!("cannot create folder: {e}")))
 }
 
 /// Writes a frame's image as PNG (sRGB sources) or EXR (linear ones) and returns the file name used.
-pub(crate) fn write_frame_image(dataset: &Dataset, index: usize, dir: &Path, stem: &str, with_alpha: bool) -> Result<String> {
+pub(crate) fn write_frame_image(
+    dataset: &Dataset,
+    index: usize,
+    dir: &Path,
+    stem: &str,
+    with_alpha: bool,
+) -> Result<String> {
     let frame = &dataset.frames[index];
     let image = frame.image.as_ref().ok_or_else(|| {
-        SceneError::new(&frame.image_path, "cannot write a dataset loaded without pixels")
+        SceneError::new(
+            &frame.image_path,
+            "cannot write a dataset loaded without pixels",
+        )
     })?;
     match dataset.colour_space {
         crate::image::ColourSpace::Srgb => {
             let name = format!("{stem}.png");
-            let alpha = if with_alpha { frame.mask.as_ref() } else { None };
+            let alpha = if with_alpha {
+                frame.mask.as_ref()
+            } else {
+                None
+            };
             crate::image::write_png(&dir.join(&name), image, alpha)?;
             Ok(name)
         }
@@ -173,11 +194,15 @@ pub(crate) fn write_frame_image(dataset: &Dataset, index: usize, dir: &Path, ste
 /// Reads a JSON file into `T`, naming the file and the serde path on failure.
 pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T> {
     let text = crate::error::read_text(path)?;
-    serde_json::from_str(&text).map_err(|e| SceneError::new(path, format!("not the expected JSON: {e}")))
+    serde_json::from_str(&text)
+        .map_err(|e| SceneError::new(path, format!("not the expected JSON: {e}")))
 }
 
 /// Writes JSON atomically.
 pub(crate) fn write_json(path: &Path, value: &serde_json::Value) -> Result<()> {
-    let text = serde_json::to_string_pretty(value).map_err(|e| SceneError::new(path, e.to_string()))?;
-    crate::error::write_atomically(path, |tmp| std::fs::write(tmp, text).map_err(|e| e.to_string()))
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| SceneError::new(path, e.to_string()))?;
+    crate::error::write_atomically(path, |tmp| {
+        std::fs::write(tmp, text).map_err(|e| e.to_string())
+    })
 }

@@ -26,12 +26,16 @@ const SCALE_MAT_TOLERANCE: f64 = 1e-9;
 
 /// The camera file of a NeuS folder, if any.
 pub fn camera_file(root: &Path) -> Option<PathBuf> {
-    CAMERA_FILES.iter().map(|n| root.join(n)).find(|p| p.is_file())
+    CAMERA_FILES
+        .iter()
+        .map(|n| root.join(n))
+        .find(|p| p.is_file())
 }
 
 /// Image files of a folder, sorted by name.
 pub(crate) fn sorted_images(dir: &Path) -> Result<Vec<PathBuf>> {
-    let entries = std::fs::read_dir(dir).map_err(|e| SceneError::new(dir, format!("cannot list folder: {e}")))?;
+    let entries = std::fs::read_dir(dir)
+        .map_err(|e| SceneError::new(dir, format!("cannot list folder: {e}")))?;
     let mut files: Vec<PathBuf> = entries
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| {
@@ -45,8 +49,9 @@ pub(crate) fn sorted_images(dir: &Path) -> Result<Vec<PathBuf>> {
 }
 
 pub(crate) fn read(root: &Path) -> Result<RawDataset> {
-    let npz_path = camera_file(root)
-        .ok_or_else(|| SceneError::new(root, "no cameras_sphere.npz or cameras.npz in the folder"))?;
+    let npz_path = camera_file(root).ok_or_else(|| {
+        SceneError::new(root, "no cameras_sphere.npz or cameras.npz in the folder")
+    })?;
     let image_dir = root.join("image");
     if !image_dir.is_dir() {
         return Err(SceneError::new(&image_dir, "image folder is missing"));
@@ -56,11 +61,19 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         return Err(SceneError::new(&image_dir, "no images in the folder"));
     }
     let mask_dir = root.join("mask");
-    let masks = if mask_dir.is_dir() { sorted_images(&mask_dir)? } else { Vec::new() };
+    let masks = if mask_dir.is_dir() {
+        sorted_images(&mask_dir)?
+    } else {
+        Vec::new()
+    };
     if !masks.is_empty() && masks.len() != images.len() {
         return Err(SceneError::new(
             &mask_dir,
-            format!("{} masks for {} images (they are matched by sorted order)", masks.len(), images.len()),
+            format!(
+                "{} masks for {} images (they are matched by sorted order)",
+                masks.len(),
+                images.len()
+            ),
         ));
     }
     let mut archive = npyz::npz::NpzArchive::open(&npz_path)
@@ -69,15 +82,23 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
     let mut skewed = 0;
     for (i, image_path) in images.iter().enumerate() {
         let name = stem(image_path);
-        let world_mat = read_matrix(&mut archive, &npz_path, &format!("world_mat_{i}"))?.ok_or_else(|| {
-            SceneError::new(&npz_path, format!("has no world_mat_{i} for image {}", image_path.display()))
-        })?;
+        let world_mat = read_matrix(&mut archive, &npz_path, &format!("world_mat_{i}"))?
+            .ok_or_else(|| {
+                SceneError::new(
+                    &npz_path,
+                    format!("has no world_mat_{i} for image {}", image_path.display()),
+                )
+            })?;
         let scale_mat = match read_matrix(&mut archive, &npz_path, &format!("scale_mat_{i}"))? {
             Some(m) => DMat4::from_cols_array_2d(&m).transpose(),
             None => DMat4::IDENTITY,
         };
-        let normalization = similarity(&scale_mat)
-            .ok_or_else(|| SceneError::new(&npz_path, format!("scale_mat_{i} is not a uniform scale plus translation")))?;
+        let normalization = similarity(&scale_mat).ok_or_else(|| {
+            SceneError::new(
+                &npz_path,
+                format!("scale_mat_{i} is not a uniform scale plus translation"),
+            )
+        })?;
         let p: Projection = [world_mat[0], world_mat[1], world_mat[2]];
         let decomposed = projection::decompose(&projection::times(&p, &scale_mat))
             .map_err(|e| SceneError::new(&npz_path, format!("world_mat_{i}·scale_mat_{i}: {e}")))?;
@@ -87,8 +108,14 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         let camera = normalization.to_world_camera(&projection::to_camera(&decomposed, 0, 0));
         match raw.scale_mat {
             None => raw.scale_mat = Some(normalization),
-            Some(first) if !same_similarity(&first, &normalization) && raw.warnings.iter().all(|w| !w.contains("scale_mat")) => {
-                raw.warnings.push(format!("{}: scale_mat_{i} differs from scale_mat_0; the ROI uses scale_mat_0", npz_path.display()));
+            Some(first)
+                if !same_similarity(&first, &normalization)
+                    && raw.warnings.iter().all(|w| !w.contains("scale_mat")) =>
+            {
+                raw.warnings.push(format!(
+                    "{}: scale_mat_{i} differs from scale_mat_0; the ROI uses scale_mat_0",
+                    npz_path.display()
+                ));
             }
             Some(_) => {}
         }
@@ -101,14 +128,19 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         });
     }
     if skewed > 0 {
-        raw.warnings.push(format!("{}: {skewed} cameras have a skewed K; the skew is dropped", npz_path.display()));
+        raw.warnings.push(format!(
+            "{}: {skewed} cameras have a skewed K; the skew is dropped",
+            npz_path.display()
+        ));
     }
     Ok(raw)
 }
 
 /// A file's name without extension.
 pub(crate) fn stem(path: &Path) -> String {
-    path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default()
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 /// Reads a 4×4 (or 3×4, padded with `[0,0,0,1]`) float array, rows first; `None` when the array is absent.
@@ -118,7 +150,10 @@ fn read_matrix<R: std::io::Read + std::io::Seek>(
     name: &str,
 ) -> Result<Option<[[f64; 4]; 4]>> {
     let bad = |m: String| SceneError::new(path, format!("array {name}: {m}"));
-    let Some(npy) = archive.by_name(name).map_err(|e| bad(format!("cannot read: {e}")))? else {
+    let Some(npy) = archive
+        .by_name(name)
+        .map_err(|e| bad(format!("cannot read: {e}")))?
+    else {
         return Ok(None);
     };
     let shape = npy.shape().to_vec();
@@ -128,18 +163,37 @@ fn read_matrix<R: std::io::Read + std::io::Seek>(
     let fortran = npy.order() == npyz::Order::Fortran;
     let values: Vec<f64> = match npy.dtype() {
         npyz::DType::Plain(t) if t.type_char() == npyz::TypeChar::Float && t.size_field() == 4 => {
-            npy.into_vec::<f32>().map_err(|e| bad(format!("cannot read data: {e}")))?.into_iter().map(f64::from).collect()
+            npy.into_vec::<f32>()
+                .map_err(|e| bad(format!("cannot read data: {e}")))?
+                .into_iter()
+                .map(f64::from)
+                .collect()
         }
         npyz::DType::Plain(t) if t.type_char() == npyz::TypeChar::Float && t.size_field() == 8 => {
-            npy.into_vec::<f64>().map_err(|e| bad(format!("cannot read data: {e}")))?
+            npy.into_vec::<f64>()
+                .map_err(|e| bad(format!("cannot read data: {e}")))?
         }
-        other => return Err(bad(format!("dtype {}, expected float32 or float64", other.descr()))),
+        other => {
+            return Err(bad(format!(
+                "dtype {}, expected float32 or float64",
+                other.descr()
+            )));
+        }
     };
     let rows = shape[0] as usize;
-    let mut m = [[0.0, 0.0, 0.0, 0.0], [0.0; 4], [0.0; 4], [0.0, 0.0, 0.0, 1.0]];
+    let mut m = [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.0; 4],
+        [0.0; 4],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
     for (r, row) in m.iter_mut().enumerate().take(rows) {
         for (c, v) in row.iter_mut().enumerate() {
-            *v = if fortran { values[c * rows + r] } else { values[r * 4 + c] };
+            *v = if fortran {
+                values[c * rows + r]
+            } else {
+                values[r * 4 + c]
+            };
         }
     }
     Ok(Some(m))
@@ -150,9 +204,13 @@ fn similarity(m: &DMat4) -> Option<Normalization> {
     let s = m.x_axis.x;
     let tol = SCALE_MAT_TOLERANCE * s.abs().max(1.0);
     let uniform = (m.y_axis.y - s).abs() < tol && (m.z_axis.z - s).abs() < tol;
-    let off_diagonal = [m.x_axis.y, m.x_axis.z, m.y_axis.x, m.y_axis.z, m.z_axis.x, m.z_axis.y, m.x_axis.w, m.y_axis.w, m.z_axis.w];
+    let off_diagonal = [
+        m.x_axis.y, m.x_axis.z, m.y_axis.x, m.y_axis.z, m.z_axis.x, m.z_axis.y, m.x_axis.w,
+        m.y_axis.w, m.z_axis.w,
+    ];
     let clean = off_diagonal.iter().all(|v| v.abs() < tol) && (m.w_axis.w - 1.0).abs() < tol;
-    (uniform && clean && s > 0.0 && m.is_finite()).then(|| Normalization::from_sphere(m.w_axis.truncate(), s))
+    (uniform && clean && s > 0.0 && m.is_finite())
+        .then(|| Normalization::from_sphere(m.w_axis.truncate(), s))
 }
 
 fn same_similarity(a: &Normalization, b: &Normalization) -> bool {
@@ -169,11 +227,21 @@ pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
         create_dir(&mask_dir)?;
     }
     let npz_path = dir.join(CAMERA_FILES[0]);
-    let scale_mat = dataset.normalization.to_world_matrix().transpose().to_cols_array();
+    let scale_mat = dataset
+        .normalization
+        .to_world_matrix()
+        .transpose()
+        .to_cols_array();
     let mut world_mats = Vec::with_capacity(dataset.frames.len());
     for (i, frame) in dataset.frames.iter().enumerate() {
         if frame.camera.distortion.is_some_and(|d| !d.is_identity()) {
-            return Err(SceneError::new(&npz_path, format!("frame {} is distorted; NeuS cameras are pinholes", frame.name)));
+            return Err(SceneError::new(
+                &npz_path,
+                format!(
+                    "frame {} is distorted; NeuS cameras are pinholes",
+                    frame.name
+                ),
+            ));
         }
         write_frame_image(dataset, i, &image_dir, &format!("{i:06}"), false)?;
         if let (true, Some(mask)) = (with_masks, &frame.mask) {
@@ -185,8 +253,15 @@ pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
         let write_all = || -> std::io::Result<()> {
             let mut npz = npyz::npz::NpzWriter::create(tmp)?;
             for (i, world_mat) in world_mats.iter().enumerate() {
-                for (name, data) in [(format!("world_mat_{i}"), world_mat.as_slice()), (format!("scale_mat_{i}"), &scale_mat[..])] {
-                    let mut w = npz.array::<f64>(&name, Default::default())?.default_dtype().shape(&[4, 4]).begin_nd()?;
+                for (name, data) in [
+                    (format!("world_mat_{i}"), world_mat.as_slice()),
+                    (format!("scale_mat_{i}"), &scale_mat[..]),
+                ] {
+                    let mut w = npz
+                        .array::<f64>(&name, Default::default())?
+                        .default_dtype()
+                        .shape(&[4, 4])
+                        .begin_nd()?;
                     w.extend(data.iter().copied())?;
                     w.finish()?;
                 }

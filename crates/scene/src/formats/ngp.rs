@@ -12,7 +12,10 @@ use crate::error::Result;
 pub const FILE: &str = "transforms.json";
 
 pub(crate) fn read(root: &Path) -> Result<RawDataset> {
-    Ok(RawDataset { frames: read_file(&root.join(FILE), Split::Train, &[])?, ..RawDataset::default() })
+    Ok(RawDataset {
+        frames: read_file(&root.join(FILE), Split::Train, &[])?,
+        ..RawDataset::default()
+    })
 }
 
 pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
@@ -32,7 +35,12 @@ pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
             }
             _ => None,
         };
-        frames.push(frame_json(dataset, i, &format!("images/{file}"), mask.as_deref()));
+        frames.push(frame_json(
+            dataset,
+            i,
+            &format!("images/{file}"),
+            mask.as_deref(),
+        ));
     }
     write_json(&dir.join(FILE), &serde_json::json!({ "frames": frames }))
 }

@@ -73,15 +73,25 @@ impl JsonIntrinsics {
             k4: self.k4.or(base.k4),
             p1: self.p1.or(base.p1),
             p2: self.p2.or(base.p2),
-            camera_model: self.camera_model.clone().or_else(|| base.camera_model.clone()),
+            camera_model: self
+                .camera_model
+                .clone()
+                .or_else(|| base.camera_model.clone()),
         }
     }
 
     /// Resolves to the internal intrinsics; `image_size` is read when `w`/`h` are absent.
-    fn resolve(&self, image_size: impl FnOnce() -> Option<(u32, u32)>) -> std::result::Result<(Intrinsics, Option<Distortion>), String> {
+    fn resolve(
+        &self,
+        image_size: impl FnOnce() -> Option<(u32, u32)>,
+    ) -> std::result::Result<(Intrinsics, Option<Distortion>), String> {
         let (width, height) = match (self.w, self.h) {
-            (Some(w), Some(h)) if w >= 1.0 && h >= 1.0 && w.fract() == 0.0 && h.fract() == 0.0 => (w as u32, h as u32),
-            (Some(w), Some(h)) => return Err(format!("w = {w}, h = {h} are not positive whole numbers")),
+            (Some(w), Some(h)) if w >= 1.0 && h >= 1.0 && w.fract() == 0.0 && h.fract() == 0.0 => {
+                (w as u32, h as u32)
+            }
+            (Some(w), Some(h)) => {
+                return Err(format!("w = {w}, h = {h} are not positive whole numbers"));
+            }
             _ => image_size().unwrap_or((0, 0)),
         };
         let (w, h) = (f64::from(width), f64::from(height));
@@ -91,7 +101,9 @@ impl JsonIntrinsics {
         let (fx, fy) = match (fx, fy) {
             (Some(x), Some(y)) => (x, y),
             (Some(f), None) | (None, Some(f)) => (f, f),
-            (None, None) => return Err("no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into()),
+            (None, None) => {
+                return Err("no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into());
+            }
         };
         if !(fx.is_finite() && fy.is_finite() && fx > 0.0 && fy > 0.0) {
             return Err(format!("focal length fx = {fx}, fy = {fy} is not positive"));
@@ -104,8 +116,14 @@ impl JsonIntrinsics {
             width,
             height,
         };
-        if let Some(model) = self.camera_model.as_deref().filter(|m| !matches!(*m, "OPENCV" | "PINHOLE" | "SIMPLE_PINHOLE")) {
-            return Err(format!("camera_model {model} is not supported (OPENCV or PINHOLE)"));
+        if let Some(model) = self
+            .camera_model
+            .as_deref()
+            .filter(|m| !matches!(*m, "OPENCV" | "PINHOLE" | "SIMPLE_PINHOLE"))
+        {
+            return Err(format!(
+                "camera_model {model} is not supported (OPENCV or PINHOLE)"
+            ));
         }
         if self.k4.is_some_and(|k| k != 0.0) {
             return Err("k4 (fisheye distortion) is not supported".into());
@@ -117,7 +135,10 @@ impl JsonIntrinsics {
             p2: self.p2.unwrap_or(0.0),
             k3: self.k3.unwrap_or(0.0),
         };
-        Ok((intrinsics, (!distortion.is_identity()).then_some(distortion)))
+        Ok((
+            intrinsics,
+            (!distortion.is_identity()).then_some(distortion),
+        ))
     }
 }
 
@@ -132,16 +153,25 @@ pub(crate) fn check_rigid(pose: &DMat4) -> std::result::Result<(), String> {
         return Err("has non-finite entries".into());
     }
     let r = DMat3::from_mat4(*pose);
-    let error = (r.transpose() * r - DMat3::IDENTITY).to_cols_array().iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let error = (r.transpose() * r - DMat3::IDENTITY)
+        .to_cols_array()
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
     let last_row = pose.row(3);
     if error > RIGID_TOLERANCE || (last_row - glam::DVec4::W).length() > RIGID_TOLERANCE {
-        return Err(format!("is not a rigid camera-to-world transform (|RᵀR − I| = {error:.2e})"));
+        return Err(format!(
+            "is not a rigid camera-to-world transform (|RᵀR − I| = {error:.2e})"
+        ));
     }
     Ok(())
 }
 
 /// Reads one transforms file; `default_extension` is appended to extension-less `file_path`s (NeRF-synthetic).
-pub(crate) fn read_file(path: &Path, split: Split, default_extensions: &[&str]) -> Result<Vec<RawFrame>> {
+pub(crate) fn read_file(
+    path: &Path,
+    split: Split,
+    default_extensions: &[&str],
+) -> Result<Vec<RawFrame>> {
     let file: TransformsFile = super::read_json(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     let mut frames = Vec::with_capacity(file.frames.len());
@@ -152,12 +182,20 @@ pub(crate) fn read_file(path: &Path, split: Split, default_extensions: &[&str]) 
             .resolve(|| image::image_dimensions(&image_path).ok())
             .map_err(|e| SceneError::new(path, format!("frame {i} ({}): {e}", frame.file_path)))?;
         let pose = DMat4::from_cols_array_2d(&frame.transform_matrix).transpose();
-        check_rigid(&pose)
-            .map_err(|e| SceneError::new(path, format!("frame {i} ({}): transform_matrix {e}", frame.file_path)))?;
+        check_rigid(&pose).map_err(|e| {
+            SceneError::new(
+                path,
+                format!("frame {i} ({}): transform_matrix {e}", frame.file_path),
+            )
+        })?;
         frames.push(RawFrame {
             name: super::neus::stem(&image_path),
             split,
-            camera: Camera { intrinsics, distortion, camera_to_world: flip_gl_cv(pose) },
+            camera: Camera {
+                intrinsics,
+                distortion,
+                camera_to_world: flip_gl_cv(pose),
+            },
             image_path,
             mask_path: frame.mask_path.as_ref().map(|m| base.join(m)),
         });
@@ -172,14 +210,25 @@ fn resolve_image(base: &Path, file_path: &str, default_extensions: &[&str]) -> P
         return joined;
     }
     let with = |ext: &str| PathBuf::from(format!("{}.{ext}", joined.display()));
-    default_extensions.iter().map(|e| with(e)).find(|p| p.is_file()).unwrap_or_else(|| with(default_extensions[0]))
+    default_extensions
+        .iter()
+        .map(|e| with(e))
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| with(default_extensions[0]))
 }
 
 /// The JSON of one frame: pose in OpenGL axes and its own intrinsics (corner pixel convention).
-pub(crate) fn frame_json(dataset: &Dataset, index: usize, file_path: &str, mask_path: Option<&str>) -> serde_json::Value {
+pub(crate) fn frame_json(
+    dataset: &Dataset,
+    index: usize,
+    file_path: &str,
+    mask_path: Option<&str>,
+) -> serde_json::Value {
     let camera = &dataset.frames[index].camera;
     let k = &camera.intrinsics;
-    let pose = flip_gl_cv(camera.camera_to_world).transpose().to_cols_array_2d();
+    let pose = flip_gl_cv(camera.camera_to_world)
+        .transpose()
+        .to_cols_array_2d();
     let mut value = serde_json::json!({
         "file_path": file_path,
         "transform_matrix": pose,
@@ -188,7 +237,13 @@ pub(crate) fn frame_json(dataset: &Dataset, index: usize, file_path: &str, mask_
         "w": k.width, "h": k.height,
     });
     if let Some(d) = &camera.distortion {
-        for (key, v) in [("k1", d.k1), ("k2", d.k2), ("k3", d.k3), ("p1", d.p1), ("p2", d.p2)] {
+        for (key, v) in [
+            ("k1", d.k1),
+            ("k2", d.k2),
+            ("k3", d.k3),
+            ("p1", d.p1),
+            ("p2", d.p2),
+        ] {
             value[key] = v.into();
         }
     }
