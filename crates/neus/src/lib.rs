@@ -1,5 +1,7 @@
 //! Factored-NeuS: fields, ray sampling, volume and surface rendering, SG algebra and the three stage trainers.
 
+pub mod config;
+pub mod error;
 pub mod occupancy;
 pub mod render;
 pub mod stencil;

@@ -102,7 +102,9 @@ impl JsonIntrinsics {
             (Some(x), Some(y)) => (x, y),
             (Some(f), None) | (None, Some(f)) => (f, f),
             (None, None) => {
-                return Err("no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into());
+                return Err(
+                    "no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into(),
+                );
             }
         };
         if !(fx.is_finite() && fy.is_finite() && fx > 0.0 && fy > 0.0) {

@@ -1,0 +1,317 @@
+//! Run configuration: TOML with named presets (`fast`, the default, and `paper`).
+//!
+//! A user file overrides any subset of a preset's keys; the merged document must name only known keys
+//! (unknown keys are errors, so a typo never silently falls back to a default). docs/CONFIG.md documents each key.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{NeusError, Result};
+
+/// The built-in presets, by name.
+pub const PRESETS: [(&str, &str); 2] = [
+    ("fast", include_str!("../presets/fast.toml")),
+    ("paper", include_str!("../presets/paper.toml")),
+];
+
+/// The whole configuration of a run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Stage 1: surface reconstruction.
+    pub stage1: Stage1Config,
+}
+
+/// Stage 1 (METHOD.md §1): optimisation and loss weights.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stage1Config {
+    /// Optimiser steps.
+    pub iterations: u64,
+    /// Camera rays per step.
+    pub batch_rays: usize,
+    /// Base learning rate of the MLPs.
+    pub learning_rate: f32,
+    /// Base learning rate of the hash-grid table.
+    pub grid_learning_rate: f32,
+    /// Base learning rate of the NeuS variance.
+    pub variance_learning_rate: f32,
+    /// Linear warm-up steps of the learning-rate schedule.
+    pub warmup_iterations: u64,
+    /// Learning-rate factor reached at the last step by the cosine decay.
+    pub final_lr_factor: f64,
+    /// Step at which cos annealing reaches 1 (0: no annealing).
+    pub anneal_end: u64,
+    /// Weight of the surface-branch loss (which has λ_surf = 0.1 inside it, METHOD.md §1.9).
+    pub surface_weight: f64,
+    /// Weight of the eikonal loss.
+    pub eikonal_weight: f64,
+    /// Weight of the mask BCE loss (used only when training with masks).
+    pub mask_weight: f64,
+    /// Initial value of the variance parameter v (inv_s = exp(10 v)).
+    pub variance_init: f32,
+    /// Extra uniform points in the unit sphere per step that get the eikonal loss (keeps unseen space regular).
+    pub eikonal_random_points: usize,
+    /// Steps between checkpoints.
+    pub checkpoint_every: u64,
+    /// Steps between log records.
+    pub log_every: u64,
+    /// The SDF field.
+    pub sdf: SdfConfig,
+    /// The colour heads.
+    pub colour: ColourConfig,
+    /// Ray sampling.
+    pub sampler: SamplerConfig,
+}
+
+/// Which encoding feeds the SDF MLP.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SdfEncodingKind {
+    /// Multiresolution hash grid with progressive levels (the `fast` preset).
+    Hash,
+    /// NeRF positional encoding γ_L(x) (the paper).
+    Frequency,
+}
+
+/// The SDF network (METHOD.md §1.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SdfConfig {
+    /// Encoding of the position.
+    pub encoding: SdfEncodingKind,
+    /// Frequencies L of γ_L(x) (frequency encoding).
+    pub frequency_levels: usize,
+    /// Hash-grid levels.
+    pub hash_levels: usize,
+    /// Features per hash-grid level.
+    pub hash_features: usize,
+    /// log2 of the hash table size per level.
+    pub hash_log2_table: u32,
+    /// Resolution of the coarsest level.
+    pub hash_base_resolution: u32,
+    /// Resolution of the finest level (sets the growth factor).
+    pub hash_finest_resolution: u32,
+    /// Levels active at step 0.
+    pub hash_start_levels: usize,
+    /// Steps between activating one more level (0: all active from the start).
+    pub hash_level_every: u64,
+    /// Width of the hidden layers.
+    pub hidden_width: usize,
+    /// Number of hidden layers.
+    pub hidden_layers: usize,
+    /// Layer whose input is concat(h, encoding)/√2 (0: no skip).
+    pub skip_layer: usize,
+    /// Weight normalisation on every layer.
+    pub weight_norm: bool,
+    /// Width of the feature vector z output beside the SDF value.
+    pub feature_dim: usize,
+    /// Radius of the sphere the geometric initialisation starts from.
+    pub init_radius: f32,
+    /// Finite-difference step of the normals, in cells of the finest active hash level (hash encoding).
+    pub normal_step_cells: f32,
+    /// Finite-difference step of the normals in normalised units (frequency encoding).
+    pub normal_step: f32,
+}
+
+/// The colour heads (METHOD.md §1.3–1.4): volume colour, diffuse and specular.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColourConfig {
+    /// Width of the hidden layers.
+    pub hidden_width: usize,
+    /// Number of hidden layers.
+    pub hidden_layers: usize,
+    /// Frequencies of the direction encodings γ(d), γ(∇f), γ(ω_r).
+    pub direction_levels: usize,
+}
+
+/// Ray sampling (METHOD.md §1.6 plus the occupancy grid).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SamplerConfig {
+    /// Uniform samples over the unit-sphere chord.
+    pub coarse_samples: usize,
+    /// NeuS up-sampling steps.
+    pub upsample_steps: u32,
+    /// New samples per up-sampling step.
+    pub samples_per_step: usize,
+    /// Cells per axis of the occupancy grid (0: no grid, every coarse sample is evaluated).
+    pub occupancy_resolution: usize,
+    /// Steps between occupancy-grid updates.
+    pub occupancy_update_every: u64,
+    /// Extra band around the surface kept occupied, in units of the NeuS width 1/inv_s.
+    pub occupancy_band: f32,
+    /// Samples whose estimated weight is below this get no network evaluation (0: evaluate all).
+    pub weight_threshold: f32,
+    /// At most this many samples per ray get the full evaluation (highest estimated weight first).
+    pub max_active_samples: usize,
+}
+
+impl Config {
+    /// The named preset.
+    pub fn preset(name: &str) -> Result<Self> {
+        Self::from_toml(name, None)
+    }
+
+    /// The named preset with `overrides` (the text of a user's TOML file, named `source` in errors) merged over it.
+    pub fn from_toml(preset: &str, overrides: Option<(&str, &str)>) -> Result<Self> {
+        let base_text = PRESETS
+            .iter()
+            .find(|(n, _)| *n == preset)
+            .map(|(_, t)| *t)
+            .ok_or_else(|| {
+                let names: Vec<&str> = PRESETS.iter().map(|(n, _)| *n).collect();
+                NeusError::Config(format!(
+                    "unknown preset `{preset}` (known: {})",
+                    names.join(", ")
+                ))
+            })?;
+        let mut base: toml::Table = toml::from_str(base_text)
+            .map_err(|e| NeusError::Config(format!("built-in preset {preset}: {e}")))?;
+        if let Some((source, text)) = overrides {
+            let user: toml::Table =
+                toml::from_str(text).map_err(|e| NeusError::Config(format!("{source}: {e}")))?;
+            merge(&mut base, user);
+        }
+        let source = overrides.map_or_else(|| format!("preset {preset}"), |(s, _)| s.to_owned());
+        let config: Config = toml::Value::Table(base)
+            .try_into()
+            .map_err(|e: toml::de::Error| NeusError::Config(format!("{source}: {e}")))?;
+        config
+            .validate()
+            .map_err(|m| NeusError::Config(format!("{source}: {m}")))?;
+        Ok(config)
+    }
+
+    /// The configuration as TOML (written to the run folder).
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("a Config always serialises")
+    }
+
+    fn validate(&self) -> std::result::Result<(), String> {
+        let s = &self.stage1;
+        let positive = [
+            ("stage1.iterations", s.iterations as f64),
+            ("stage1.batch_rays", s.batch_rays as f64),
+            ("stage1.checkpoint_every", s.checkpoint_every as f64),
+            ("stage1.log_every", s.log_every as f64),
+            ("stage1.sdf.hidden_width", s.sdf.hidden_width as f64),
+            ("stage1.sdf.hidden_layers", s.sdf.hidden_layers as f64),
+            ("stage1.sdf.feature_dim", s.sdf.feature_dim as f64),
+            ("stage1.colour.hidden_width", s.colour.hidden_width as f64),
+            (
+                "stage1.sampler.coarse_samples",
+                s.sampler.coarse_samples as f64,
+            ),
+            (
+                "stage1.sampler.max_active_samples",
+                s.sampler.max_active_samples as f64,
+            ),
+        ];
+        for (key, value) in positive {
+            if value <= 0.0 {
+                return Err(format!("{key} must be positive"));
+            }
+        }
+        if s.sampler.coarse_samples < 2 {
+            return Err("stage1.sampler.coarse_samples must be at least 2".into());
+        }
+        if s.sdf.skip_layer > s.sdf.hidden_layers {
+            return Err(format!(
+                "stage1.sdf.skip_layer {} is beyond the {} hidden layers",
+                s.sdf.skip_layer, s.sdf.hidden_layers
+            ));
+        }
+        if s.sdf.encoding == SdfEncodingKind::Hash
+            && (s.sdf.hash_levels == 0 || s.sdf.hash_start_levels == 0)
+        {
+            return Err("stage1.sdf.hash_levels and hash_start_levels must be positive".into());
+        }
+        if s.sdf.hash_finest_resolution < s.sdf.hash_base_resolution {
+            return Err("stage1.sdf.hash_finest_resolution is below hash_base_resolution".into());
+        }
+        if s.sampler.occupancy_resolution > 0
+            && (s.sampler.occupancy_update_every == 0
+                || s.checkpoint_every % s.sampler.occupancy_update_every != 0)
+        {
+            // Resuming recomputes the grid from the checkpointed SDF; that equals the uninterrupted run only
+            // when every checkpoint falls on an update step.
+            return Err("stage1.checkpoint_every must be a multiple of stage1.sampler.occupancy_update_every".into());
+        }
+        if !(s.learning_rate > 0.0 && s.grid_learning_rate > 0.0 && s.variance_learning_rate >= 0.0)
+        {
+            return Err("stage1 learning rates must be positive".into());
+        }
+        Ok(())
+    }
+}
+
+/// Recursively overwrites `base` with `user` (tables merge key by key; other values replace).
+fn merge(base: &mut toml::Table, user: toml::Table) {
+    for (key, value) in user {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(u)) => merge(b, u),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_parse_and_differ_where_the_paper_does() {
+        let fast = Config::preset("fast").unwrap();
+        let paper = Config::preset("paper").unwrap();
+        assert_eq!(fast.stage1.sdf.encoding, SdfEncodingKind::Hash);
+        assert_eq!(paper.stage1.sdf.encoding, SdfEncodingKind::Frequency);
+        assert_eq!(
+            (
+                paper.stage1.sdf.hidden_layers,
+                paper.stage1.sdf.hidden_width
+            ),
+            (8, 256)
+        );
+        assert_eq!(paper.stage1.iterations, 300_000);
+        assert_eq!(
+            paper.stage1.sampler.upsample_steps * paper.stage1.sampler.samples_per_step as u32,
+            64
+        );
+    }
+
+    #[test]
+    fn overrides_merge_and_unknown_keys_are_rejected() {
+        let c =
+            Config::from_toml("fast", Some(("my.toml", "[stage1]\niterations = 77\n"))).unwrap();
+        assert_eq!(c.stage1.iterations, 77);
+        assert_eq!(
+            c.stage1.batch_rays,
+            Config::preset("fast").unwrap().stage1.batch_rays
+        );
+        let err =
+            Config::from_toml("fast", Some(("my.toml", "[stage1]\niteratons = 77\n"))).unwrap_err();
+        let msg = err.to_string();
+        assert!(
+            msg.contains("my.toml") && msg.contains("iteratons"),
+            "{msg}"
+        );
+        let err = Config::preset("slow").unwrap_err().to_string();
+        assert!(err.contains("unknown preset `slow`"), "{err}");
+        let err =
+            Config::from_toml("fast", Some(("b.toml", "[stage1]\nbatch_rays = 0\n"))).unwrap_err();
+        assert!(
+            err.to_string().contains("batch_rays must be positive"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn resolved_config_round_trips_through_toml() {
+        let c = Config::preset("fast").unwrap();
+        let again: Config = toml::from_str(&c.to_toml()).unwrap();
+        assert_eq!(c, again);
+    }
+}
