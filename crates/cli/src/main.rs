@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Render a built-in glossy scene and run the pipeline on it.
     Demo(commands::demo::Args),
+    /// Measure kernel throughput on this machine.
+    Bench(commands::bench::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         .init();
     let result = match cli.command {
         Command::Demo(args) => commands::demo::run(args),
+        Command::Bench(args) => commands::bench::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,8 @@
 //! of activations: forward Y = X·Wᵀ (B = Wᵀ), input gradient dX = dY·W (B = W) and weight gradient dW = dYᵀ·X
 //! (A = dY read column-wise, B = X).
 
+#[cfg(target_arch = "x86_64")]
+use crate::isa::{AVX2_NR, AVX512_NR};
 use crate::real::Real;
 
 /// Operand A: element (i, k) is `data[i * row_stride + k * col_stride]`.
@@ -75,7 +77,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     let mut j = 0;
     while j + NR <= n {
         unsafe {
-            micro::<T, FMA, R, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+            micro::<T, FMA, R, NR, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
         };
         j += NR;
     }
@@ -83,7 +85,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
         while width < NR && j + width <= n {
             unsafe {
                 match w {
-                    0 => micro::<T, FMA, R, 16>(
+                    0 => micro::<T, FMA, R, NR, 16>(
                         depth,
                         a_ptr,
                         rs,
@@ -93,7 +95,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
                         c_ptr.add(j),
                         ldc,
                     ),
-                    1 => micro::<T, FMA, R, 8>(
+                    1 => micro::<T, FMA, R, NR, 8>(
                         depth,
                         a_ptr,
                         rs,
@@ -103,7 +105,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
                         c_ptr.add(j),
                         ldc,
                     ),
-                    _ => micro::<T, FMA, R, 4>(
+                    _ => micro::<T, FMA, R, NR, 4>(
                         depth,
                         a_ptr,
                         rs,
@@ -120,16 +122,17 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     }
     while j < n {
         unsafe {
-            micro::<T, FMA, R, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+            micro::<T, FMA, R, NR, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
         };
         j += 1;
     }
 }
 
-/// The register block: `R` × `W` accumulators held across the whole depth, written once at the end.
+/// The register block: `R` × `W` accumulators held across the whole depth, written once at the end (`NR` is the
+/// instruction set's main block width).
 #[inline(always)]
 #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
-unsafe fn micro<T: Real, const FMA: bool, const R: usize, const W: usize>(
+unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const W: usize>(
     depth: usize,
     a: *const T,
     a_rs: usize,
@@ -139,6 +142,21 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const W: usize>(
     c: *mut T,
     ldc: usize,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if FMA && std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>() {
+        let (a, b, c) = (a as *const f32, b as *const f32, c as *mut f32);
+        // SAFETY: T is f32; NR identifies the instruction set `isa::dispatch` verified (see its constants).
+        unsafe {
+            match (NR, W) {
+                (AVX512_NR, 32) => return x86::micro_avx512::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
+                (AVX512_NR, 16) => return x86::micro_avx512::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
+                (AVX2_NR, 16) => return x86::micro_avx2::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
+                (AVX2_NR, 8) => return x86::micro_avx2::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
+                _ => {}
+            }
+        }
+    }
+    // Portable block (f64, the baseline, and narrow tails): the compiler vectorises the inner loop.
     let mut acc = [[T::ZERO; W]; R];
     for k in 0..depth {
         let b_row = unsafe { std::ptr::read_unaligned(b.add(k * ldb) as *const [T; W]) };
@@ -154,6 +172,91 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const W: usize>(
         let c_row = unsafe { c.add(i * ldc) };
         for jj in 0..W {
             unsafe { *c_row.add(jj) += acc[i][jj] };
+        }
+    }
+}
+
+/// Explicit SIMD register blocks for f32. Written with intrinsics because with plain arrays the compiler keeps
+/// the accumulators in memory (a store per FMA, half speed).
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use std::arch::x86_64::*;
+
+    /// `R` rows × `V` zmm vectors of 16 columns.
+    #[target_feature(enable = "avx512f,avx512vl,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
+    pub unsafe fn micro_avx512<const R: usize, const V: usize>(
+        depth: usize,
+        a: *const f32,
+        a_rs: usize,
+        a_cs: usize,
+        b: *const f32,
+        ldb: usize,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        unsafe {
+            let mut acc = [[_mm512_setzero_ps(); V]; R];
+            for k in 0..depth {
+                let b_row = b.add(k * ldb);
+                let mut bv = [_mm512_setzero_ps(); V];
+                for v in 0..V {
+                    bv[v] = _mm512_loadu_ps(b_row.add(16 * v));
+                }
+                let a_col = a.add(k * a_cs);
+                for i in 0..R {
+                    let av = _mm512_set1_ps(*a_col.add(i * a_rs));
+                    for v in 0..V {
+                        acc[i][v] = _mm512_fmadd_ps(av, bv[v], acc[i][v]);
+                    }
+                }
+            }
+            for i in 0..R {
+                for v in 0..V {
+                    let p = c.add(i * ldc + 16 * v);
+                    _mm512_storeu_ps(p, _mm512_add_ps(_mm512_loadu_ps(p), acc[i][v]));
+                }
+            }
+        }
+    }
+
+    /// `R` rows × `V` ymm vectors of 8 columns.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
+    pub unsafe fn micro_avx2<const R: usize, const V: usize>(
+        depth: usize,
+        a: *const f32,
+        a_rs: usize,
+        a_cs: usize,
+        b: *const f32,
+        ldb: usize,
+        c: *mut f32,
+        ldc: usize,
+    ) {
+        unsafe {
+            let mut acc = [[_mm256_setzero_ps(); V]; R];
+            for k in 0..depth {
+                let b_row = b.add(k * ldb);
+                let mut bv = [_mm256_setzero_ps(); V];
+                for v in 0..V {
+                    bv[v] = _mm256_loadu_ps(b_row.add(8 * v));
+                }
+                let a_col = a.add(k * a_cs);
+                for i in 0..R {
+                    let av = _mm256_set1_ps(*a_col.add(i * a_rs));
+                    for v in 0..V {
+                        acc[i][v] = _mm256_fmadd_ps(av, bv[v], acc[i][v]);
+                    }
+                }
+            }
+            for i in 0..R {
+                for v in 0..V {
+                    let p = c.add(i * ldc + 8 * v);
+                    _mm256_storeu_ps(p, _mm256_add_ps(_mm256_loadu_ps(p), acc[i][v]));
+                }
+            }
         }
     }
 }

@@ -14,6 +14,7 @@ use rand::{Rng, RngExt};
 use rayon::prelude::*;
 
 use crate::error::{NnError, Result};
+use crate::isa::{ChunkKernel, dispatch};
 use crate::param::TensorView;
 use crate::real::Real;
 
@@ -71,11 +72,19 @@ impl<T> SharedMut<T> {
     }
 }
 
-/// A point's cell at one level: lowest vertex, fractional position, and d(position in cells)/d(input).
+/// A point's cell at one level: the 8 corner rows (within the level), their trilinear weights, the fractional
+/// position and d(position in cells)/d(input) per axis (zero along a clamped axis).
 struct Cell<T> {
-    vertex: [u32; 3],
+    rows: [usize; 8],
+    weights: [T; 8],
     frac: [T; 3],
     slope: [T; 3],
+}
+
+/// Corner c has offset bit d set when it lies at +1 along axis d.
+#[inline(always)]
+fn bit(c: usize, d: usize) -> usize {
+    (c >> d) & 1
 }
 
 impl HashGrid {
@@ -180,103 +189,59 @@ impl HashGrid {
         let bound = T::from_f64(self.config.bound as f64);
         let inv_width = T::ONE / (bound + bound);
         let res = T::from_f64(level.resolution as f64);
-        let mut cell = Cell {
-            vertex: [0; 3],
-            frac: [T::ZERO; 3],
-            slope: [T::ZERO; 3],
-        };
+        let mut vertex = [0u32; 3];
+        let mut frac = [T::ZERO; 3];
+        let mut slope = [T::ZERO; 3];
         for d in 0..3 {
             let u = (x[d] + bound) * inv_width;
             let inside = u >= T::ZERO && u <= T::ONE;
             let pos = u.max(T::ZERO).min(T::ONE) * res;
-            let i = pos.floor().min(res - T::ONE);
-            cell.vertex[d] = i.to_f64() as u32;
-            cell.frac[d] = pos - i;
-            cell.slope[d] = if inside { res * inv_width } else { T::ZERO };
+            // pos ≥ 0, so truncation is floor; the top face belongs to the last cell.
+            let i = (pos.to_f64() as u32).min(level.resolution - 1);
+            vertex[d] = i;
+            frac[d] = pos - T::from_f64(i as f64);
+            slope[d] = if inside { res * inv_width } else { T::ZERO };
         }
-        cell
-    }
-
-    /// Table row (within the level) of the cell corner `corner` (bit d set: +1 along axis d).
-    #[inline(always)]
-    fn corner_row(&self, level: &Level, vertex: [u32; 3], corner: usize) -> usize {
-        let v = [0, 1, 2].map(|d| vertex[d] + ((corner >> d) & 1) as u32);
-        if level.dense {
+        let rows = if level.dense {
             let side = level.resolution as usize + 1;
-            v[0] as usize + side * (v[1] as usize + side * v[2] as usize)
+            let base = vertex[0] as usize + side * (vertex[1] as usize + side * vertex[2] as usize);
+            std::array::from_fn(|c| base + bit(c, 0) + side * (bit(c, 1) + side * bit(c, 2)))
         } else {
-            let h = v[0].wrapping_mul(HASH_PRIMES[0])
-                ^ v[1].wrapping_mul(HASH_PRIMES[1])
-                ^ v[2].wrapping_mul(HASH_PRIMES[2]);
-            (h as usize) & (level.rows - 1)
-        }
+            let hashed = |d: usize, step: usize| (vertex[d] + step as u32).wrapping_mul(HASH_PRIMES[d]);
+            let mask = level.rows - 1;
+            std::array::from_fn(|c| (hashed(0, bit(c, 0)) ^ hashed(1, bit(c, 1)) ^ hashed(2, bit(c, 2))) as usize & mask)
+        };
+        let axis = |d: usize, c: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
+        let weights = std::array::from_fn(|c| axis(0, c) * axis(1, c) * axis(2, c));
+        Cell { rows, weights, frac, slope }
     }
 
-    /// Trilinear weight of `corner`, and its derivatives w.r.t. the three fractional coordinates.
+    /// Derivatives of corner `c`'s trilinear weight w.r.t. the three fractional coordinates.
     #[inline(always)]
-    fn corner_weight<T: Real>(frac: &[T; 3], corner: usize) -> (T, [T; 3]) {
-        let mut w = [T::ZERO; 3];
-        let mut dw = [T::ZERO; 3];
-        for d in 0..3 {
-            if (corner >> d) & 1 == 1 {
-                w[d] = frac[d];
-                dw[d] = T::ONE;
-            } else {
-                w[d] = T::ONE - frac[d];
-                dw[d] = -T::ONE;
-            }
-        }
-        (
-            w[0] * w[1] * w[2],
-            [
-                dw[0] * w[1] * w[2],
-                w[0] * dw[1] * w[2],
-                w[0] * w[1] * dw[2],
-            ],
-        )
+    fn weight_gradient<T: Real>(frac: &[T; 3], c: usize) -> [T; 3] {
+        let axis = |d: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
+        let sign = |d: usize| if bit(c, d) == 1 { T::ONE } else { -T::ONE };
+        [sign(0) * axis(1) * axis(2), axis(0) * sign(1) * axis(2), axis(0) * axis(1) * sign(2)]
     }
 
     fn check_lengths<T>(&self, table: &[T], positions: &[T], per_point: &[T]) -> usize {
         let n = positions.len() / 3;
-        assert_eq!(
-            positions.len(),
-            n * 3,
-            "hash grid: positions must be points × 3"
-        );
+        assert_eq!(positions.len(), n * 3, "hash grid: positions must be points × 3");
         assert_eq!(table.len(), self.table_len(), "hash grid: table length");
-        assert_eq!(
-            per_point.len(),
-            n * self.output_dim(),
-            "hash grid: output length"
-        );
+        assert_eq!(per_point.len(), n * self.output_dim(), "hash grid: output length");
         n
     }
 
     /// Encodes `positions` (`points × 3`) into `output` (`points × L·F`).
     pub fn forward<T: Real>(&self, table: &[T], positions: &[T], output: &mut [T]) {
         self.check_lengths(table, positions, output);
-        let (f, width) = (self.config.features_per_level, self.output_dim());
-        output
-            .par_chunks_mut(CHUNK_POINTS * width)
-            .zip(positions.par_chunks(CHUNK_POINTS * 3))
-            .for_each(|(out, xs)| {
-                out.iter_mut().for_each(|v| *v = T::ZERO);
-                for (l, level) in self.levels.iter().enumerate().take(self.active_levels) {
-                    let level_table =
-                        &table[level.first_row * f..(level.first_row + level.rows) * f];
-                    for (o, x) in out.chunks_exact_mut(width).zip(xs.chunks_exact(3)) {
-                        let cell = self.cell(level, x);
-                        let o = &mut o[l * f..(l + 1) * f];
-                        for corner in 0..8 {
-                            let (w, _) = Self::corner_weight(&cell.frac, corner);
-                            let row = self.corner_row(level, cell.vertex, corner);
-                            for (ov, tv) in o.iter_mut().zip(&level_table[row * f..(row + 1) * f]) {
-                                *ov += w * *tv;
-                            }
-                        }
-                    }
-                }
-            });
+        let width = self.output_dim();
+        // One large block per thread: each level's table is then visited by many points in a row, so its rows
+        // are reused from L2 instead of every level's table streaming through the cache for each small chunk.
+        let block = positions.len().div_ceil(3 * rayon::current_num_threads()).max(CHUNK_POINTS);
+        output.par_chunks_mut(block * width).zip(positions.par_chunks(block * 3)).for_each(|(out, xs)| {
+            dispatch(&mut ForwardChunk { grid: self, table, xs, out })
+        });
     }
 
     /// Adds the table gradient for `d_output` into `table_grad` and flags the touched rows; if given, overwrites
@@ -290,102 +255,127 @@ impl HashGrid {
         touched: Option<&mut [u8]>,
         d_positions: Option<&mut [T]>,
     ) {
-        let n = self.check_lengths(table, positions, d_output);
-        assert_eq!(
-            table_grad.len(),
-            self.table_len(),
-            "hash grid: table gradient length"
-        );
-        let (f, width) = (self.config.features_per_level, self.output_dim());
-        let touched_len = touched.as_ref().map(|t| t.len());
-        if let Some(len) = touched_len {
-            assert_eq!(
-                len, self.rows,
-                "hash grid: touched flags must have one entry per row"
-            );
+        self.check_lengths(table, positions, d_output);
+        assert_eq!(table_grad.len(), self.table_len(), "hash grid: table gradient length");
+        if let Some(t) = &touched {
+            assert_eq!(t.len(), self.rows, "hash grid: touched flags must have one entry per row");
         }
+        let f = self.config.features_per_level;
         let grad_ptr = SharedMut(table_grad.as_mut_ptr());
         let touched_ptr = touched.map(|t| SharedMut(t.as_mut_ptr()));
-        self.levels[..self.active_levels]
-            .par_iter()
-            .enumerate()
-            .for_each(|(l, level)| {
-                // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
-                let grad = unsafe {
-                    std::slice::from_raw_parts_mut(
-                        grad_ptr.get().add(level.first_row * f),
-                        level.rows * f,
-                    )
-                };
-                let mut flags = touched_ptr.map(|p| unsafe {
-                    std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows)
-                });
-                for p in 0..n {
-                    let cell = self.cell(level, &positions[p * 3..p * 3 + 3]);
-                    let g = &d_output[p * width + l * f..p * width + (l + 1) * f];
-                    for corner in 0..8 {
-                        let (w, _) = Self::corner_weight(&cell.frac, corner);
-                        let row = self.corner_row(level, cell.vertex, corner);
-                        for (gv, dv) in grad[row * f..(row + 1) * f].iter_mut().zip(g) {
-                            *gv += w * *dv;
-                        }
-                        if let Some(flags) = flags.as_deref_mut() {
-                            flags[row] = 1;
-                        }
-                    }
-                }
-            });
+        self.levels[..self.active_levels].par_iter().enumerate().for_each(|(l, level)| {
+            // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
+            let grad =
+                unsafe { std::slice::from_raw_parts_mut(grad_ptr.get().add(level.first_row * f), level.rows * f) };
+            let flags = touched_ptr
+                .map(|p| unsafe { std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows) });
+            dispatch(&mut TableGradLevel { grid: self, l, positions, d_output, grad, flags });
+        });
         if let Some(dx) = d_positions {
-            assert_eq!(dx.len(), n * 3, "hash grid: position gradient length");
-            self.position_gradient(table, positions, d_output, dx);
+            assert_eq!(dx.len(), positions.len(), "hash grid: position gradient length");
+            let width = self.output_dim();
+            dx.par_chunks_mut(CHUNK_POINTS * 3)
+                .zip(positions.par_chunks(CHUNK_POINTS * 3).zip(d_output.par_chunks(CHUNK_POINTS * width)))
+                .for_each(|(dx, (xs, gs))| dispatch(&mut PositionGradChunk { grid: self, table, xs, gs, dx }));
         }
     }
+}
 
-    /// d_positions = Σ_levels Σ_corners (∂w/∂x)·⟨table row, upstream gradient⟩.
-    fn position_gradient<T: Real>(
-        &self,
-        table: &[T],
-        positions: &[T],
-        d_output: &[T],
-        d_positions: &mut [T],
-    ) {
-        let (f, width) = (self.config.features_per_level, self.output_dim());
-        d_positions
-            .par_chunks_mut(CHUNK_POINTS * 3)
-            .zip(
-                positions
-                    .par_chunks(CHUNK_POINTS * 3)
-                    .zip(d_output.par_chunks(CHUNK_POINTS * width)),
-            )
-            .for_each(|(dx, (xs, gs))| {
-                dx.iter_mut().for_each(|v| *v = T::ZERO);
-                for (l, level) in self.levels.iter().enumerate().take(self.active_levels) {
-                    let level_table =
-                        &table[level.first_row * f..(level.first_row + level.rows) * f];
-                    for ((d, x), g) in dx
-                        .chunks_exact_mut(3)
-                        .zip(xs.chunks_exact(3))
-                        .zip(gs.chunks_exact(width))
-                    {
-                        let cell = self.cell(level, x);
-                        let g = &g[l * f..(l + 1) * f];
-                        let mut d_frac = [T::ZERO; 3];
-                        for corner in 0..8 {
-                            let (_, dw) = Self::corner_weight(&cell.frac, corner);
-                            let row = self.corner_row(level, cell.vertex, corner);
-                            let mut dot = T::ZERO;
-                            for (tv, gv) in level_table[row * f..(row + 1) * f].iter().zip(g) {
-                                dot += *tv * *gv;
-                            }
-                            for a in 0..3 {
-                                d_frac[a] += dw[a] * dot;
-                            }
-                        }
-                        for a in 0..3 {
-                            d[a] += d_frac[a] * cell.slope[a];
-                        }
+/// Forward of one chunk of points, level after level (one level's table stays hot in cache).
+struct ForwardChunk<'a, T> {
+    grid: &'a HashGrid,
+    table: &'a [T],
+    xs: &'a [T],
+    out: &'a mut [T],
+}
+
+impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
+    #[inline(always)]
+    fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        let grid = self.grid;
+        let (f, width) = (grid.config.features_per_level, grid.output_dim());
+        self.out.iter_mut().for_each(|v| *v = T::ZERO);
+        for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
+            let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
+            for (o, x) in self.out.chunks_exact_mut(width).zip(self.xs.chunks_exact(3)) {
+                let cell = grid.cell(level, x);
+                let o = &mut o[l * f..(l + 1) * f];
+                for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
+                    for (ov, tv) in o.iter_mut().zip(&level_table[row * f..(row + 1) * f]) {
+                        *ov = w.mul_add_opt::<FMA>(*tv, *ov);
                     }
                 }
-            });
+            }
+        }
+    }
+}
+
+/// Table gradient of one level over all points, in point order.
+struct TableGradLevel<'a, T> {
+    grid: &'a HashGrid,
+    l: usize,
+    positions: &'a [T],
+    d_output: &'a [T],
+    grad: &'a mut [T],
+    flags: Option<&'a mut [u8]>,
+}
+
+impl<T: Real> ChunkKernel for TableGradLevel<'_, T> {
+    #[inline(always)]
+    fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        let grid = self.grid;
+        let (f, width, l) = (grid.config.features_per_level, grid.output_dim(), self.l);
+        let level = &grid.levels[l];
+        for (x, g) in self.positions.chunks_exact(3).zip(self.d_output.chunks_exact(width)) {
+            let cell = grid.cell(level, x);
+            let g = &g[l * f..(l + 1) * f];
+            for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
+                for (gv, dv) in self.grad[row * f..(row + 1) * f].iter_mut().zip(g) {
+                    *gv = w.mul_add_opt::<FMA>(*dv, *gv);
+                }
+            }
+            if let Some(flags) = self.flags.as_deref_mut() {
+                cell.rows.iter().for_each(|&row| flags[row] = 1);
+            }
+        }
+    }
+}
+
+/// Position gradient of one chunk: Σ_levels Σ_corners (∂w/∂x)·⟨table row, upstream gradient⟩.
+struct PositionGradChunk<'a, T> {
+    grid: &'a HashGrid,
+    table: &'a [T],
+    xs: &'a [T],
+    gs: &'a [T],
+    dx: &'a mut [T],
+}
+
+impl<T: Real> ChunkKernel for PositionGradChunk<'_, T> {
+    #[inline(always)]
+    fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        let grid = self.grid;
+        let (f, width) = (grid.config.features_per_level, grid.output_dim());
+        self.dx.iter_mut().for_each(|v| *v = T::ZERO);
+        for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
+            let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
+            for ((d, x), g) in self.dx.chunks_exact_mut(3).zip(self.xs.chunks_exact(3)).zip(self.gs.chunks_exact(width)) {
+                let cell = grid.cell(level, x);
+                let g = &g[l * f..(l + 1) * f];
+                let mut d_frac = [T::ZERO; 3];
+                for (corner, &row) in cell.rows.iter().enumerate() {
+                    let dw = HashGrid::weight_gradient(&cell.frac, corner);
+                    let mut dot = T::ZERO;
+                    for (tv, gv) in level_table[row * f..(row + 1) * f].iter().zip(g) {
+                        dot += *tv * *gv;
+                    }
+                    for a in 0..3 {
+                        d_frac[a] += dw[a] * dot;
+                    }
+                }
+                for a in 0..3 {
+                    d[a] += d_frac[a] * cell.slope[a];
+                }
+            }
+        }
     }
 }

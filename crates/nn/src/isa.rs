@@ -78,18 +78,23 @@ pub fn dispatch<K: ChunkKernel>(kernel: &mut K) {
     }
 }
 
+/// Register-block width of the AVX-512 path; `gemm` recognises the instruction set by it.
+pub const AVX512_NR: usize = 32;
+/// Register-block width of the AVX2 path.
+pub const AVX2_NR: usize = 16;
+
 /// 8 rows × 32 columns = 16 zmm accumulators of the 32 registers.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512vl,avx512bw,avx512dq,avx2,fma")]
 unsafe fn run_avx512<K: ChunkKernel>(kernel: &mut K) {
-    kernel.run::<true, 8, 32>();
+    kernel.run::<true, 8, AVX512_NR>();
 }
 
 /// 6 rows × 16 columns = 12 ymm accumulators of the 16 registers.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn run_avx2<K: ChunkKernel>(kernel: &mut K) {
-    kernel.run::<true, 6, 16>();
+    kernel.run::<true, 6, AVX2_NR>();
 }
 
 /// SSE2: 4 × 8 = 8 xmm accumulators; NEON (which has FMA): 8 × 8 = 16 of 32 registers.
