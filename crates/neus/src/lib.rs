@@ -2,6 +2,7 @@
 
 pub mod config;
 pub mod error;
+pub mod field;
 pub mod occupancy;
 pub mod render;
 pub mod stencil;

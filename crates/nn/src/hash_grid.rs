@@ -207,28 +207,60 @@ impl HashGrid {
             let base = vertex[0] as usize + side * (vertex[1] as usize + side * vertex[2] as usize);
             std::array::from_fn(|c| base + bit(c, 0) + side * (bit(c, 1) + side * bit(c, 2)))
         } else {
-            let hashed = |d: usize, step: usize| (vertex[d] + step as u32).wrapping_mul(HASH_PRIMES[d]);
+            let hashed =
+                |d: usize, step: usize| (vertex[d] + step as u32).wrapping_mul(HASH_PRIMES[d]);
             let mask = level.rows - 1;
-            std::array::from_fn(|c| (hashed(0, bit(c, 0)) ^ hashed(1, bit(c, 1)) ^ hashed(2, bit(c, 2))) as usize & mask)
+            std::array::from_fn(|c| {
+                (hashed(0, bit(c, 0)) ^ hashed(1, bit(c, 1)) ^ hashed(2, bit(c, 2))) as usize & mask
+            })
         };
-        let axis = |d: usize, c: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
+        let axis = |d: usize, c: usize| {
+            if bit(c, d) == 1 {
+                frac[d]
+            } else {
+                T::ONE - frac[d]
+            }
+        };
         let weights = std::array::from_fn(|c| axis(0, c) * axis(1, c) * axis(2, c));
-        Cell { rows, weights, frac, slope }
+        Cell {
+            rows,
+            weights,
+            frac,
+            slope,
+        }
     }
 
     /// Derivatives of corner `c`'s trilinear weight w.r.t. the three fractional coordinates.
     #[inline(always)]
     fn weight_gradient<T: Real>(frac: &[T; 3], c: usize) -> [T; 3] {
-        let axis = |d: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
+        let axis = |d: usize| {
+            if bit(c, d) == 1 {
+                frac[d]
+            } else {
+                T::ONE - frac[d]
+            }
+        };
         let sign = |d: usize| if bit(c, d) == 1 { T::ONE } else { -T::ONE };
-        [sign(0) * axis(1) * axis(2), axis(0) * sign(1) * axis(2), axis(0) * axis(1) * sign(2)]
+        [
+            sign(0) * axis(1) * axis(2),
+            axis(0) * sign(1) * axis(2),
+            axis(0) * axis(1) * sign(2),
+        ]
     }
 
     fn check_lengths<T>(&self, table: &[T], positions: &[T], per_point: &[T]) -> usize {
         let n = positions.len() / 3;
-        assert_eq!(positions.len(), n * 3, "hash grid: positions must be points × 3");
+        assert_eq!(
+            positions.len(),
+            n * 3,
+            "hash grid: positions must be points × 3"
+        );
         assert_eq!(table.len(), self.table_len(), "hash grid: table length");
-        assert_eq!(per_point.len(), n * self.output_dim(), "hash grid: output length");
+        assert_eq!(
+            per_point.len(),
+            n * self.output_dim(),
+            "hash grid: output length"
+        );
         n
     }
 
@@ -238,10 +270,21 @@ impl HashGrid {
         let width = self.output_dim();
         // One large block per thread: each level's table is then visited by many points in a row, so its rows
         // are reused from L2 instead of every level's table streaming through the cache for each small chunk.
-        let block = positions.len().div_ceil(3 * rayon::current_num_threads()).max(CHUNK_POINTS);
-        output.par_chunks_mut(block * width).zip(positions.par_chunks(block * 3)).for_each(|(out, xs)| {
-            dispatch(&mut ForwardChunk { grid: self, table, xs, out })
-        });
+        let block = positions
+            .len()
+            .div_ceil(3 * rayon::current_num_threads())
+            .max(CHUNK_POINTS);
+        output
+            .par_chunks_mut(block * width)
+            .zip(positions.par_chunks(block * 3))
+            .for_each(|(out, xs)| {
+                dispatch(&mut ForwardChunk {
+                    grid: self,
+                    table,
+                    xs,
+                    out,
+                })
+            });
     }
 
     /// Adds the table gradient for `d_output` into `table_grad` and flags the touched rows; if given, overwrites
@@ -256,27 +299,66 @@ impl HashGrid {
         d_positions: Option<&mut [T]>,
     ) {
         self.check_lengths(table, positions, d_output);
-        assert_eq!(table_grad.len(), self.table_len(), "hash grid: table gradient length");
+        assert_eq!(
+            table_grad.len(),
+            self.table_len(),
+            "hash grid: table gradient length"
+        );
         if let Some(t) = &touched {
-            assert_eq!(t.len(), self.rows, "hash grid: touched flags must have one entry per row");
+            assert_eq!(
+                t.len(),
+                self.rows,
+                "hash grid: touched flags must have one entry per row"
+            );
         }
         let f = self.config.features_per_level;
         let grad_ptr = SharedMut(table_grad.as_mut_ptr());
         let touched_ptr = touched.map(|t| SharedMut(t.as_mut_ptr()));
-        self.levels[..self.active_levels].par_iter().enumerate().for_each(|(l, level)| {
-            // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
-            let grad =
-                unsafe { std::slice::from_raw_parts_mut(grad_ptr.get().add(level.first_row * f), level.rows * f) };
-            let flags = touched_ptr
-                .map(|p| unsafe { std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows) });
-            dispatch(&mut TableGradLevel { grid: self, l, positions, d_output, grad, flags });
-        });
+        self.levels[..self.active_levels]
+            .par_iter()
+            .enumerate()
+            .for_each(|(l, level)| {
+                // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
+                let grad = unsafe {
+                    std::slice::from_raw_parts_mut(
+                        grad_ptr.get().add(level.first_row * f),
+                        level.rows * f,
+                    )
+                };
+                let flags = touched_ptr.map(|p| unsafe {
+                    std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows)
+                });
+                dispatch(&mut TableGradLevel {
+                    grid: self,
+                    l,
+                    positions,
+                    d_output,
+                    grad,
+                    flags,
+                });
+            });
         if let Some(dx) = d_positions {
-            assert_eq!(dx.len(), positions.len(), "hash grid: position gradient length");
+            assert_eq!(
+                dx.len(),
+                positions.len(),
+                "hash grid: position gradient length"
+            );
             let width = self.output_dim();
             dx.par_chunks_mut(CHUNK_POINTS * 3)
-                .zip(positions.par_chunks(CHUNK_POINTS * 3).zip(d_output.par_chunks(CHUNK_POINTS * width)))
-                .for_each(|(dx, (xs, gs))| dispatch(&mut PositionGradChunk { grid: self, table, xs, gs, dx }));
+                .zip(
+                    positions
+                        .par_chunks(CHUNK_POINTS * 3)
+                        .zip(d_output.par_chunks(CHUNK_POINTS * width)),
+                )
+                .for_each(|(dx, (xs, gs))| {
+                    dispatch(&mut PositionGradChunk {
+                        grid: self,
+                        table,
+                        xs,
+                        gs,
+                        dx,
+                    })
+                });
         }
     }
 }
@@ -297,7 +379,11 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
         self.out.iter_mut().for_each(|v| *v = T::ZERO);
         for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
             let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
-            for (o, x) in self.out.chunks_exact_mut(width).zip(self.xs.chunks_exact(3)) {
+            for (o, x) in self
+                .out
+                .chunks_exact_mut(width)
+                .zip(self.xs.chunks_exact(3))
+            {
                 let cell = grid.cell(level, x);
                 let o = &mut o[l * f..(l + 1) * f];
                 for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
@@ -326,7 +412,11 @@ impl<T: Real> ChunkKernel for TableGradLevel<'_, T> {
         let grid = self.grid;
         let (f, width, l) = (grid.config.features_per_level, grid.output_dim(), self.l);
         let level = &grid.levels[l];
-        for (x, g) in self.positions.chunks_exact(3).zip(self.d_output.chunks_exact(width)) {
+        for (x, g) in self
+            .positions
+            .chunks_exact(3)
+            .zip(self.d_output.chunks_exact(width))
+        {
             let cell = grid.cell(level, x);
             let g = &g[l * f..(l + 1) * f];
             for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
@@ -358,7 +448,12 @@ impl<T: Real> ChunkKernel for PositionGradChunk<'_, T> {
         self.dx.iter_mut().for_each(|v| *v = T::ZERO);
         for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
             let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
-            for ((d, x), g) in self.dx.chunks_exact_mut(3).zip(self.xs.chunks_exact(3)).zip(self.gs.chunks_exact(width)) {
+            for ((d, x), g) in self
+                .dx
+                .chunks_exact_mut(3)
+                .zip(self.xs.chunks_exact(3))
+                .zip(self.gs.chunks_exact(width))
+            {
                 let cell = grid.cell(level, x);
                 let g = &g[l * f..(l + 1) * f];
                 let mut d_frac = [T::ZERO; 3];

@@ -1,0 +1,360 @@
+//! The colour heads of stage 1 (METHOD.md §1.3–1.4), evaluated on the samples that matter.
+//!
+//! * volume colour c_vol: [x, γ(d), g, z] → hidden ReLU layers → 3, sigmoid (the NeuS/IDR colour net);
+//! * diffuse c_d: [x, γ(g), z] → hidden ReLU layers → 3, sigmoid (linear-space diffuse colour);
+//! * specular c_s: [g, x, γ(ω_r), z] → hidden ReLU layers → 1, sigmoid, replicated to grey.
+//!
+//! g is the raw (unnormalised) SDF gradient, z the SDF feature vector, d the ray direction and ω_r the reflection
+//! of −d about n̂ = g/|g|. Gradients flow back to g (so to the SDF through the finite-difference stencil) and to z.
+
+use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
+use rand::Rng;
+
+use super::reflect::{reflect_backward, reflect_forward};
+use crate::config::ColourConfig;
+use crate::error::{NeusError, Result};
+
+/// The three heads' shapes and where their parameters are.
+#[derive(Clone, Debug)]
+pub struct ColourHeads {
+    encoding: FrequencyEncoding,
+    volume: Mlp,
+    diffuse: Mlp,
+    specular: Mlp,
+    feature_dim: usize,
+    params: [usize; 3],
+}
+
+/// Outputs for a batch of points (row-major).
+#[derive(Debug, Default)]
+pub struct HeadOutputs {
+    /// Volume colour, `n × 3`.
+    pub volume: Vec<f32>,
+    /// Diffuse colour (linear), `n × 3`.
+    pub diffuse: Vec<f32>,
+    /// Specular intensity (grey), `n`.
+    pub specular: Vec<f32>,
+}
+
+/// Buffers of one head pass, reused across steps.
+#[derive(Debug, Default)]
+pub struct HeadWorkspace {
+    enc_d: Vec<f32>,
+    enc_g: Vec<f32>,
+    enc_r: Vec<f32>,
+    omega: Vec<f32>,
+    vol_in: Vec<f32>,
+    diff_in: Vec<f32>,
+    spec_in: Vec<f32>,
+    d_in: Vec<f32>,
+    d_enc: Vec<f32>,
+    d_dir: Vec<f32>,
+    vol_ws: MlpWorkspace<f32>,
+    diff_ws: MlpWorkspace<f32>,
+    spec_ws: MlpWorkspace<f32>,
+    surface: bool,
+}
+
+impl ColourHeads {
+    /// Builds the heads for features of width `feature_dim` and appends their parameters to `params`.
+    pub fn new(
+        config: &ColourConfig,
+        feature_dim: usize,
+        weight_norm_volume: bool,
+        lr: f32,
+        params: &mut Vec<Parameter>,
+        rng: &mut impl Rng,
+    ) -> Result<Self> {
+        let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.colour: {e}"));
+        let encoding = FrequencyEncoding::new(3, config.direction_levels).map_err(nn_err)?;
+        let e = encoding.output_dim();
+        let make = |input: usize, output: usize, weight_norm: bool| {
+            let mut widths = vec![config.hidden_width; config.hidden_layers];
+            widths.push(output);
+            Mlp::new(MlpConfig {
+                input_dim: input,
+                layer_widths: widths,
+                hidden_activation: Activation::Relu,
+                output_activation: Activation::Sigmoid,
+                skip_layer: None,
+                weight_norm,
+            })
+            .map_err(nn_err)
+        };
+        let volume = make(3 + e + 3 + feature_dim, 3, weight_norm_volume)?;
+        let diffuse = make(3 + e + feature_dim, 3, false)?;
+        let specular = make(3 + 3 + e + feature_dim, 1, false)?;
+        let mut indices = [0; 3];
+        for (slot, (name, mlp)) in [
+            ("colour.volume", &volume),
+            ("colour.diffuse", &diffuse),
+            ("colour.specular", &specular),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let weights = mlp.init_params(MlpInit::Default, rng);
+            params.push(Parameter::dense(name, weights, mlp.tensor_views(), lr));
+            indices[slot] = params.len() - 1;
+        }
+        Ok(Self {
+            encoding,
+            volume,
+            diffuse,
+            specular,
+            feature_dim,
+            params: indices,
+        })
+    }
+
+    /// Evaluates the heads at `n` points with positions `x`, ray directions `d`, SDF gradients `g` (all `n × 3`)
+    /// and features `z` (`n × feature_dim`). With `surface` false only the volume colour is computed.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        d: &[f32],
+        g: &[f32],
+        z: &[f32],
+        surface: bool,
+        out: &mut HeadOutputs,
+        ws: &mut HeadWorkspace,
+    ) {
+        let n = x.len() / 3;
+        let (e, f) = (self.encoding.output_dim(), self.feature_dim);
+        ws.surface = surface;
+        ws.enc_d.resize(n * e, 0.0);
+        self.encoding.forward(d, &mut ws.enc_d);
+        ws.vol_in.resize(n * (3 + e + 3 + f), 0.0);
+        for i in 0..n {
+            let row = &mut ws.vol_in[i * (6 + e + f)..(i + 1) * (6 + e + f)];
+            row[..3].copy_from_slice(&x[3 * i..3 * i + 3]);
+            row[3..3 + e].copy_from_slice(&ws.enc_d[i * e..(i + 1) * e]);
+            row[3 + e..6 + e].copy_from_slice(&g[3 * i..3 * i + 3]);
+            row[6 + e..].copy_from_slice(&z[i * f..(i + 1) * f]);
+        }
+        out.volume.resize(n * 3, 0.0);
+        self.volume.forward(
+            &params[self.params[0]].data,
+            &ws.vol_in,
+            &mut out.volume,
+            &mut ws.vol_ws,
+        );
+        if !surface {
+            return;
+        }
+        ws.enc_g.resize(n * e, 0.0);
+        self.encoding.forward(g, &mut ws.enc_g);
+        ws.omega.resize(n * 3, 0.0);
+        for i in 0..n {
+            let r = reflect_forward(triple(d, i), triple(g, i));
+            ws.omega[3 * i..3 * i + 3].copy_from_slice(&r);
+        }
+        ws.enc_r.resize(n * e, 0.0);
+        self.encoding.forward(&ws.omega, &mut ws.enc_r);
+        ws.diff_in.resize(n * (3 + e + f), 0.0);
+        ws.spec_in.resize(n * (6 + e + f), 0.0);
+        for i in 0..n {
+            let row = &mut ws.diff_in[i * (3 + e + f)..(i + 1) * (3 + e + f)];
+            row[..3].copy_from_slice(&x[3 * i..3 * i + 3]);
+            row[3..3 + e].copy_from_slice(&ws.enc_g[i * e..(i + 1) * e]);
+            row[3 + e..].copy_from_slice(&z[i * f..(i + 1) * f]);
+            let row = &mut ws.spec_in[i * (6 + e + f)..(i + 1) * (6 + e + f)];
+            row[..3].copy_from_slice(&g[3 * i..3 * i + 3]);
+            row[3..6].copy_from_slice(&x[3 * i..3 * i + 3]);
+            row[6..6 + e].copy_from_slice(&ws.enc_r[i * e..(i + 1) * e]);
+            row[6 + e..].copy_from_slice(&z[i * f..(i + 1) * f]);
+        }
+        out.diffuse.resize(n * 3, 0.0);
+        out.specular.resize(n, 0.0);
+        self.diffuse.forward(
+            &params[self.params[1]].data,
+            &ws.diff_in,
+            &mut out.diffuse,
+            &mut ws.diff_ws,
+        );
+        self.specular.forward(
+            &params[self.params[2]].data,
+            &ws.spec_in,
+            &mut out.specular,
+            &mut ws.spec_ws,
+        );
+    }
+
+    /// Back-propagates output gradients through the last [`Self::forward`], accumulating parameter gradients and
+    /// adding ∂L/∂g into `d_g` (`n × 3`) and ∂L/∂z into `d_z` (`n × feature_dim`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward(
+        &self,
+        params: &mut [Parameter],
+        d: &[f32],
+        g: &[f32],
+        d_volume: &[f32],
+        d_diffuse: &[f32],
+        d_specular: &[f32],
+        d_g: &mut [f32],
+        d_z: &mut [f32],
+        ws: &mut HeadWorkspace,
+    ) {
+        let n = d.len() / 3;
+        let (e, f) = (self.encoding.output_dim(), self.feature_dim);
+        let width = 6 + e + f;
+        ws.d_in.resize(n * width, 0.0);
+        {
+            let p = params[self.params[0]].split();
+            self.volume.backward(
+                p.data,
+                &ws.vol_in,
+                d_volume,
+                p.grad,
+                Some(&mut ws.d_in[..n * width]),
+                &mut ws.vol_ws,
+            );
+        }
+        for i in 0..n {
+            let row = &ws.d_in[i * width..(i + 1) * width];
+            add(&mut d_g[3 * i..3 * i + 3], &row[3 + e..6 + e]);
+            add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
+        }
+        if !ws.surface {
+            return;
+        }
+        // Diffuse: [x, γ(g), z].
+        let width = 3 + e + f;
+        ws.d_in.resize(n * width.max(6 + e + f), 0.0);
+        {
+            let p = params[self.params[1]].split();
+            self.diffuse.backward(
+                p.data,
+                &ws.diff_in,
+                d_diffuse,
+                p.grad,
+                Some(&mut ws.d_in[..n * width]),
+                &mut ws.diff_ws,
+            );
+        }
+        ws.d_enc.resize(n * e, 0.0);
+        ws.d_dir.resize(n * 3, 0.0);
+        for i in 0..n {
+            let row = &ws.d_in[i * width..(i + 1) * width];
+            ws.d_enc[i * e..(i + 1) * e].copy_from_slice(&row[3..3 + e]);
+            add(&mut d_z[i * f..(i + 1) * f], &row[3 + e..]);
+        }
+        self.encoding.backward(&ws.enc_g, &ws.d_enc, &mut ws.d_dir);
+        add(d_g, &ws.d_dir);
+        // Specular: [g, x, γ(ω_r), z].
+        let width = 6 + e + f;
+        {
+            let p = params[self.params[2]].split();
+            self.specular.backward(
+                p.data,
+                &ws.spec_in,
+                d_specular,
+                p.grad,
+                Some(&mut ws.d_in[..n * width]),
+                &mut ws.spec_ws,
+            );
+        }
+        for i in 0..n {
+            let row = &ws.d_in[i * width..(i + 1) * width];
+            add(&mut d_g[3 * i..3 * i + 3], &row[..3]);
+            ws.d_enc[i * e..(i + 1) * e].copy_from_slice(&row[6..6 + e]);
+            add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
+        }
+        self.encoding.backward(&ws.enc_r, &ws.d_enc, &mut ws.d_dir);
+        for i in 0..n {
+            let dg = reflect_backward(triple(d, i), triple(g, i), triple(&ws.d_dir, i));
+            add(&mut d_g[3 * i..3 * i + 3], &dg);
+        }
+    }
+}
+
+#[inline]
+fn triple(v: &[f32], i: usize) -> [f32; 3] {
+    [v[3 * i], v[3 * i + 1], v[3 * i + 2]]
+}
+
+#[inline]
+fn add(into: &mut [f32], from: &[f32]) {
+    for (a, b) in into.iter_mut().zip(from) {
+        *a += b;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+    use rand::SeedableRng;
+
+    #[test]
+    fn gradients_to_g_and_z_match_finite_differences() {
+        let config = Config::preset("fast").unwrap();
+        let mut params = Vec::new();
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
+        let heads =
+            ColourHeads::new(&config.stage1.colour, 4, false, 1e-3, &mut params, &mut rng).unwrap();
+        let n = 3;
+        let x: Vec<f32> = (0..3 * n).map(|i| 0.1 * i as f32 - 0.3).collect();
+        let d: Vec<f32> = [0.0f32, 0.0, -1.0, 0.6, 0.0, -0.8, 0.0, 0.6, 0.8].to_vec();
+        let g: Vec<f32> = (0..3 * n)
+            .map(|i| 0.3 + 0.17 * ((i * 5) % 7) as f32)
+            .collect();
+        let z: Vec<f32> = (0..4 * n).map(|i| 0.05 * i as f32 - 0.2).collect();
+        let wv: Vec<f32> = (0..3 * n).map(|i| 1.0 - 0.3 * (i % 4) as f32).collect();
+        let wd: Vec<f32> = (0..3 * n).map(|i| 0.5 - 0.2 * (i % 3) as f32).collect();
+        let ws_: Vec<f32> = (0..n).map(|i| 0.8 - 0.5 * i as f32).collect();
+        let loss = |g: &[f32], z: &[f32]| {
+            let mut out = HeadOutputs::default();
+            heads.forward(
+                &params,
+                &x,
+                &d,
+                g,
+                z,
+                true,
+                &mut out,
+                &mut HeadWorkspace::default(),
+            );
+            let dot = |a: &[f32], b: &[f32]| {
+                a.iter()
+                    .zip(b)
+                    .map(|(p, q)| *p as f64 * *q as f64)
+                    .sum::<f64>()
+            };
+            dot(&out.volume, &wv) + dot(&out.diffuse, &wd) + dot(&out.specular, &ws_)
+        };
+        let mut ws = HeadWorkspace::default();
+        let mut out = HeadOutputs::default();
+        heads.forward(&params, &x, &d, &g, &z, true, &mut out, &mut ws);
+        let (mut d_g, mut d_z) = (vec![0.0; 3 * n], vec![0.0; 4 * n]);
+        let mut grads = params.clone();
+        heads.backward(
+            &mut grads, &d, &g, &wv, &wd, &ws_, &mut d_g, &mut d_z, &mut ws,
+        );
+        let h = 1e-3f32;
+        for i in 0..3 * n {
+            let (mut plus, mut minus) = (g.clone(), g.clone());
+            plus[i] += h;
+            minus[i] -= h;
+            let numeric = (loss(&plus, &z) - loss(&minus, &z)) / (2.0 * h as f64);
+            assert!(
+                (numeric - d_g[i] as f64).abs() < 5e-3 * (1.0 + numeric.abs()),
+                "g[{i}]: {numeric} vs {}",
+                d_g[i]
+            );
+        }
+        for i in 0..4 * n {
+            let (mut plus, mut minus) = (z.clone(), z.clone());
+            plus[i] += h;
+            minus[i] -= h;
+            let numeric = (loss(&g, &plus) - loss(&g, &minus)) / (2.0 * h as f64);
+            assert!(
+                (numeric - d_z[i] as f64).abs() < 5e-3 * (1.0 + numeric.abs()),
+                "z[{i}]: {numeric} vs {}",
+                d_z[i]
+            );
+        }
+    }
+}
