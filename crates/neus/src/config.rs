@@ -143,8 +143,6 @@ pub struct SamplerConfig {
     pub occupancy_band: f32,
     /// Samples whose estimated weight is below this get no network evaluation (0: evaluate all).
     pub weight_threshold: f32,
-    /// At most this many samples per ray get the full evaluation (highest estimated weight first).
-    pub max_active_samples: usize,
 }
 
 impl Config {
@@ -203,10 +201,6 @@ impl Config {
                 "stage1.sampler.coarse_samples",
                 s.sampler.coarse_samples as f64,
             ),
-            (
-                "stage1.sampler.max_active_samples",
-                s.sampler.max_active_samples as f64,
-            ),
         ];
         for (key, value) in positive {
             if value <= 0.0 {
@@ -232,7 +226,9 @@ impl Config {
         }
         if s.sampler.occupancy_resolution > 0
             && (s.sampler.occupancy_update_every == 0
-                || s.checkpoint_every % s.sampler.occupancy_update_every != 0)
+                || !s
+                    .checkpoint_every
+                    .is_multiple_of(s.sampler.occupancy_update_every))
         {
             // Resuming recomputes the grid from the checkpointed SDF; that equals the uninterrupted run only
             // when every checkpoint falls on an update step.

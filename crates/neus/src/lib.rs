@@ -5,4 +5,5 @@ pub mod error;
 pub mod field;
 pub mod occupancy;
 pub mod render;
+pub mod stage1;
 pub mod stencil;

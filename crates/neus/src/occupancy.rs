@@ -11,20 +11,28 @@ const CUBE_MIN: f32 = -1.0;
 /// Edge length of the grid's cube.
 const CUBE_SIZE: f32 = 2.0;
 
-/// A boolean grid of `resolution³` cells over [−1, 1]³, x varying fastest.
+/// SDF stored for cells that have not been measured yet (outside the unit sphere, or before the first update):
+/// positive and far from zero, i.e. empty space.
+const UNMEASURED_SDF: f32 = 1.0;
+
+/// A boolean grid of `resolution³` cells over [−1, 1]³, x varying fastest, with the SDF measured at each cell
+/// centre at the last update (used in place of the network for samples in empty cells).
 #[derive(Clone, Debug)]
 pub struct OccupancyGrid {
     resolution: usize,
     occupied: Vec<bool>,
+    sdf: Vec<f32>,
 }
 
 impl OccupancyGrid {
     /// A grid with every cell that touches the unit sphere marked occupied.
     pub fn new(resolution: usize) -> Self {
         assert!(resolution > 0, "occupancy grid resolution must be positive");
+        let cells = resolution.pow(3);
         let mut grid = Self {
             resolution,
-            occupied: vec![false; resolution.pow(3)],
+            occupied: vec![false; cells],
+            sdf: vec![UNMEASURED_SDF; cells],
         };
         for index in 0..grid.occupied.len() {
             grid.occupied[index] = grid.touches_unit_sphere(index);
@@ -55,6 +63,7 @@ impl OccupancyGrid {
             "one SDF value per cell"
         );
         let threshold = 0.5 * 3f32.sqrt() * self.cell_size() + band;
+        self.sdf.copy_from_slice(sdf_at_centres);
         for (index, &f) in sdf_at_centres.iter().enumerate() {
             // A NaN SDF keeps the cell: dropping it would hide the failure instead of letting training report it.
             let near_surface = f.abs() <= threshold || f.is_nan();
@@ -69,15 +78,29 @@ impl OccupancyGrid {
 
     /// Whether the cell containing `p` is occupied (points outside the cube are not).
     pub fn is_occupied(&self, p: [f32; 3]) -> bool {
+        self.cell_of(p).is_some_and(|i| self.occupied[i])
+    }
+
+    /// For a point in an empty cell, the SDF measured at that cell's centre (the network need not be asked);
+    /// `None` when the cell is occupied.
+    pub fn empty_space_sdf(&self, p: [f32; 3]) -> Option<f32> {
+        match self.cell_of(p) {
+            Some(i) if self.occupied[i] => None,
+            Some(i) => Some(self.sdf[i]),
+            None => Some(UNMEASURED_SDF),
+        }
+    }
+
+    fn cell_of(&self, p: [f32; 3]) -> Option<usize> {
         let mut cell = [0usize; 3];
         for axis in 0..3 {
             let u = (p[axis] - CUBE_MIN) / self.cell_size();
             if !(0.0..self.resolution as f32).contains(&u) {
-                return false;
+                return None;
             }
             cell[axis] = u as usize;
         }
-        self.occupied[self.index(cell)]
+        Some(self.index(cell))
     }
 
     /// Appends to `intervals` the parameter ranges [t0, t1] ⊂ [t_near, t_far] where the ray `origin + t·dir`
@@ -269,6 +292,20 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn empty_cells_answer_with_their_measured_sdf() {
+        let grid = sphere_grid(0.5, 32);
+        assert_eq!(grid.empty_space_sdf([0.5, 0.0, 0.0]), None);
+        let inside = grid.empty_space_sdf([0.01, 0.02, 0.0]).unwrap();
+        assert!(
+            inside < -0.4,
+            "the centre cell keeps a negative SDF: {inside}"
+        );
+        let outside = grid.empty_space_sdf([0.0, 0.0, 0.9]).unwrap();
+        assert!(outside > 0.3, "{outside}");
+        assert_eq!(grid.empty_space_sdf([0.0, 0.0, 1.5]), Some(UNMEASURED_SDF));
     }
 
     #[test]

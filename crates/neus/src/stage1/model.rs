@@ -1,0 +1,112 @@
+//! The stage-1 model: SDF field, colour heads and the NeuS variance, with one parameter list for Adam and
+//! checkpoints.
+
+use nn::{Parameter, TensorView};
+use rand::SeedableRng;
+
+use crate::config::Stage1Config;
+use crate::error::Result;
+use crate::field::{ColourHeads, SdfField};
+use crate::render::alpha::InvS;
+
+/// Everything stage 1 trains.
+#[derive(Clone, Debug)]
+pub struct Stage1Model {
+    /// The configuration it was built from.
+    pub config: Stage1Config,
+    /// f(x) → (sdf, z).
+    pub sdf: SdfField,
+    /// Volume, diffuse and specular colour heads.
+    pub heads: ColourHeads,
+    /// All trainable values, in a fixed order (the checkpoint and optimiser order).
+    pub params: Vec<Parameter>,
+    variance: usize,
+}
+
+impl Stage1Model {
+    /// A freshly initialised model (deterministic for `seed`).
+    pub fn new(config: &Stage1Config, seed: u64) -> Result<Self> {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+        let mut params = Vec::new();
+        let sdf = SdfField::new(
+            &config.sdf,
+            config.learning_rate,
+            config.grid_learning_rate,
+            &mut params,
+            &mut rng,
+        )?;
+        let heads = ColourHeads::new(
+            &config.colour,
+            config.sdf.feature_dim,
+            config.sdf.weight_norm,
+            config.learning_rate,
+            &mut params,
+            &mut rng,
+        )?;
+        let view = TensorView {
+            name: "value".into(),
+            shape: vec![1],
+            offset: 0,
+        };
+        params.push(Parameter::dense(
+            "variance",
+            vec![config.variance_init],
+            vec![view],
+            config.variance_learning_rate,
+        ));
+        let variance = params.len() - 1;
+        let mut model = Self {
+            config: config.clone(),
+            sdf,
+            heads,
+            params,
+            variance,
+        };
+        model.set_step(0);
+        Ok(model)
+    }
+
+    /// inv_s = exp(10 v) (clipped) and its derivative with respect to v.
+    pub fn inv_s(&self) -> InvS<f32> {
+        InvS::from_variance(self.params[self.variance].data[0])
+    }
+
+    /// Adds ∂L/∂v to the variance gradient.
+    pub fn add_variance_grad(&mut self, d_v: f64) {
+        self.params[self.variance].grad[0] += d_v as f32;
+    }
+
+    /// Activates the hash levels the progressive schedule allows at step `step`.
+    pub fn set_step(&mut self, step: u64) {
+        let sdf = &self.config.sdf;
+        let levels = match step.checked_div(sdf.hash_level_every) {
+            Some(added) => sdf.hash_start_levels + added as usize,
+            None => sdf.hash_levels,
+        };
+        self.sdf.set_active_levels(levels);
+    }
+
+    /// The SDF at `points` (forward only, in batches), e.g. for the occupancy grid and marching cubes.
+    pub fn sdf_values(&self, points: &[[f32; 3]]) -> Vec<f32> {
+        const BATCH: usize = 1 << 16;
+        let width = self.sdf.output_dim();
+        let mut values = Vec::with_capacity(points.len());
+        let mut out = vec![0.0; BATCH * width];
+        let mut ws = crate::field::SdfWorkspace::default();
+        for chunk in points.chunks(BATCH) {
+            let flat = chunk.as_flattened();
+            let out = &mut out[..chunk.len() * width];
+            self.sdf.forward(&self.params, flat, out, &mut ws);
+            values.extend(out.chunks_exact(width).map(|row| row[0]));
+        }
+        values
+    }
+
+    /// Finite-difference step of the normals at the current level schedule.
+    pub fn normal_step(&self) -> f32 {
+        self.sdf.normal_step(
+            self.config.sdf.normal_step_cells,
+            self.config.sdf.normal_step,
+        )
+    }
+}

@@ -1,0 +1,309 @@
+//! The stage-1 optimisation step and its bookkeeping (schedule, occupancy updates, NaN guard, checkpoints).
+//!
+//! Determinism: every random draw of step `k` comes from a generator seeded by (seed, k), so a run resumed from a
+//! checkpoint at step k draws exactly what the uninterrupted run drew. The occupancy grid is not checkpointed: it
+//! is recomputed from the SDF at the resume step, which equals the uninterrupted run's grid because checkpoints fall
+//! on grid-update steps (the configuration enforces it).
+
+use std::path::Path;
+
+use nn::{Adam, AdamConfig, LrSchedule};
+use rand::{RngExt, SeedableRng};
+use scene::dataset::Dataset;
+use scene::image::ColourSpace;
+use serde::Serialize;
+
+use super::model::Stage1Model;
+use super::rays::{RayBatch, TrainingRays};
+use super::trace::{TraceOptions, Tracer};
+use crate::config::Stage1Config;
+use crate::error::{NeusError, Result};
+use crate::occupancy::OccupancyGrid;
+use crate::render::alpha::cos_anneal_ratio;
+use crate::render::loss::{
+    colour_l1_backward, colour_l1_loss, mask_bce_backward, mask_bce_loss, surface_l1_backward,
+    surface_l1_loss,
+};
+use crate::render::srgb::SurfaceCurve;
+
+/// Mixes the step into the seed so each step has its own independent stream.
+const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// What one step measured (one line of `log.jsonl`).
+#[derive(Clone, Debug, Serialize)]
+pub struct StepRecord {
+    /// Steps completed after this one.
+    pub step: u64,
+    /// Total loss.
+    pub loss: f64,
+    /// Volume colour L1.
+    pub loss_volume: f64,
+    /// Surface colour L1 (with λ_surf inside).
+    pub loss_surface: f64,
+    /// Eikonal loss.
+    pub loss_eikonal: f64,
+    /// Mask BCE (0 without masks).
+    pub loss_mask: f64,
+    /// PSNR of the batch's volume colour against its targets (masked), in the loss's colour space.
+    pub psnr: f64,
+    /// Current NeuS sharpness inv_s.
+    pub inv_s: f32,
+    /// Learning-rate factor of this step.
+    pub lr_factor: f64,
+    /// Mean samples per ray that got the full evaluation.
+    pub active_per_ray: f64,
+    /// Fraction of occupied occupancy-grid cells (1 without a grid).
+    pub occupied: f32,
+}
+
+/// Options of a stage-1 run that are not part of the model's configuration.
+#[derive(Clone, Debug)]
+pub struct TrainOptions {
+    /// Seed of every random choice.
+    pub seed: u64,
+    /// Render and supervise the surface branch (false: plain NeuS, the ablation).
+    pub surface_branch: bool,
+    /// Use the dataset's masks (coverage-weighted colour losses and the mask loss).
+    pub use_masks: bool,
+}
+
+/// A stage-1 training run in memory.
+pub struct Trainer {
+    /// The model being trained.
+    pub model: Stage1Model,
+    /// Its optimiser.
+    pub adam: Adam,
+    /// Empty-space skipping grid, if the configuration has one.
+    pub grid: Option<OccupancyGrid>,
+    options: TrainOptions,
+    rays: TrainingRays,
+    batch: RayBatch,
+    tracer: Tracer,
+    grid_step: Option<u64>,
+}
+
+impl Trainer {
+    /// A fresh run on `dataset`.
+    pub fn new(config: &Stage1Config, dataset: &Dataset, options: TrainOptions) -> Result<Self> {
+        let model = Stage1Model::new(config, options.seed)?;
+        let rays = TrainingRays::new(dataset, options.use_masks)?;
+        let schedule = LrSchedule {
+            warmup_steps: config.warmup_iterations,
+            total_steps: config.iterations,
+            alpha: config.final_lr_factor,
+        };
+        let adam = Adam::new(AdamConfig::default(), schedule, &model.params);
+        let grid = (config.sampler.occupancy_resolution > 0)
+            .then(|| OccupancyGrid::new(config.sampler.occupancy_resolution));
+        Ok(Self {
+            model,
+            adam,
+            grid,
+            options,
+            rays,
+            batch: RayBatch::default(),
+            tracer: Tracer::default(),
+            grid_step: None,
+        })
+    }
+
+    /// Steps completed.
+    pub fn step_count(&self) -> u64 {
+        self.adam.step
+    }
+
+    /// Changes the step at which the cosine schedule ends (a time budget shortens the run).
+    pub fn set_total_steps(&mut self, total: u64) {
+        self.adam.schedule.total_steps = total.max(self.adam.schedule.warmup_steps + 1);
+    }
+
+    /// Writes the model and optimiser state to `path` (safetensors).
+    pub fn save(&self, path: &Path) -> Result<()> {
+        nn::checkpoint::save(path, &self.model.params, &self.adam)
+            .map_err(|e| checkpoint_error(path, e))
+    }
+
+    /// Restores the model and optimiser state from `path`.
+    pub fn load(&mut self, path: &Path) -> Result<()> {
+        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam)
+            .map_err(|e| checkpoint_error(path, e))?;
+        self.grid_step = None;
+        Ok(())
+    }
+
+    /// Recomputes the occupancy grid from the current SDF.
+    fn update_grid(&mut self) {
+        let Some(grid) = &mut self.grid else { return };
+        let centres = grid.cell_centres();
+        let values = self.model.sdf_values(&centres);
+        let band = self.model.config.sampler.occupancy_band / self.model.inv_s().value;
+        grid.update_from_sdf(&values, band);
+    }
+
+    /// Runs one optimisation step on a fresh batch; fails (naming the step) if a loss is not finite.
+    pub fn step(&mut self, dataset: &Dataset) -> Result<StepRecord> {
+        let step = self.adam.step;
+        let config = self.model.config.clone();
+        self.model.set_step(step);
+        let update_every = config.sampler.occupancy_update_every.max(1);
+        if self.grid.is_some()
+            && (self.grid_step.is_none() || step.is_multiple_of(update_every))
+            && self.grid_step != Some(step)
+        {
+            self.update_grid();
+            self.grid_step = Some(step);
+        }
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(
+            self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX),
+        );
+        self.rays
+            .sample(dataset, config.batch_rays, &mut rng, &mut self.batch);
+        let jitter: Vec<f32> = (0..config.batch_rays)
+            .map(|_| rng.random::<f32>())
+            .collect();
+        let extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
+            .map(|_| uniform_in_ball(&mut rng))
+            .collect();
+        let options = TraceOptions {
+            anneal: cos_anneal_ratio(step, config.anneal_end),
+            surface: self.options.surface_branch,
+            curve: match self.rays.colour_space {
+                ColourSpace::Srgb => SurfaceCurve::Srgb,
+                ColourSpace::Linear => SurfaceCurve::Linear,
+            },
+        };
+        let batch = &self.batch;
+        self.tracer.forward(
+            &self.model,
+            self.grid.as_ref(),
+            &batch.origins,
+            &batch.dirs,
+            Some(&jitter),
+            &extra,
+            options,
+        );
+        let out = &self.tracer.out;
+        let brackets = self.tracer.brackets();
+        let loss_volume = colour_l1_loss(&out.colour, &batch.targets, &batch.mask);
+        let loss_surface = if self.options.surface_branch {
+            surface_l1_loss(&out.surface, &batch.targets, &batch.mask, brackets)
+        } else {
+            0.0
+        };
+        let loss_eikonal = self.tracer.eikonal_loss();
+        let mask_weight = if self.options.use_masks {
+            config.mask_weight
+        } else {
+            0.0
+        };
+        let loss_mask = if mask_weight > 0.0 {
+            mask_bce_loss(&out.opacity, &batch.mask)
+        } else {
+            0.0
+        };
+        let loss = loss_volume
+            + config.surface_weight * loss_surface
+            + config.eikonal_weight * loss_eikonal
+            + mask_weight * loss_mask;
+        for (what, value) in [
+            ("the volume colour loss", loss_volume),
+            ("the surface colour loss", loss_surface),
+            ("the eikonal loss", loss_eikonal),
+            ("the mask loss", loss_mask),
+        ] {
+            if !value.is_finite() {
+                return Err(NeusError::NonFinite {
+                    step,
+                    what: what.into(),
+                });
+            }
+        }
+        let rays = batch.origins.len();
+        let mut d_colour = vec![[0.0f32; 3]; rays];
+        colour_l1_backward(&out.colour, &batch.targets, &batch.mask, 1.0, &mut d_colour);
+        let mut d_surface = vec![[0.0f32; 3]; rays];
+        if self.options.surface_branch {
+            surface_l1_backward(
+                &out.surface,
+                &batch.targets,
+                &batch.mask,
+                brackets,
+                config.surface_weight,
+                &mut d_surface,
+            );
+        }
+        let mut d_opacity = vec![0.0f32; rays];
+        if mask_weight > 0.0 {
+            mask_bce_backward(&out.opacity, &batch.mask, mask_weight, &mut d_opacity);
+        }
+        let psnr = batch_psnr(&out.colour, &batch.targets, &batch.mask);
+        let active_per_ray = self.tracer.active_samples() as f64 / rays as f64;
+        self.tracer.backward(
+            &mut self.model,
+            &d_colour,
+            &d_opacity,
+            &d_surface,
+            config.eikonal_weight,
+        );
+        if let Some(bad) = self
+            .model
+            .params
+            .iter()
+            .find(|p| p.grad.iter().any(|g| !g.is_finite()))
+        {
+            return Err(NeusError::NonFinite {
+                step,
+                what: format!("the gradient of {}", bad.name),
+            });
+        }
+        let lr_factor = self.adam.lr_factor();
+        self.adam
+            .step(&mut self.model.params)
+            .map_err(|e| NeusError::Config(e.to_string()))?;
+        Ok(StepRecord {
+            step: self.adam.step,
+            loss,
+            loss_volume,
+            loss_surface,
+            loss_eikonal,
+            loss_mask,
+            psnr,
+            inv_s: self.model.inv_s().value,
+            lr_factor,
+            active_per_ray,
+            occupied: self.grid.as_ref().map_or(1.0, |g| g.occupied_fraction()),
+        })
+    }
+}
+
+fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
+    NeusError::Checkpoint {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}
+
+/// A point uniform in the unit ball (rejection sampling).
+fn uniform_in_ball(rng: &mut impl rand::Rng) -> [f32; 3] {
+    loop {
+        let p: [f32; 3] = [0, 1, 2].map(|_| 2.0 * rng.random::<f32>() - 1.0);
+        if p.iter().map(|c| c * c).sum::<f32>() <= 1.0 {
+            return p;
+        }
+    }
+}
+
+/// PSNR over the coverage-weighted pixels of a batch (peak 1).
+fn batch_psnr(pred: &[[f32; 3]], target: &[[f32; 3]], mask: &[f32]) -> f64 {
+    let (mut se, mut count) = (0.0f64, 0.0f64);
+    for ((p, t), &m) in pred.iter().zip(target).zip(mask) {
+        for c in 0..3 {
+            se += m as f64 * ((p[c] - t[c]) as f64).powi(2);
+        }
+        count += 3.0 * m as f64;
+    }
+    if count == 0.0 {
+        return 0.0;
+    }
+    -10.0 * (se / count).max(1e-12).log10()
+}
