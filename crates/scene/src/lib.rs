@@ -5,4 +5,5 @@
 
 pub mod camera;
 pub mod colour;
+pub mod envmap;
 pub mod mesh;
