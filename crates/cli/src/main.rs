@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Render a built-in glossy scene and run the pipeline on it.
     Demo(commands::demo::Args),
+    /// Render a ground-truth scene (views in three dataset layouts, material maps, relit views).
+    Synth(commands::synth::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         .init();
     let result = match cli.command {
         Command::Demo(args) => commands::demo::run(args),
+        Command::Synth(args) => commands::synth::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

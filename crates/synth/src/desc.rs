@@ -137,7 +137,7 @@ impl Default for LightingDesc {
 }
 
 /// One environment map: exactly one of `sky`, `sgs`, `exr`, `constant`, then rotated about +z.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EnvDesc {
     /// Rotation about +z, degrees (the map's content moves towards increasing azimuth).
@@ -154,6 +154,13 @@ pub struct EnvDesc {
     pub exr: Option<PathBuf>,
     /// A constant radiance (white-furnace tests).
     pub constant: Option<[f32; 3]>,
+}
+
+impl Default for EnvDesc {
+    /// No source chosen yet (invalid until one is set), default width, no rotation.
+    fn default() -> Self {
+        EnvDesc { rotation_deg: 0.0, width: defaults::env_width(), sky: None, sgs: None, exr: None, constant: None }
+    }
 }
 
 /// Sky gradient + ground + sun lobes.
@@ -288,7 +295,6 @@ mod defaults {
     }
     pub fn train_env() -> EnvDesc {
         EnvDesc {
-            width: env_width(),
             sky: Some(SkyDesc {
                 zenith: [0.35, 0.5, 0.9],
                 horizon: [0.9, 0.9, 0.85],
@@ -303,7 +309,6 @@ mod defaults {
     }
     pub fn relight_env() -> EnvDesc {
         EnvDesc {
-            width: env_width(),
             sky: Some(SkyDesc {
                 zenith: [0.9, 0.6, 0.4],
                 horizon: [1.0, 0.7, 0.5],
