@@ -133,20 +133,26 @@ impl Bvh {
         any
     }
 
-    /// Walks the tree; `on_hit` gets every hit closer than `closest` (which shrinks) and returns whether to stop.
+    /// Walks the tree nearest child first; `on_hit` gets every hit closer than `closest` (which shrinks) and
+    /// returns whether to stop. The stack keeps each node's entry distance so nodes behind a hit are skipped.
     #[inline]
     fn traverse(&self, ray: &Ray, t_min: f32, closest: &mut f32, mut on_hit: impl FnMut(u32, f32, f32, f32) -> bool) {
-        if self.nodes.is_empty() {
+        let Some(root) = self.nodes.first() else {
             return;
-        }
-        let mut stack = [0u32; STACK_DEPTH];
+        };
+        let Some(entry) = slab(ray, root.min, root.max, t_min, *closest) else {
+            return;
+        };
+        let mut stack = [(0u32, 0.0f32); STACK_DEPTH];
+        stack[0] = (0, entry);
         let mut top = 1usize;
         while top > 0 {
             top -= 1;
-            let node = &self.nodes[stack[top] as usize];
-            if slab(ray, node.min, node.max, t_min, *closest).is_none() {
+            let (index, entry) = stack[top];
+            if entry > *closest {
                 continue;
             }
+            let node = &self.nodes[index as usize];
             if node.count > 0 {
                 let first = node.offset as usize;
                 for k in first..first + node.count as usize {
@@ -159,23 +165,25 @@ impl Bvh {
                 }
                 continue;
             }
-            // Visit the nearer child first: push it last.
-            let left = stack[top] + 1;
-            let right = node.offset;
-            let near_left = {
-                let l = &self.nodes[left as usize];
-                let r = &self.nodes[right as usize];
-                let dl = slab(ray, l.min, l.max, t_min, *closest).unwrap_or(f32::INFINITY);
-                let dr = slab(ray, r.min, r.max, t_min, *closest).unwrap_or(f32::INFINITY);
-                dl <= dr
+            let (left, right) = (index + 1, node.offset);
+            let l = &self.nodes[left as usize];
+            let r = &self.nodes[right as usize];
+            let hit_left = slab(ray, l.min, l.max, t_min, *closest);
+            let hit_right = slab(ray, r.min, r.max, t_min, *closest);
+            // Push the farther child first so the nearer one is popped next.
+            let ordered = match (hit_left, hit_right) {
+                (Some(dl), Some(dr)) if dl <= dr => [Some((right, dr)), Some((left, dl))],
+                (Some(dl), Some(dr)) => [Some((left, dl)), Some((right, dr))],
+                (Some(dl), None) => [None, Some((left, dl))],
+                (None, Some(dr)) => [None, Some((right, dr))],
+                (None, None) => [None, None],
             };
-            let (first, second) = if near_left { (right, left) } else { (left, right) };
-            if top + 2 > STACK_DEPTH {
-                continue;
+            for item in ordered.into_iter().flatten() {
+                if top < STACK_DEPTH {
+                    stack[top] = item;
+                    top += 1;
+                }
             }
-            stack[top] = first;
-            stack[top + 1] = second;
-            top += 2;
         }
     }
 }
