@@ -25,12 +25,12 @@ pub struct TriMesh {
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
     /// The file could not be opened, read or written.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: PathBuf,
         /// The OS error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// The file extension is neither `.obj` nor `.ply`.
     #[error("{path}: unsupported mesh format (expected .obj or .ply)")]
@@ -70,9 +70,9 @@ pub enum PlyEncoding {
 impl TriMesh {
     /// Reads an OBJ or PLY file (by extension) and validates it (see [`TriMesh::validate`]).
     pub fn load(path: &Path) -> Result<TriMesh, MeshError> {
-        let bytes = fs::read(path).map_err(|source| MeshError::Io {
+        let bytes = fs::read(path).map_err(|error| MeshError::Io {
             path: path.to_path_buf(),
-            source,
+            error,
         })?;
         let ext = path
             .extension()
@@ -219,9 +219,9 @@ fn write_with(
     path: &Path,
     body: impl FnOnce(&mut BufWriter<fs::File>) -> std::io::Result<()>,
 ) -> Result<(), MeshError> {
-    let io = |source| MeshError::Io {
+    let io = |error| MeshError::Io {
         path: path.to_path_buf(),
-        source,
+        error,
     };
     let mut w = BufWriter::new(fs::File::create(path).map_err(io)?);
     body(&mut w).map_err(io)?;

@@ -42,14 +42,26 @@ impl Frame {
         let sign = 1.0f32.copysign(normal.z);
         let a = -1.0 / (sign + normal.z);
         let b = normal.x * normal.y * a;
-        let tangent = Vec3::new(1.0 + sign * normal.x * normal.x * a, sign * b, -sign * normal.x);
+        let tangent = Vec3::new(
+            1.0 + sign * normal.x * normal.x * a,
+            sign * b,
+            -sign * normal.x,
+        );
         let bitangent = Vec3::new(b, sign + normal.y * normal.y * a, -normal.y);
-        Frame { tangent, bitangent, normal }
+        Frame {
+            tangent,
+            bitangent,
+            normal,
+        }
     }
     /// World → local.
     #[inline]
     pub fn to_local(&self, v: Vec3) -> Vec3 {
-        Vec3::new(v.dot(self.tangent), v.dot(self.bitangent), v.dot(self.normal))
+        Vec3::new(
+            v.dot(self.tangent),
+            v.dot(self.bitangent),
+            v.dot(self.normal),
+        )
     }
     /// Local → world.
     #[inline]
@@ -124,7 +136,11 @@ pub fn ggx_vndf_pdf(wo: Vec3, wi: Vec3, alpha: f32) -> f32 {
 fn sample_vndf(wo: Vec3, alpha: f32, u1: f32, u2: f32) -> Vec3 {
     let vh = Vec3::new(alpha * wo.x, alpha * wo.y, wo.z).normalize();
     let len2 = vh.x * vh.x + vh.y * vh.y;
-    let t1 = if len2 > 0.0 { Vec3::new(-vh.y, vh.x, 0.0) / len2.sqrt() } else { Vec3::X };
+    let t1 = if len2 > 0.0 {
+        Vec3::new(-vh.y, vh.x, 0.0) / len2.sqrt()
+    } else {
+        Vec3::X
+    };
     let t2 = vh.cross(t1);
     let r = u1.sqrt();
     let phi = 2.0 * PI * u2;
@@ -193,7 +209,11 @@ impl Material {
         if pdf <= 0.0 {
             return None;
         }
-        Some(BsdfSample { wi, weight: self.eval(wo, wi) * (wi.z / pdf), pdf })
+        Some(BsdfSample {
+            wi,
+            weight: self.eval(wo, wi) * (wi.z / pdf),
+            pdf,
+        })
     }
 }
 
@@ -227,8 +247,12 @@ mod tests {
         for &roughness in &[0.3f32, 0.5, 0.8] {
             for &theta in &[0.0f32, 40.0, 70.0] {
                 let wo = direction(theta);
-                let total = sphere_quadrature(800, |wi| ggx_vndf_pdf(wo, wi, alpha(roughness)) as f64);
-                assert!((total - 1.0).abs() < 0.01, "roughness {roughness}, θ {theta}: ∫pdf = {total}");
+                let total =
+                    sphere_quadrature(800, |wi| ggx_vndf_pdf(wo, wi, alpha(roughness)) as f64);
+                assert!(
+                    (total - 1.0).abs() < 0.01,
+                    "roughness {roughness}, θ {theta}: ∫pdf = {total}"
+                );
             }
         }
     }
@@ -237,22 +261,39 @@ mod tests {
     fn monte_carlo_albedo_matches_quadrature() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(11);
         for material in [
-            Material { diffuse: Vec3::new(0.5, 0.2, 0.1), specular: Vec3::splat(0.04), roughness: 0.5 },
-            Material { diffuse: Vec3::ZERO, specular: Vec3::new(0.9, 0.6, 0.5), roughness: 0.4 },
-            Material { diffuse: Vec3::splat(0.8), specular: Vec3::splat(0.2), roughness: 0.7 },
+            Material {
+                diffuse: Vec3::new(0.5, 0.2, 0.1),
+                specular: Vec3::splat(0.04),
+                roughness: 0.5,
+            },
+            Material {
+                diffuse: Vec3::ZERO,
+                specular: Vec3::new(0.9, 0.6, 0.5),
+                roughness: 0.4,
+            },
+            Material {
+                diffuse: Vec3::splat(0.8),
+                specular: Vec3::splat(0.2),
+                roughness: 0.7,
+            },
         ] {
             for &theta in &[10.0f32, 60.0] {
                 let wo = direction(theta);
-                let quadrature = sphere_quadrature(600, |wi| (material.eval(wo, wi).x * wi.z.max(0.0)) as f64);
+                let quadrature =
+                    sphere_quadrature(600, |wi| (material.eval(wo, wi).x * wi.z.max(0.0)) as f64);
                 let n = 200_000;
                 let mut mc = 0.0f64;
                 for _ in 0..n {
-                    if let Some(s) = material.sample(wo, [rng.random(), rng.random(), rng.random()]) {
+                    if let Some(s) = material.sample(wo, [rng.random(), rng.random(), rng.random()])
+                    {
                         mc += s.weight.x as f64;
                     }
                 }
                 mc /= n as f64;
-                assert!((mc - quadrature).abs() < 0.01 + 0.01 * quadrature, "{material:?} θ {theta}: {mc} vs {quadrature}");
+                assert!(
+                    (mc - quadrature).abs() < 0.01 + 0.01 * quadrature,
+                    "{material:?} θ {theta}: {mc} vs {quadrature}"
+                );
             }
         }
     }
@@ -260,7 +301,11 @@ mod tests {
     #[test]
     fn bsdf_is_reciprocal() {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
-        let material = Material { diffuse: Vec3::new(0.6, 0.3, 0.2), specular: Vec3::new(0.5, 0.4, 0.3), roughness: 0.35 };
+        let material = Material {
+            diffuse: Vec3::new(0.6, 0.3, 0.2),
+            specular: Vec3::new(0.5, 0.4, 0.3),
+            roughness: 0.35,
+        };
         for _ in 0..1000 {
             let mut random_dir = || {
                 let z: f32 = rng.random::<f32>() * 0.99 + 0.01;
@@ -270,13 +315,21 @@ mod tests {
             };
             let (a, b) = (random_dir(), random_dir());
             let (f, g) = (material.eval(a, b), material.eval(b, a));
-            assert!((f - g).abs().max_element() <= 1e-5 * f.max_element().max(1.0), "{f} vs {g}");
+            assert!(
+                (f - g).abs().max_element() <= 1e-5 * f.max_element().max(1.0),
+                "{f} vs {g}"
+            );
         }
     }
 
     #[test]
     fn frame_is_orthonormal() {
-        for n in [Vec3::Z, -Vec3::Z, Vec3::new(0.3, -0.5, 0.8).normalize(), Vec3::new(0.0, 0.0, -0.999).normalize()] {
+        for n in [
+            Vec3::Z,
+            -Vec3::Z,
+            Vec3::new(0.3, -0.5, 0.8).normalize(),
+            Vec3::new(0.0, 0.0, -0.999).normalize(),
+        ] {
             let f = Frame::new(n);
             let v = Vec3::new(0.2, 0.7, -0.4);
             assert!((f.to_world(f.to_local(v)) - v).length() < 1e-5);

@@ -26,7 +26,11 @@ impl Ray {
     /// A ray from `origin` along the unit `direction`.
     #[inline]
     pub fn new(origin: Vec3, direction: Vec3) -> Ray {
-        Ray { origin, direction, inverse_direction: direction.recip() }
+        Ray {
+            origin,
+            direction,
+            inverse_direction: direction.recip(),
+        }
     }
 }
 
@@ -77,7 +81,10 @@ struct Bounds {
 }
 
 impl Bounds {
-    const EMPTY: Bounds = Bounds { min: Vec3::splat(f32::INFINITY), max: Vec3::splat(f32::NEG_INFINITY) };
+    const EMPTY: Bounds = Bounds {
+        min: Vec3::splat(f32::INFINITY),
+        max: Vec3::splat(f32::NEG_INFINITY),
+    };
     fn grow(&mut self, p: Vec3) {
         self.min = self.min.min(p);
         self.max = self.max.max(p);
@@ -103,10 +110,18 @@ impl Bvh {
             .iter()
             .map(|&i| {
                 let [a, b, c] = corners[i as usize];
-                PackedTriangle { v0: a, e1: b - a, e2: c - a }
+                PackedTriangle {
+                    v0: a,
+                    e1: b - a,
+                    e2: c - a,
+                }
             })
             .collect();
-        Bvh { nodes, triangles, original: order }
+        Bvh {
+            nodes,
+            triangles,
+            original: order,
+        }
     }
 
     /// The closest hit with t in (t_min, t_max).
@@ -115,7 +130,12 @@ impl Bvh {
         let mut best: Option<Hit> = None;
         let mut closest = t_max;
         self.traverse(ray, t_min, &mut closest, |index, t, u, v| {
-            best = Some(Hit { t, triangle: index, u, v });
+            best = Some(Hit {
+                t,
+                triangle: index,
+                u,
+                v,
+            });
             false
         });
         best
@@ -136,7 +156,13 @@ impl Bvh {
     /// Walks the tree nearest child first; `on_hit` gets every hit closer than `closest` (which shrinks) and
     /// returns whether to stop. The stack keeps each node's entry distance so nodes behind a hit are skipped.
     #[inline]
-    fn traverse(&self, ray: &Ray, t_min: f32, closest: &mut f32, mut on_hit: impl FnMut(u32, f32, f32, f32) -> bool) {
+    fn traverse(
+        &self,
+        ray: &Ray,
+        t_min: f32,
+        closest: &mut f32,
+        mut on_hit: impl FnMut(u32, f32, f32, f32) -> bool,
+    ) {
         let Some(root) = self.nodes.first() else {
             return;
         };
@@ -156,7 +182,9 @@ impl Bvh {
             if node.count > 0 {
                 let first = node.offset as usize;
                 for k in first..first + node.count as usize {
-                    if let Some((t, u, v)) = moller_trumbore(ray, &self.triangles[k], t_min, *closest) {
+                    if let Some((t, u, v)) =
+                        moller_trumbore(ray, &self.triangles[k], t_min, *closest)
+                    {
                         *closest = t;
                         if on_hit(self.original[k], t, u, v) {
                             return;
@@ -199,7 +227,12 @@ fn slab(ray: &Ray, min: Vec3, max: Vec3, t_min: f32, t_max: f32) -> Option<f32> 
 }
 
 #[inline]
-fn moller_trumbore(ray: &Ray, tri: &PackedTriangle, t_min: f32, t_max: f32) -> Option<(f32, f32, f32)> {
+fn moller_trumbore(
+    ray: &Ray,
+    tri: &PackedTriangle,
+    t_min: f32,
+    t_max: f32,
+) -> Option<(f32, f32, f32)> {
     let p = ray.direction.cross(tri.e2);
     let det = tri.e1.dot(p);
     if det.abs() < f32::MIN_POSITIVE {
@@ -221,7 +254,13 @@ fn moller_trumbore(ray: &Ray, tri: &PackedTriangle, t_min: f32, t_max: f32) -> O
 }
 
 /// Builds the subtree over `order[..]` (a slice of the global order starting at `start`) and returns its index.
-fn build_node(corners: &[[Vec3; 3]], centroids: &[Vec3], order: &mut [u32], start: usize, nodes: &mut Vec<Node>) {
+fn build_node(
+    corners: &[[Vec3; 3]],
+    centroids: &[Vec3],
+    order: &mut [u32],
+    start: usize,
+    nodes: &mut Vec<Node>,
+) {
     let mut bounds = Bounds::EMPTY;
     let mut centroid_bounds = Bounds::EMPTY;
     for &i in order.iter() {
@@ -231,16 +270,23 @@ fn build_node(corners: &[[Vec3; 3]], centroids: &[Vec3], order: &mut [u32], star
         centroid_bounds.grow(centroids[i as usize]);
     }
     let index = nodes.len();
-    nodes.push(Node { min: bounds.min, max: bounds.max, offset: start as u32, count: order.len() as u32 });
+    nodes.push(Node {
+        min: bounds.min,
+        max: bounds.max,
+        offset: start as u32,
+        count: order.len() as u32,
+    });
     if order.len() <= MAX_LEAF_TRIANGLES {
         return;
     }
-    let Some((axis, split)) = best_split(corners, centroids, order, &bounds, &centroid_bounds) else {
+    let Some((axis, split)) = best_split(corners, centroids, order, &bounds, &centroid_bounds)
+    else {
         return;
     };
     let extent = centroid_bounds.max[axis] - centroid_bounds.min[axis];
     let bin_of = |c: Vec3| {
-        (((c[axis] - centroid_bounds.min[axis]) / extent * SAH_BINS as f32) as usize).min(SAH_BINS - 1)
+        (((c[axis] - centroid_bounds.min[axis]) / extent * SAH_BINS as f32) as usize)
+            .min(SAH_BINS - 1)
     };
     let mut mid = 0;
     for k in 0..order.len() {
@@ -279,7 +325,8 @@ fn best_split(
         let mut bin_counts = [0usize; SAH_BINS];
         for &i in order {
             let c = centroids[i as usize];
-            let b = (((c[axis] - centroid_bounds.min[axis]) / extent * SAH_BINS as f32) as usize).min(SAH_BINS - 1);
+            let b = (((c[axis] - centroid_bounds.min[axis]) / extent * SAH_BINS as f32) as usize)
+                .min(SAH_BINS - 1);
             bin_counts[b] += 1;
             for &p in &corners[i as usize] {
                 bin_bounds[b].grow(p);
@@ -304,14 +351,16 @@ fn best_split(
                 continue;
             }
             let cost = TRAVERSAL_COST
-                + TRIANGLE_COST * (acc.area() * n as f32 + right_area[split] * right_count[split] as f32)
+                + TRIANGLE_COST
+                    * (acc.area() * n as f32 + right_area[split] * right_count[split] as f32)
                     / bounds.area().max(f32::MIN_POSITIVE);
             if best.is_none_or(|(c, _, _)| cost < c) {
                 best = Some((cost, axis, split));
             }
         }
     }
-    best.filter(|(cost, _, _)| *cost < leaf_cost || order.len() > 4 * MAX_LEAF_TRIANGLES).map(|(_, a, s)| (a, s))
+    best.filter(|(cost, _, _)| *cost < leaf_cost || order.len() > 4 * MAX_LEAF_TRIANGLES)
+        .map(|(_, a, s)| (a, s))
 }
 
 #[cfg(test)]
@@ -325,8 +374,9 @@ mod tests {
         let mut corners = Vec::new();
         for _ in 0..500 {
             let c = Vec3::new(rng.random(), rng.random(), rng.random()) * 4.0 - 2.0;
-            let tri: [Vec3; 3] =
-                std::array::from_fn(|_| c + (Vec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 0.4);
+            let tri: [Vec3; 3] = std::array::from_fn(|_| {
+                c + (Vec3::new(rng.random(), rng.random(), rng.random()) - 0.5) * 0.4
+            });
             corners.push(tri);
         }
         let bvh = Bvh::build(&corners);
@@ -338,11 +388,17 @@ mod tests {
                 .iter()
                 .enumerate()
                 .filter_map(|(i, c)| {
-                    let p = PackedTriangle { v0: c[0], e1: c[1] - c[0], e2: c[2] - c[0] };
+                    let p = PackedTriangle {
+                        v0: c[0],
+                        e1: c[1] - c[0],
+                        e2: c[2] - c[0],
+                    };
                     moller_trumbore(&ray, &p, 0.0, f32::INFINITY).map(|(t, _, _)| (t, i as u32))
                 })
                 .min_by(|a, b| a.0.total_cmp(&b.0));
-            let hit = bvh.intersect(&ray, 0.0, f32::INFINITY).map(|h| (h.t, h.triangle));
+            let hit = bvh
+                .intersect(&ray, 0.0, f32::INFINITY)
+                .map(|h| (h.t, h.triangle));
             assert_eq!(hit, brute);
             assert_eq!(bvh.occluded(&ray, 0.0, f32::INFINITY), brute.is_some());
         }

@@ -22,7 +22,11 @@ pub fn look_at_origin(position: DVec3, intrinsics: Intrinsics) -> Camera {
         forward.extend(0.0),
         DVec4::new(position.x, position.y, position.z, 1.0),
     );
-    Camera { intrinsics, distortion: None, camera_to_world }
+    Camera {
+        intrinsics,
+        distortion: None,
+        camera_to_world,
+    }
 }
 
 /// Square intrinsics for the rig: horizontal FoV, principal point at the image centre ((W − 1)/2 in OpenCV
@@ -31,12 +35,22 @@ pub fn rig_intrinsics(desc: &CameraDesc) -> Intrinsics {
     let size = desc.resolution;
     let focal = 0.5 * f64::from(size) / (0.5 * desc.fov_deg.to_radians()).tan();
     let centre = 0.5 * (f64::from(size) - 1.0);
-    Intrinsics { fx: focal, fy: focal, cx: centre, cy: centre, width: size, height: size }
+    Intrinsics {
+        fx: focal,
+        fy: focal,
+        cx: centre,
+        cy: centre,
+        width: size,
+        height: size,
+    }
 }
 
 /// Positions of `count` views on the band; `phase` ∈ [0, 1) shifts both the spiral and the elevation steps.
 fn band_positions(desc: &CameraDesc, count: usize, phase: f64) -> Vec<DVec3> {
-    let (s0, s1) = (desc.elevation_min_deg.to_radians().sin(), desc.elevation_max_deg.to_radians().sin());
+    let (s0, s1) = (
+        desc.elevation_min_deg.to_radians().sin(),
+        desc.elevation_max_deg.to_radians().sin(),
+    );
     (0..count)
         .map(|i| {
             let s = s0 + (s1 - s0) * ((i as f64 + 0.5 + phase) / count as f64).min(1.0);
@@ -55,7 +69,11 @@ pub fn rig(desc: &CameraDesc) -> (Vec<Camera>, Vec<Camera>) {
     let mut phase = 0.5;
     let test = loop {
         let candidate = band_positions(desc, desc.test_views, phase);
-        let clear = candidate.iter().all(|t| train.iter().all(|p| t.angle_between(*p) > MIN_TEST_SEPARATION));
+        let clear = candidate.iter().all(|t| {
+            train
+                .iter()
+                .all(|p| t.angle_between(*p) > MIN_TEST_SEPARATION)
+        });
         if clear || phase > 0.99 {
             break candidate;
         }
@@ -71,17 +89,30 @@ mod tests {
 
     #[test]
     fn cameras_look_at_the_origin_and_tests_avoid_training_views() {
-        let desc = CameraDesc { views: 60, test_views: 20, ..CameraDesc::default() };
+        let desc = CameraDesc {
+            views: 60,
+            test_views: 20,
+            ..CameraDesc::default()
+        };
         let (train, test) = rig(&desc);
         assert_eq!((train.len(), test.len()), (60, 20));
         for cam in train.iter().chain(&test) {
             let centre = cam.project(DVec3::ZERO).unwrap();
-            assert!((centre.x - cam.intrinsics.cx).abs() < 1e-9 && (centre.y - cam.intrinsics.cy).abs() < 1e-9);
+            assert!(
+                (centre.x - cam.intrinsics.cx).abs() < 1e-9
+                    && (centre.y - cam.intrinsics.cy).abs() < 1e-9
+            );
             // World up projects above the centre (smaller y) since the camera's y axis points down.
             let up = cam.project(DVec3::Z * 0.1).unwrap();
             assert!(up.y < centre.y);
-            let elevation = (cam.centre().z / desc.radius).clamp(-1.0, 1.0).asin().to_degrees();
-            assert!(elevation >= desc.elevation_min_deg - 1e-9 && elevation <= desc.elevation_max_deg + 1e-9);
+            let elevation = (cam.centre().z / desc.radius)
+                .clamp(-1.0, 1.0)
+                .asin()
+                .to_degrees();
+            assert!(
+                elevation >= desc.elevation_min_deg - 1e-9
+                    && elevation <= desc.elevation_max_deg + 1e-9
+            );
         }
         for t in &test {
             for p in &train {
@@ -89,5 +120,4 @@ mod tests {
             }
         }
     }
-
 }

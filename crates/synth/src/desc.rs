@@ -114,7 +114,11 @@ pub struct MaterialDesc {
 
 impl Default for MaterialDesc {
     fn default() -> Self {
-        MaterialDesc { diffuse: defaults::diffuse(), specular: defaults::specular(), roughness: defaults::roughness() }
+        MaterialDesc {
+            diffuse: defaults::diffuse(),
+            specular: defaults::specular(),
+            roughness: defaults::roughness(),
+        }
     }
 }
 
@@ -132,7 +136,10 @@ pub struct LightingDesc {
 
 impl Default for LightingDesc {
     fn default() -> Self {
-        LightingDesc { train: defaults::train_env(), relight: defaults::relight_env() }
+        LightingDesc {
+            train: defaults::train_env(),
+            relight: defaults::relight_env(),
+        }
     }
 }
 
@@ -159,7 +166,14 @@ pub struct EnvDesc {
 impl Default for EnvDesc {
     /// No source chosen yet (invalid until one is set), default width, no rotation.
     fn default() -> Self {
-        EnvDesc { rotation_deg: 0.0, width: defaults::env_width(), sky: None, sgs: None, exr: None, constant: None }
+        EnvDesc {
+            rotation_deg: 0.0,
+            width: defaults::env_width(),
+            sky: None,
+            sgs: None,
+            exr: None,
+            constant: None,
+        }
     }
 }
 
@@ -300,8 +314,18 @@ mod defaults {
                 horizon: [0.9, 0.9, 0.85],
                 ground: [0.25, 0.2, 0.15],
                 suns: vec![
-                    SunDesc { elevation_deg: 45.0, azimuth_deg: 30.0, radiance: [60.0, 55.0, 45.0], sharpness: 400.0 },
-                    SunDesc { elevation_deg: 15.0, azimuth_deg: 200.0, radiance: [4.0, 5.0, 8.0], sharpness: 20.0 },
+                    SunDesc {
+                        elevation_deg: 45.0,
+                        azimuth_deg: 30.0,
+                        radiance: [60.0, 55.0, 45.0],
+                        sharpness: 400.0,
+                    },
+                    SunDesc {
+                        elevation_deg: 15.0,
+                        azimuth_deg: 200.0,
+                        radiance: [4.0, 5.0, 8.0],
+                        sharpness: 20.0,
+                    },
                 ],
             }),
             ..EnvDesc::default()
@@ -356,7 +380,13 @@ mod defaults {
 }
 
 /// Names of the built-in presets.
-pub const PRESETS: [&str; 5] = ["glossy-sphere-blob", "glossy-mesh", "textured-mid", "diffuse", "metal"];
+pub const PRESETS: [&str; 5] = [
+    "glossy-sphere-blob",
+    "glossy-mesh",
+    "textured-mid",
+    "diffuse",
+    "metal",
+];
 
 impl SceneDesc {
     /// A built-in preset; `glossy-mesh` needs `mesh`.
@@ -383,7 +413,12 @@ impl SceneDesc {
                     message: "needs --mesh PATH (an OBJ or PLY file)".into(),
                 })?;
                 (
-                    GeometryDesc { shape: None, mesh: Some(path.to_path_buf()), up: UpAxis::Y, ..procedural(Shape::Blob) },
+                    GeometryDesc {
+                        shape: None,
+                        mesh: Some(path.to_path_buf()),
+                        up: UpAxis::Y,
+                        ..procedural(Shape::Blob)
+                    },
                     MaterialDesc {
                         diffuse: Field::Constant([0.2, 0.35, 0.6]),
                         specular: Field::Constant([0.25, 0.25, 0.25]),
@@ -394,9 +429,21 @@ impl SceneDesc {
             "textured-mid" => (
                 procedural(Shape::Blob),
                 MaterialDesc {
-                    diffuse: Field::Checker { a: [0.7, 0.6, 0.2], b: [0.1, 0.3, 0.5], cell: 0.35 },
-                    specular: Field::Noise { a: [0.04, 0.04, 0.04], b: [0.2, 0.2, 0.2], scale: 3.0 },
-                    roughness: Field::Noise { a: 0.3, b: 0.7, scale: 2.5 },
+                    diffuse: Field::Checker {
+                        a: [0.7, 0.6, 0.2],
+                        b: [0.1, 0.3, 0.5],
+                        cell: 0.35,
+                    },
+                    specular: Field::Noise {
+                        a: [0.04, 0.04, 0.04],
+                        b: [0.2, 0.2, 0.2],
+                        scale: 3.0,
+                    },
+                    roughness: Field::Noise {
+                        a: 0.3,
+                        b: 0.7,
+                        scale: 2.5,
+                    },
                 },
             ),
             "diffuse" => (
@@ -440,9 +487,14 @@ impl SceneDesc {
 
     /// Reads a TOML scene file; relative `mesh`/`exr` paths are resolved against its folder.
     pub fn from_toml_file(path: &Path) -> Result<SceneDesc, SynthError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SynthError::Io { path: path.into(), source })?;
-        let mut desc: SceneDesc = toml::from_str(&text)
-            .map_err(|e| SynthError::Config { origin: path.display().to_string(), message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|error| SynthError::Io {
+            path: path.into(),
+            error,
+        })?;
+        let mut desc: SceneDesc = toml::from_str(&text).map_err(|e| SynthError::Config {
+            origin: path.display().to_string(),
+            message: e.to_string(),
+        })?;
         let base = path.parent().unwrap_or(Path::new("."));
         let resolve = |p: &mut PathBuf| {
             if p.is_relative() {
@@ -463,18 +515,33 @@ impl SceneDesc {
 
     /// Checks the ranges and exclusive choices; `origin` names the description in errors.
     pub fn validate(&self, origin: &str) -> Result<(), SynthError> {
-        let fail = |message: String| Err(SynthError::Config { origin: origin.into(), message });
+        let fail = |message: String| {
+            Err(SynthError::Config {
+                origin: origin.into(),
+                message,
+            })
+        };
         let g = &self.geometry;
         if g.shape.is_some() == g.mesh.is_some() {
             return fail("geometry needs exactly one of `shape` and `mesh`".into());
         }
-        if !(g.radius > 0.0) || g.tessellation < 8 {
+        if g.radius.is_nan() || g.radius <= 0.0 || g.tessellation < 8 {
             return fail("geometry.radius must be > 0 and geometry.tessellation ≥ 8".into());
         }
-        for (name, env) in [("lighting.train", &self.lighting.train), ("lighting.relight", &self.lighting.relight)] {
-            let sources = [env.sky.is_some(), env.sgs.is_some(), env.exr.is_some(), env.constant.is_some()];
+        for (name, env) in [
+            ("lighting.train", &self.lighting.train),
+            ("lighting.relight", &self.lighting.relight),
+        ] {
+            let sources = [
+                env.sky.is_some(),
+                env.sgs.is_some(),
+                env.exr.is_some(),
+                env.constant.is_some(),
+            ];
             if sources.iter().filter(|&&s| s).count() != 1 {
-                return fail(format!("{name} needs exactly one of `sky`, `sgs`, `exr`, `constant`"));
+                return fail(format!(
+                    "{name} needs exactly one of `sky`, `sgs`, `exr`, `constant`"
+                ));
             }
             if env.width < 8 {
                 return fail(format!("{name}.width must be ≥ 8"));
@@ -482,13 +549,22 @@ impl SceneDesc {
         }
         let c = &self.cameras;
         if c.views == 0 || c.resolution == 0 || !(c.fov_deg > 0.0 && c.fov_deg < 170.0) {
-            return fail("cameras.views and cameras.resolution must be > 0, cameras.fov_deg in (0, 170)".into());
+            return fail(
+                "cameras.views and cameras.resolution must be > 0, cameras.fov_deg in (0, 170)"
+                    .into(),
+            );
         }
-        if !(c.elevation_min_deg <= c.elevation_max_deg && c.elevation_min_deg >= -90.0 && c.elevation_max_deg <= 90.0) {
+        if !(c.elevation_min_deg <= c.elevation_max_deg
+            && c.elevation_min_deg >= -90.0
+            && c.elevation_max_deg <= 90.0)
+        {
             return fail("cameras.elevation_min_deg ≤ elevation_max_deg, both in [−90, 90]".into());
         }
         if c.radius <= g.radius {
-            return fail(format!("cameras.radius ({}) must exceed geometry.radius ({})", c.radius, g.radius));
+            return fail(format!(
+                "cameras.radius ({}) must exceed geometry.radius ({})",
+                c.radius, g.radius
+            ));
         }
         let r = &self.render;
         if r.spp == 0 || r.max_bounces < 4 {
@@ -515,20 +591,38 @@ mod tests {
         let desc = SceneDesc::from_toml_file(&good).unwrap();
         assert_eq!(desc.seed, 3);
         assert_eq!(desc.cameras.views, 4);
-        assert_eq!(desc.material.roughness, Field::Noise { a: 0.2, b: 0.6, scale: 2.0 });
+        assert_eq!(
+            desc.material.roughness,
+            Field::Noise {
+                a: 0.2,
+                b: 0.6,
+                scale: 2.0
+            }
+        );
         let bad = dir.path().join("bad.toml");
         std::fs::write(&bad, "[geometry]\nshape = \"blob\"\ncolour = 3\n").unwrap();
         let message = SceneDesc::from_toml_file(&bad).unwrap_err().to_string();
-        assert!(message.contains("bad.toml") && message.contains("colour"), "{message}");
+        assert!(
+            message.contains("bad.toml") && message.contains("colour"),
+            "{message}"
+        );
     }
 
     #[test]
     fn every_preset_validates_and_unknown_ones_fail() {
         for name in PRESETS {
             let mesh = (name == "glossy-mesh").then_some(Path::new("x.obj"));
-            SceneDesc::preset(name, mesh).unwrap().validate(name).unwrap();
+            SceneDesc::preset(name, mesh)
+                .unwrap()
+                .validate(name)
+                .unwrap();
         }
-        assert!(SceneDesc::preset("shiny", None).unwrap_err().to_string().contains("unknown preset"));
+        assert!(
+            SceneDesc::preset("shiny", None)
+                .unwrap_err()
+                .to_string()
+                .contains("unknown preset")
+        );
         assert!(SceneDesc::preset("glossy-mesh", None).is_err());
     }
 }

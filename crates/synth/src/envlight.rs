@@ -55,11 +55,17 @@ impl EnvLight {
         for row in 0..h {
             let sin_phi = (PI * (row as f32 + 0.5) / h as f32).sin();
             for col in 0..w {
-                weights.push(f64::from(luminance(map.pixels[row * w + col]).max(0.0) * sin_phi));
+                weights.push(f64::from(
+                    luminance(map.pixels[row * w + col]).max(0.0) * sin_phi,
+                ));
             }
         }
         let mean = weights.iter().sum::<f64>() / weights.len() as f64;
-        let floor = if mean > 0.0 { mean * f64::from(WEIGHT_FLOOR) } else { 1.0 };
+        let floor = if mean > 0.0 {
+            mean * f64::from(WEIGHT_FLOOR)
+        } else {
+            1.0
+        };
         for (i, weight) in weights.iter_mut().enumerate() {
             let sin_phi = f64::from((PI * ((i / w) as f32 + 0.5) / h as f32).sin());
             *weight += floor * sin_phi;
@@ -82,7 +88,12 @@ impl EnvLight {
             marginal[row + 1] = (acc / total) as f32;
         }
         marginal[h] = 1.0;
-        EnvLight { map, marginal, conditional, pixel_probability }
+        EnvLight {
+            map,
+            marginal,
+            conditional,
+            pixel_probability,
+        }
     }
 
     /// Radiance arriving from world direction `d`.
@@ -103,7 +114,11 @@ impl EnvLight {
         let fx = remap(u2, row_cdf[col], row_cdf[col + 1]);
         let uv = Vec2::new((col as f32 + fx) / w as f32, (row as f32 + fy) / h as f32);
         let direction = uv_to_direction(uv);
-        LightSample { direction, radiance: self.radiance(direction), pdf: self.pdf_at(uv) }
+        LightSample {
+            direction,
+            radiance: self.radiance(direction),
+            pdf: self.pdf_at(uv),
+        }
     }
 
     /// Solid-angle pdf with which [`EnvLight::sample`] returns direction `d`.
@@ -127,7 +142,11 @@ impl EnvLight {
 
 #[inline]
 fn remap(u: f32, lo: f32, hi: f32) -> f32 {
-    if hi > lo { ((u - lo) / (hi - lo)).clamp(0.0, 0.999_999) } else { 0.5 }
+    if hi > lo {
+        ((u - lo) / (hi - lo)).clamp(0.0, 0.999_999)
+    } else {
+        0.5
+    }
 }
 
 #[cfg(test)]
@@ -158,10 +177,16 @@ mod tests {
             }
             estimate += f64::from(s.radiance.x / s.pdf);
         }
-        assert!(mismatches < n / 500, "{mismatches} samples whose pdf disagrees with pdf(direction)");
+        assert!(
+            mismatches < n / 500,
+            "{mismatches} samples whose pdf disagrees with pdf(direction)"
+        );
         estimate /= n as f64 * 4.0 * std::f64::consts::PI;
         let mean = f64::from(light.map.mean_radiance()[0]);
-        assert!((estimate - mean).abs() < 0.02 * mean, "{estimate} vs {mean}");
+        assert!(
+            (estimate - mean).abs() < 0.02 * mean,
+            "{estimate} vs {mean}"
+        );
         // ∫ pdf dω = 1, by midpoint quadrature over the sphere.
         let m = 400;
         let mut total = 0.0f64;

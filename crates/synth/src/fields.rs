@@ -56,7 +56,9 @@ impl MaterialDesc {
 /// A hash of a lattice point to [0, 1).
 #[inline]
 fn lattice_hash(x: i32, y: i32, z: i32) -> f32 {
-    let mut h = (x as u32).wrapping_mul(0x8da6_b343) ^ (y as u32).wrapping_mul(0xd816_3841) ^ (z as u32).wrapping_mul(0xcb1a_b31f);
+    let mut h = (x as u32).wrapping_mul(0x8da6_b343)
+        ^ (y as u32).wrapping_mul(0xd816_3841)
+        ^ (z as u32).wrapping_mul(0xcb1a_b31f);
     h ^= h >> 15;
     h = h.wrapping_mul(0x2c1b_3c6d);
     h ^= h >> 12;
@@ -87,15 +89,30 @@ mod tests {
 
     #[test]
     fn fields_stay_between_their_endpoints_and_checker_alternates() {
-        let noise = Field::Noise { a: 0.2f32, b: 0.6, scale: 3.0 };
+        let noise = Field::Noise {
+            a: 0.2f32,
+            b: 0.6,
+            scale: 3.0,
+        };
         let mut seen = (f32::INFINITY, f32::NEG_INFINITY);
         for i in 0..1000 {
-            let p = Vec3::new(i as f32 * 0.013, (i as f32 * 0.7).sin(), (i as f32 * 0.3).cos());
+            let p = Vec3::new(
+                i as f32 * 0.013,
+                (i as f32 * 0.7).sin(),
+                (i as f32 * 0.3).cos(),
+            );
             let v = noise.at(p);
             seen = (seen.0.min(v), seen.1.max(v));
         }
-        assert!(seen.0 >= 0.2 && seen.1 <= 0.6 && seen.1 - seen.0 > 0.15, "{seen:?}");
-        let checker = Field::Checker { a: 0.0f32, b: 1.0, cell: 0.5 };
+        assert!(
+            seen.0 >= 0.2 && seen.1 <= 0.6 && seen.1 - seen.0 > 0.15,
+            "{seen:?}"
+        );
+        let checker = Field::Checker {
+            a: 0.0f32,
+            b: 1.0,
+            cell: 0.5,
+        };
         assert_eq!(checker.at(Vec3::splat(0.1)), 0.0);
         assert_eq!(checker.at(Vec3::new(0.6, 0.1, 0.1)), 1.0);
     }

@@ -43,12 +43,12 @@ pub enum SynthError {
     #[error(transparent)]
     EnvMap(#[from] EnvMapError),
     /// A file or folder operation failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file or folder.
         path: PathBuf,
         /// The OS error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// An image could not be encoded.
     #[error("{path}: {message}")]
@@ -88,7 +88,11 @@ pub struct SynthReport {
 
 /// Renders the scene into `out` (which must not exist): written under a temporary sibling name and renamed at
 /// the end, so a failure leaves nothing under `out`. `progress` receives one line per phase.
-pub fn synthesize(desc: &SceneDesc, out: &Path, progress: &dyn Fn(&str)) -> Result<SynthReport, SynthError> {
+pub fn synthesize(
+    desc: &SceneDesc,
+    out: &Path,
+    progress: &dyn Fn(&str),
+) -> Result<SynthReport, SynthError> {
     let start = Instant::now();
     desc.validate("scene")?;
     if out.exists() {
@@ -101,15 +105,39 @@ pub fn synthesize(desc: &SceneDesc, out: &Path, progress: &dyn Fn(&str)) -> Resu
         origin: "--out".into(),
         message: format!("{} has no folder name", out.display()),
     })?;
-    let tmp = out.with_file_name(format!(".{}.partial-{}", file_name.to_string_lossy(), std::process::id()));
+    let tmp = out.with_file_name(format!(
+        ".{}.partial-{}",
+        file_name.to_string_lossy(),
+        std::process::id()
+    ));
     if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).map_err(|source| SynthError::Io { path: tmp.clone(), source })?;
+        std::fs::remove_dir_all(&tmp).map_err(|error| SynthError::Io {
+            path: tmp.clone(),
+            error,
+        })?;
     }
-    let result = write_dataset(desc, &tmp, &mesh, &train_light, &relight_light, progress, start);
+    let result = write_dataset(
+        desc,
+        &tmp,
+        &mesh,
+        &train_light,
+        &relight_light,
+        progress,
+        start,
+    );
     match result {
         Ok((train_cameras, test_cameras)) => {
-            std::fs::rename(&tmp, out).map_err(|source| SynthError::Io { path: out.to_path_buf(), source })?;
-            Ok(SynthReport { out: out.to_path_buf(), train_cameras, test_cameras, mesh, seconds: start.elapsed().as_secs_f64() })
+            std::fs::rename(&tmp, out).map_err(|error| SynthError::Io {
+                path: out.to_path_buf(),
+                error,
+            })?;
+            Ok(SynthReport {
+                out: out.to_path_buf(),
+                train_cameras,
+                test_cameras,
+                mesh,
+                seconds: start.elapsed().as_secs_f64(),
+            })
         }
         Err(e) => {
             // Best effort: the error that matters is `e`.
@@ -144,7 +172,15 @@ fn write_dataset(
     progress: &dyn Fn(&str),
     start: Instant,
 ) -> Result<(Vec<Camera>, Vec<Camera>), SynthError> {
-    for sub in ["train", "test", "test_relight", "image", "mask", "sparse/0", "gt/test"] {
+    for sub in [
+        "train",
+        "test",
+        "test_relight",
+        "image",
+        "mask",
+        "sparse/0",
+        "gt/test",
+    ] {
         output::create_dir(&dir.join(sub))?;
     }
     let (train_cameras, test_cameras) = cameras::rig(&desc.cameras);
@@ -166,22 +202,47 @@ fn write_dataset(
     let test = render_all(&scene, &test_cameras, train_light, &settings, n_train, true);
     let t_test = t0.elapsed().as_secs_f64() - t_train;
     progress(&format!("rendering {n_test} relit test views"));
-    let relit = render_all(&scene, &test_cameras, relight_light, &settings, n_train + n_test, false);
+    let relit = render_all(
+        &scene,
+        &test_cameras,
+        relight_light,
+        &settings,
+        n_train + n_test,
+        false,
+    );
     let t_relight = t0.elapsed().as_secs_f64() - t_train - t_test;
 
     progress("writing the dataset");
     let t1 = Instant::now();
-    let stems = |split: &str, n: usize| (0..n).map(|i| format!("./{split}/r_{i}")).collect::<Vec<_>>();
+    let stems = |split: &str, n: usize| {
+        (0..n)
+            .map(|i| format!("./{split}/r_{i}"))
+            .collect::<Vec<_>>()
+    };
     let train_stems = stems("train", train.len());
     let test_stems = stems("test", test.len());
     let relit_stems = stems("test_relight", relit.len());
-    for (views, names) in [(&train, &train_stems), (&test, &test_stems), (&relit, &relit_stems)] {
+    for (views, names) in [
+        (&train, &train_stems),
+        (&test, &test_stems),
+        (&relit, &relit_stems),
+    ] {
         for (view, stem) in views.iter().zip(names) {
             output::write_rgba_view(view, &dir.join(stem))?;
         }
     }
-    output::write_nerf_json(&dir.join("transforms_train.json"), &train_cameras, &train_stems, None)?;
-    output::write_nerf_json(&dir.join("transforms_test.json"), &test_cameras, &test_stems, None)?;
+    output::write_nerf_json(
+        &dir.join("transforms_train.json"),
+        &train_cameras,
+        &train_stems,
+        None,
+    )?;
+    output::write_nerf_json(
+        &dir.join("transforms_test.json"),
+        &test_cameras,
+        &test_stems,
+        None,
+    )?;
     output::write_nerf_json(
         &dir.join("transforms_test_relight.json"),
         &test_cameras,
@@ -190,9 +251,15 @@ fn write_dataset(
     )?;
 
     let all_cameras: Vec<Camera> = train_cameras.iter().chain(&test_cameras).copied().collect();
-    let neus_names: Vec<String> = (0..all_cameras.len()).map(|i| format!("{i:03}.png")).collect();
+    let neus_names: Vec<String> = (0..all_cameras.len())
+        .map(|i| format!("{i:03}.png"))
+        .collect();
     for (view, name) in train.iter().chain(&test).zip(&neus_names) {
-        output::write_neus_view(view, &dir.join("image").join(name), &dir.join("mask").join(name))?;
+        output::write_neus_view(
+            view,
+            &dir.join("image").join(name),
+            &dir.join("mask").join(name),
+        )?;
     }
     let roi_radius = desc.geometry.radius * ROI_MARGIN;
     output::write_neus_npz(&dir.join("cameras_sphere.npz"), &all_cameras, roi_radius)?;
@@ -209,11 +276,17 @@ fn write_dataset(
     let mut depth_scales = Vec::with_capacity(test.len());
     for (i, view) in test.iter().enumerate() {
         let truth = view.truth.as_ref().expect("test views carry ground truth");
-        depth_scales.push(output::write_truth(truth, view, &dir.join(format!("gt/test/{i:03}")))?);
+        depth_scales.push(output::write_truth(
+            truth,
+            view,
+            &dir.join(format!("gt/test/{i:03}")),
+        )?);
     }
     mesh.write_ply(&dir.join("gt/mesh.ply"), PlyEncoding::BinaryLittleEndian)?;
     train_light.map.save_exr(&dir.join("gt/env_train.exr"))?;
-    relight_light.map.save_exr(&dir.join("gt/env_relight.exr"))?;
+    relight_light
+        .map
+        .save_exr(&dir.join("gt/env_relight.exr"))?;
     let t_write = t1.elapsed().as_secs_f64();
 
     let metadata = json!({
@@ -254,7 +327,10 @@ fn write_dataset(
         "threads": rayon::current_num_threads(),
     });
     let path = dir.join("metadata.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&metadata).expect("json"))
-        .map_err(|source| SynthError::Io { path, source })?;
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&metadata).expect("json"),
+    )
+    .map_err(|error| SynthError::Io { path, error })?;
     Ok((train_cameras, test_cameras))
 }

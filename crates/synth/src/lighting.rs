@@ -29,7 +29,11 @@ pub fn build_env_map(desc: &EnvDesc) -> Result<EnvMap, SynthError> {
     } else {
         unreachable!("validated: one env source")
     };
-    Ok(if desc.rotation_deg == 0.0 { map } else { map.rotated_about_z(desc.rotation_deg.to_radians()) })
+    Ok(if desc.rotation_deg == 0.0 {
+        map
+    } else {
+        map.rotated_about_z(desc.rotation_deg.to_radians())
+    })
 }
 
 fn sky_radiance(sky: &SkyDesc, d: Vec3) -> [f32; 3] {
@@ -43,8 +47,8 @@ fn sky_radiance(sky: &SkyDesc, d: Vec3) -> [f32; 3] {
         let (el, az) = (sun.elevation_deg.to_radians(), sun.azimuth_deg.to_radians());
         let axis = Vec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
         let g = (sun.sharpness * (d.dot(axis) - 1.0)).exp();
-        for k in 0..3 {
-            c[k] += sun.radiance[k] * g;
+        for (channel, peak) in c.iter_mut().zip(sun.radiance) {
+            *channel += peak * g;
         }
     }
     c

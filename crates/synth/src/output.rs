@@ -20,11 +20,17 @@ use crate::render::{TruthMaps, ViewRender};
 pub const MASK_THRESHOLD: f32 = 0.5;
 
 fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> SynthError + '_ {
-    move |source| SynthError::Io { path: path.to_path_buf(), source }
+    move |error| SynthError::Io {
+        path: path.to_path_buf(),
+        error,
+    }
 }
 
 fn image_error(path: &Path, e: impl std::fmt::Display) -> SynthError {
-    SynthError::Image { path: path.to_path_buf(), message: e.to_string() }
+    SynthError::Image {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
 }
 
 /// Creates `dir` and its parents.
@@ -58,51 +64,116 @@ pub fn write_rgba_view(view: &ViewRender, stem: &Path) -> Result<(), SynthError>
         exr.extend_from_slice(c);
         exr.push(a);
     }
-    save(ImageBuffer::<Rgba<u8>, _>::from_raw(w, h, png).expect("size"), &stem.with_extension("png"))?;
-    save(ImageBuffer::<Rgba<f32>, _>::from_raw(w, h, exr).expect("size"), &stem.with_extension("exr"))
+    save(
+        ImageBuffer::<Rgba<u8>, _>::from_raw(w, h, png).expect("size"),
+        &stem.with_extension("png"),
+    )?;
+    save(
+        ImageBuffer::<Rgba<f32>, _>::from_raw(w, h, exr).expect("size"),
+        &stem.with_extension("exr"),
+    )
 }
 
 /// Writes the NeuS/IDR image (sRGB composited on black) and binary mask.
-pub fn write_neus_view(view: &ViewRender, image_path: &Path, mask_path: &Path) -> Result<(), SynthError> {
+pub fn write_neus_view(
+    view: &ViewRender,
+    image_path: &Path,
+    mask_path: &Path,
+) -> Result<(), SynthError> {
     let (w, h) = (view.width, view.height);
-    let rgb: Vec<u8> = view.radiance.iter().flat_map(|c| c.map(|x| to_u8(linear_to_srgb(x)))).collect();
-    save(ImageBuffer::<Rgb<u8>, _>::from_raw(w, h, rgb).expect("size"), image_path)?;
-    save(ImageBuffer::<Luma<u8>, _>::from_raw(w, h, binary_mask(&view.alpha)).expect("size"), mask_path)
+    let rgb: Vec<u8> = view
+        .radiance
+        .iter()
+        .flat_map(|c| c.map(|x| to_u8(linear_to_srgb(x))))
+        .collect();
+    save(
+        ImageBuffer::<Rgb<u8>, _>::from_raw(w, h, rgb).expect("size"),
+        image_path,
+    )?;
+    save(
+        ImageBuffer::<Luma<u8>, _>::from_raw(w, h, binary_mask(&view.alpha)).expect("size"),
+        mask_path,
+    )
 }
 
 fn binary_mask(alpha: &[f32]) -> Vec<u8> {
-    alpha.iter().map(|&a| if a >= MASK_THRESHOLD { 255 } else { 0 }).collect()
+    alpha
+        .iter()
+        .map(|&a| if a >= MASK_THRESHOLD { 255 } else { 0 })
+        .collect()
 }
 
 /// Writes the ground-truth maps of one test view as `{prefix}_{name}.exr` and `.png`; returns the depth-PNG scale
 /// (world units at 65535).
 pub fn write_truth(truth: &TruthMaps, view: &ViewRender, prefix: &Path) -> Result<f32, SynthError> {
     let (w, h) = (view.width, view.height);
-    let name = |suffix: &str, ext: &str| PathBuf::from(format!("{}_{suffix}.{ext}", prefix.display()));
-    let colour_maps: [(&str, &Vec<[f32; 3]>, bool); 3] =
-        [("diffuse_albedo", &truth.diffuse, true), ("specular_albedo", &truth.specular, true), ("normal", &truth.normal, false)];
+    let name =
+        |suffix: &str, ext: &str| PathBuf::from(format!("{}_{suffix}.{ext}", prefix.display()));
+    let colour_maps: [(&str, &Vec<[f32; 3]>, bool); 3] = [
+        ("diffuse_albedo", &truth.diffuse, true),
+        ("specular_albedo", &truth.specular, true),
+        ("normal", &truth.normal, false),
+    ];
     for (suffix, data, srgb) in colour_maps {
         let exr: Vec<f32> = data.iter().flatten().copied().collect();
-        save(ImageBuffer::<Rgb<f32>, _>::from_raw(w, h, exr).expect("size"), &name(suffix, "exr"))?;
+        save(
+            ImageBuffer::<Rgb<f32>, _>::from_raw(w, h, exr).expect("size"),
+            &name(suffix, "exr"),
+        )?;
         let png: Vec<u8> = data
             .iter()
-            .flat_map(|c| c.map(|x| if srgb { to_u8(linear_to_srgb(x)) } else { to_u8(0.5 * (x + 1.0)) }))
+            .flat_map(|c| {
+                c.map(|x| {
+                    if srgb {
+                        to_u8(linear_to_srgb(x))
+                    } else {
+                        to_u8(0.5 * (x + 1.0))
+                    }
+                })
+            })
             .collect();
-        save(ImageBuffer::<Rgb<u8>, _>::from_raw(w, h, png).expect("size"), &name(suffix, "png"))?;
+        save(
+            ImageBuffer::<Rgb<u8>, _>::from_raw(w, h, png).expect("size"),
+            &name(suffix, "png"),
+        )?;
     }
-    let mask: Vec<f32> = binary_mask(&view.alpha).iter().map(|&m| f32::from(m) / 255.0).collect();
-    let depth_max = truth.depth.iter().copied().fold(0.0f32, f32::max).max(f32::MIN_POSITIVE);
-    let scalar_maps: [(&str, &[f32]); 3] = [("roughness", &truth.roughness), ("depth", &truth.depth), ("mask", &mask)];
+    let mask: Vec<f32> = binary_mask(&view.alpha)
+        .iter()
+        .map(|&m| f32::from(m) / 255.0)
+        .collect();
+    let depth_max = truth
+        .depth
+        .iter()
+        .copied()
+        .fold(0.0f32, f32::max)
+        .max(f32::MIN_POSITIVE);
+    let scalar_maps: [(&str, &[f32]); 3] = [
+        ("roughness", &truth.roughness),
+        ("depth", &truth.depth),
+        ("mask", &mask),
+    ];
     for (suffix, data) in scalar_maps {
         // EXR through the image crate needs three channels; the value is repeated.
         let exr: Vec<f32> = data.iter().flat_map(|&x| [x; 3]).collect();
-        save(ImageBuffer::<Rgb<f32>, _>::from_raw(w, h, exr).expect("size"), &name(suffix, "exr"))?;
+        save(
+            ImageBuffer::<Rgb<f32>, _>::from_raw(w, h, exr).expect("size"),
+            &name(suffix, "exr"),
+        )?;
         if suffix == "depth" {
-            let png: Vec<u16> = data.iter().map(|&d| (d / depth_max * 65535.0).round() as u16).collect();
-            save(ImageBuffer::<Luma<u16>, _>::from_raw(w, h, png).expect("size"), &name(suffix, "png"))?;
+            let png: Vec<u16> = data
+                .iter()
+                .map(|&d| (d / depth_max * 65535.0).round() as u16)
+                .collect();
+            save(
+                ImageBuffer::<Luma<u16>, _>::from_raw(w, h, png).expect("size"),
+                &name(suffix, "png"),
+            )?;
         } else {
             let png: Vec<u8> = data.iter().map(|&x| to_u8(x)).collect();
-            save(ImageBuffer::<Luma<u8>, _>::from_raw(w, h, png).expect("size"), &name(suffix, "png"))?;
+            save(
+                ImageBuffer::<Luma<u8>, _>::from_raw(w, h, png).expect("size"),
+                &name(suffix, "png"),
+            )?;
         }
     }
     Ok(depth_max)
@@ -156,16 +227,28 @@ fn world_to_camera(camera: &Camera) -> (DMat3, DVec3) {
 /// The NeuS/IDR projection K[R|t] with a [0, 0, 0, 1] row appended (OpenCV pixel centres: NeuS has no offset).
 pub fn neus_world_mat(camera: &Camera) -> DMat4 {
     let k = camera.intrinsics;
-    let kmat = DMat3::from_cols(DVec3::new(k.fx, 0.0, 0.0), DVec3::new(0.0, k.fy, 0.0), DVec3::new(k.cx, k.cy, 1.0));
+    let kmat = DMat3::from_cols(
+        DVec3::new(k.fx, 0.0, 0.0),
+        DVec3::new(0.0, k.fy, 0.0),
+        DVec3::new(k.cx, k.cy, 1.0),
+    );
     let (r, t) = world_to_camera(camera);
     let kr = kmat * r;
     let kt = kmat * t;
-    DMat4::from_cols(kr.x_axis.extend(0.0), kr.y_axis.extend(0.0), kr.z_axis.extend(0.0), kt.extend(1.0))
+    DMat4::from_cols(
+        kr.x_axis.extend(0.0),
+        kr.y_axis.extend(0.0),
+        kr.z_axis.extend(0.0),
+        kt.extend(1.0),
+    )
 }
 
 /// Writes `cameras_sphere.npz` with `world_mat_i`, `scale_mat_i` (diag(r, r, r, 1), centre 0) and `camera_mat_i`.
 pub fn write_neus_npz(path: &Path, cameras: &[Camera], roi_radius: f64) -> Result<(), SynthError> {
-    let npz_error = |e: std::io::Error| SynthError::Io { path: path.to_path_buf(), source: e };
+    let npz_error = |e: std::io::Error| SynthError::Io {
+        path: path.to_path_buf(),
+        error: e,
+    };
     let file = fs::File::create(path).map_err(npz_error)?;
     let mut npz = npyz::npz::NpzWriter::new(BufWriter::new(file));
     let scale = DMat4::from_diagonal(glam::DVec4::new(roi_radius, roi_radius, roi_radius, 1.0));
@@ -177,7 +260,11 @@ pub fn write_neus_npz(path: &Path, cameras: &[Camera], roi_radius: f64) -> Resul
             glam::DVec4::new(k.cx, k.cy, 1.0, 0.0),
             glam::DVec4::W,
         );
-        for (name, m) in [("world_mat", neus_world_mat(camera)), ("scale_mat", scale), ("camera_mat", camera_mat)] {
+        for (name, m) in [
+            ("world_mat", neus_world_mat(camera)),
+            ("scale_mat", scale),
+            ("camera_mat", camera_mat),
+        ] {
             let data: Vec<f64> = rows(&m).into_iter().flatten().collect();
             npz.array(&format!("{name}_{i}"), Default::default())
                 .map_err(|e| npz_error(std::io::Error::other(e)))?
@@ -203,9 +290,19 @@ pub fn write_colmap(
     max_points: usize,
 ) -> Result<(), SynthError> {
     let k = cameras[0].intrinsics;
-    let mut text = String::from("# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n");
+    let mut text = String::from(
+        "# Camera list with one line of data per camera:\n#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n",
+    );
     // COLMAP puts pixel centres at +½.
-    text += &format!("1 PINHOLE {} {} {} {} {} {}\n", k.width, k.height, k.fx, k.fy, k.cx + 0.5, k.cy + 0.5);
+    text += &format!(
+        "1 PINHOLE {} {} {} {} {} {}\n",
+        k.width,
+        k.height,
+        k.fx,
+        k.fy,
+        k.cx + 0.5,
+        k.cy + 0.5
+    );
     write_text(&dir.join("cameras.txt"), &text)?;
     let mut text = String::from(
         "# Image list with two lines of data per image:\n#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n#   POINTS2D[] as (X, Y, POINT3D_ID)\n",
@@ -216,7 +313,18 @@ pub fn write_colmap(
         if q.w < 0.0 {
             q = -q;
         }
-        text += &format!("{} {} {} {} {} {} {} {} 1 {}\n\n", i + 1, q.w, q.x, q.y, q.z, t.x, t.y, t.z, name);
+        text += &format!(
+            "{} {} {} {} {} {} {} {} 1 {}\n\n",
+            i + 1,
+            q.w,
+            q.x,
+            q.y,
+            q.z,
+            t.x,
+            t.y,
+            t.z,
+            name
+        );
     }
     write_text(&dir.join("images.txt"), &text)?;
     let path = dir.join("points3D.txt");
@@ -224,10 +332,23 @@ pub fn write_colmap(
     let mut w = BufWriter::new(file);
     let step = mesh.positions.len().div_ceil(max_points.max(1)).max(1);
     let mut body = || -> std::io::Result<()> {
-        writeln!(w, "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[]")?;
+        writeln!(
+            w,
+            "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[]"
+        )?;
         for (id, p) in mesh.positions.iter().step_by(step).enumerate() {
             let c = colour(*p).map(|x| to_u8(linear_to_srgb(x)));
-            writeln!(w, "{} {} {} {} {} {} {} 0", id + 1, p.x, p.y, p.z, c[0], c[1], c[2])?;
+            writeln!(
+                w,
+                "{} {} {} {} {} {} {} 0",
+                id + 1,
+                p.x,
+                p.y,
+                p.z,
+                c[0],
+                c[1],
+                c[2]
+            )?;
         }
         w.flush()
     };

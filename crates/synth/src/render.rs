@@ -103,8 +103,11 @@ impl TraceScene {
     /// Builds the BVH and smooth vertex normals for `mesh` (world frame) with `material`.
     pub fn new(mesh: &TriMesh, material: MaterialDesc) -> TraceScene {
         let positions: Vec<Vec3> = mesh.positions.iter().map(|p| p.as_vec3()).collect();
-        let corners: Vec<[Vec3; 3]> =
-            mesh.triangles.iter().map(|t| t.map(|i| positions[i as usize])).collect();
+        let corners: Vec<[Vec3; 3]> = mesh
+            .triangles
+            .iter()
+            .map(|t| t.map(|i| positions[i as usize]))
+            .collect();
         let mut vertex_normals = vec![Vec3::ZERO; positions.len()];
         let mut face_normals = Vec::with_capacity(corners.len());
         for (t, c) in mesh.triangles.iter().zip(&corners) {
@@ -150,7 +153,12 @@ impl TraceScene {
             geometric_normal = -geometric_normal;
             shading = -shading;
         }
-        Surface { position, geometric_normal, frame: Frame::new(shading), material: self.material.at(position) }
+        Surface {
+            position,
+            geometric_normal,
+            frame: Frame::new(shading),
+            material: self.material.at(position),
+        }
     }
 
     fn spawn(&self, s: &Surface, direction: Vec3) -> Ray {
@@ -179,7 +187,11 @@ impl TraceScene {
                 let wi = s.frame.to_local(l.direction);
                 if wi.z > 0.0 && l.direction.dot(s.geometric_normal) > 0.0 && l.pdf > 0.0 {
                     let f = s.material.eval(wo, wi);
-                    if f.max_element() > 0.0 && !self.bvh.occluded(&self.spawn(&s, l.direction), 0.0, f32::INFINITY) {
+                    if f.max_element() > 0.0
+                        && !self
+                            .bvh
+                            .occluded(&self.spawn(&s, l.direction), 0.0, f32::INFINITY)
+                    {
                         let weight = match settings.strategy {
                             Strategy::Mis => power_heuristic(l.pdf, s.material.pdf(wo, wi)),
                             _ => 1.0,
@@ -188,7 +200,10 @@ impl TraceScene {
                     }
                 }
             }
-            let Some(sample) = s.material.sample(wo, [rng.random(), rng.random(), rng.random()]) else {
+            let Some(sample) = s
+                .material
+                .sample(wo, [rng.random(), rng.random(), rng.random()])
+            else {
                 break;
             };
             let direction = s.frame.to_world(sample.wi);
@@ -230,7 +245,10 @@ impl TraceScene {
         view_index: u32,
         with_truth: bool,
     ) -> ViewRender {
-        let (w, h) = (camera.intrinsics.width as usize, camera.intrinsics.height as usize);
+        let (w, h) = (
+            camera.intrinsics.width as usize,
+            camera.intrinsics.height as usize,
+        );
         let mut out = ViewRender {
             width: w as u32,
             height: h as u32,
@@ -259,42 +277,54 @@ impl TraceScene {
             .zip(truth.normal.par_chunks_mut(rows))
             .zip(truth.depth.par_chunks_mut(rows))
             .enumerate()
-            .for_each(|(tile, ((((((radiance, alpha), diffuse), specular), roughness), normal), depth))| {
-                for local in 0..radiance.len() {
-                    let pixel = tile * rows + local;
-                    let (px, py) = ((pixel % w) as f64, (pixel / w) as f64);
-                    let mut rng = pixel_rng(settings.seed, view_index, pixel as u64);
-                    let mut sum = Vec3::ZERO;
-                    let mut hits = 0u32;
-                    let mut gt = TruthAccumulator::default();
-                    for _ in 0..settings.spp {
-                        // Box filter: a uniform point in the pixel's square around its centre.
-                        let p = DVec2::new(px + rng.random::<f64>() - 0.5, py + rng.random::<f64>() - 0.5);
-                        let local_dir = Vec3::new(((p.x - k.cx) / k.fx) as f32, ((p.y - k.cy) / k.fy) as f32, 1.0);
-                        let ray = Ray::new(origin, (rotation * local_dir).normalize());
-                        let Some(hit) = self.bvh.intersect(&ray, 0.0, f32::INFINITY) else {
-                            continue;
-                        };
-                        hits += 1;
-                        if with_truth {
-                            let s = self.surface(&ray, &hit);
-                            gt.add(&s, (s.position - origin).dot(optical_axis));
+            .for_each(
+                |(
+                    tile,
+                    ((((((radiance, alpha), diffuse), specular), roughness), normal), depth),
+                )| {
+                    for local in 0..radiance.len() {
+                        let pixel = tile * rows + local;
+                        let (px, py) = ((pixel % w) as f64, (pixel / w) as f64);
+                        let mut rng = pixel_rng(settings.seed, view_index, pixel as u64);
+                        let mut sum = Vec3::ZERO;
+                        let mut hits = 0u32;
+                        let mut gt = TruthAccumulator::default();
+                        for _ in 0..settings.spp {
+                            // Box filter: a uniform point in the pixel's square around its centre.
+                            let p = DVec2::new(
+                                px + rng.random::<f64>() - 0.5,
+                                py + rng.random::<f64>() - 0.5,
+                            );
+                            let local_dir = Vec3::new(
+                                ((p.x - k.cx) / k.fx) as f32,
+                                ((p.y - k.cy) / k.fy) as f32,
+                                1.0,
+                            );
+                            let ray = Ray::new(origin, (rotation * local_dir).normalize());
+                            let Some(hit) = self.bvh.intersect(&ray, 0.0, f32::INFINITY) else {
+                                continue;
+                            };
+                            hits += 1;
+                            if with_truth {
+                                let s = self.surface(&ray, &hit);
+                                gt.add(&s, (s.position - origin).dot(optical_axis));
+                            }
+                            sum += self.path_radiance(light, ray, hit, &mut rng, settings);
                         }
-                        sum += self.path_radiance(light, ray, hit, &mut rng, settings);
+                        let spp = settings.spp as f32;
+                        radiance[local] = (sum / spp).to_array();
+                        alpha[local] = hits as f32 / spp;
+                        if with_truth && hits > 0 {
+                            let n = hits as f32;
+                            diffuse[local] = (gt.diffuse / n).to_array();
+                            specular[local] = (gt.specular / n).to_array();
+                            roughness[local] = gt.roughness / n;
+                            normal[local] = gt.normal.normalize_or_zero().to_array();
+                            depth[local] = gt.depth / n;
+                        }
                     }
-                    let spp = settings.spp as f32;
-                    radiance[local] = (sum / spp).to_array();
-                    alpha[local] = hits as f32 / spp;
-                    if with_truth && hits > 0 {
-                        let n = hits as f32;
-                        diffuse[local] = (gt.diffuse / n).to_array();
-                        specular[local] = (gt.specular / n).to_array();
-                        roughness[local] = gt.roughness / n;
-                        normal[local] = gt.normal.normalize_or_zero().to_array();
-                        depth[local] = gt.depth / n;
-                    }
-                }
-            });
+                },
+            );
         if with_truth {
             out.truth = Some(truth);
         }
@@ -349,17 +379,33 @@ mod tests {
     use scene::envmap::EnvMap;
 
     fn camera(resolution: u32) -> Camera {
-        let desc = CameraDesc { resolution, fov_deg: 45.0, ..CameraDesc::default() };
+        let desc = CameraDesc {
+            resolution,
+            fov_deg: 45.0,
+            ..CameraDesc::default()
+        };
         look_at_origin(DVec3::new(2.5, 1.0, 1.2), rig_intrinsics(&desc))
     }
 
     fn scene(shape: Shape, material: MaterialDesc) -> TraceScene {
-        let geometry = GeometryDesc { shape: Some(shape), mesh: None, radius: 1.0, up: UpAxis::Z, tessellation: 48 };
+        let geometry = GeometryDesc {
+            shape: Some(shape),
+            mesh: None,
+            radius: 1.0,
+            up: UpAxis::Z,
+            tessellation: 48,
+        };
         TraceScene::new(&build_geometry(&geometry).unwrap(), material)
     }
 
     fn settings(spp: u32, strategy: Strategy) -> RenderSettings {
-        RenderSettings { spp, max_bounces: 8, roulette_depth: 3, strategy, seed: 9 }
+        RenderSettings {
+            spp,
+            max_bounces: 8,
+            roulette_depth: 3,
+            strategy,
+            seed: 9,
+        }
     }
 
     #[test]
@@ -372,12 +418,19 @@ mod tests {
         let s = scene(Shape::Sphere, material);
         let light = EnvLight::new(EnvMap::from_fn(32, 16, |_| [0.7; 3]));
         let view = s.render_view(&camera(24), &light, &settings(64, Strategy::Mis), 0, false);
-        let inside: Vec<usize> = (0..view.alpha.len()).filter(|&i| view.alpha[i] == 1.0).collect();
+        let inside: Vec<usize> = (0..view.alpha.len())
+            .filter(|&i| view.alpha[i] == 1.0)
+            .collect();
         assert!(inside.len() > 50);
-        let mean: f32 = inside.iter().map(|&i| view.radiance[i][0]).sum::<f32>() / inside.len() as f32;
+        let mean: f32 =
+            inside.iter().map(|&i| view.radiance[i][0]).sum::<f32>() / inside.len() as f32;
         assert!((mean - 0.7).abs() < 0.01, "furnace mean {mean}");
         for &i in &inside {
-            assert!((view.radiance[i][1] - 0.7).abs() < 0.1, "pixel {i}: {:?}", view.radiance[i]);
+            assert!(
+                (view.radiance[i][1] - 0.7).abs() < 0.1,
+                "pixel {i}: {:?}",
+                view.radiance[i]
+            );
         }
     }
 
@@ -397,11 +450,25 @@ mod tests {
         let cam = camera(16);
         let mean = |strategy| {
             let v = s.render_view(&cam, &light, &settings(512, strategy), 1, false);
-            v.radiance.iter().map(|p| f64::from(p[0] + p[1] + p[2])).sum::<f64>() / v.radiance.len() as f64
+            v.radiance
+                .iter()
+                .map(|p| f64::from(p[0] + p[1] + p[2]))
+                .sum::<f64>()
+                / v.radiance.len() as f64
         };
-        let (mis, light_only, bsdf_only) = (mean(Strategy::Mis), mean(Strategy::LightOnly), mean(Strategy::BsdfOnly));
-        assert!((light_only - mis).abs() < 0.02 * mis, "light-only {light_only} vs MIS {mis}");
-        assert!((bsdf_only - mis).abs() < 0.02 * mis, "BSDF-only {bsdf_only} vs MIS {mis}");
+        let (mis, light_only, bsdf_only) = (
+            mean(Strategy::Mis),
+            mean(Strategy::LightOnly),
+            mean(Strategy::BsdfOnly),
+        );
+        assert!(
+            (light_only - mis).abs() < 0.02 * mis,
+            "light-only {light_only} vs MIS {mis}"
+        );
+        assert!(
+            (bsdf_only - mis).abs() < 0.02 * mis,
+            "BSDF-only {bsdf_only} vs MIS {mis}"
+        );
     }
 
     #[test]

@@ -28,7 +28,10 @@ pub fn build_geometry(desc: &GeometryDesc) -> Result<TriMesh, SynthError> {
         }
         (Some(Shape::Blob), None) => uv_sphere(desc.tessellation as usize, blob_radius),
         (Some(Shape::Sphere), None) => uv_sphere(desc.tessellation as usize, |_| 1.0),
-        (Some(Shape::TorusKnot), None) => torus_knot(desc.tessellation as usize * 2, desc.tessellation as usize / 4),
+        (Some(Shape::TorusKnot), None) => torus_knot(
+            desc.tessellation as usize * 2,
+            desc.tessellation as usize / 4,
+        ),
         (None, None) => unreachable!("validated: one of shape and mesh"),
     };
     orient_outward(&mut mesh);
@@ -40,7 +43,8 @@ pub fn build_geometry(desc: &GeometryDesc) -> Result<TriMesh, SynthError> {
 /// Radius of the blob along unit direction d: two bulges, a deep dimple and a ripple, always > 0.
 fn blob_radius(d: DVec3) -> f64 {
     let lobe = |axis: DVec3, sharpness: f64| (sharpness * (d.dot(axis.normalize()) - 1.0)).exp();
-    1.0 + 0.35 * lobe(DVec3::new(1.0, 0.3, 0.4), 6.0) + 0.25 * lobe(DVec3::new(-0.6, -0.8, 0.5), 10.0)
+    1.0 + 0.35 * lobe(DVec3::new(1.0, 0.3, 0.4), 6.0)
+        + 0.25 * lobe(DVec3::new(-0.6, -0.8, 0.5), 10.0)
         - 0.45 * lobe(DVec3::new(-0.2, 0.9, 0.1), 8.0)
         - 0.3 * lobe(DVec3::new(0.2, -0.3, -1.0), 5.0)
         + 0.05 * (5.0 * d.x).sin() * (4.0 * d.y).sin()
@@ -68,12 +72,20 @@ fn uv_sphere(n: usize, radius: impl Fn(DVec3) -> f64) -> TriMesh {
     }
     for i in 1..rings - 1 {
         for j in 0..n {
-            let (a, b, c, d) = (ring(i, j), ring(i, j + 1), ring(i + 1, j), ring(i + 1, j + 1));
+            let (a, b, c, d) = (
+                ring(i, j),
+                ring(i, j + 1),
+                ring(i + 1, j),
+                ring(i + 1, j + 1),
+            );
             triangles.push([a, c, d]);
             triangles.push([a, d, b]);
         }
     }
-    TriMesh { positions, triangles }
+    TriMesh {
+        positions,
+        triangles,
+    }
 }
 
 /// A tube of `around` segments swept along the (2, 3) torus knot sampled at `along` points.
@@ -104,7 +116,10 @@ fn torus_knot(along: usize, around: usize) -> TriMesh {
             triangles.push([index(i, j), index(i + 1, j + 1), index(i, j + 1)]);
         }
     }
-    TriMesh { positions, triangles }
+    TriMesh {
+        positions,
+        triangles,
+    }
 }
 
 /// Flips every triangle when the signed volume is negative, so a closed mesh faces outward.
@@ -141,10 +156,23 @@ mod tests {
     #[test]
     fn procedural_shapes_are_closed_outward_and_normalised() {
         for shape in [Shape::Blob, Shape::Sphere, Shape::TorusKnot] {
-            let desc = GeometryDesc { shape: Some(shape), mesh: None, radius: 0.8, up: UpAxis::Z, tessellation: 48 };
+            let desc = GeometryDesc {
+                shape: Some(shape),
+                mesh: None,
+                radius: 0.8,
+                up: UpAxis::Z,
+                tessellation: 48,
+            };
             let mesh = build_geometry(&desc).unwrap();
-            let farthest = mesh.positions.iter().map(|p| p.length()).fold(0.0, f64::max);
-            assert!(farthest <= 0.8 + 1e-9 && farthest > 0.6, "{shape:?}: {farthest}");
+            let farthest = mesh
+                .positions
+                .iter()
+                .map(|p| p.length())
+                .fold(0.0, f64::max);
+            assert!(
+                farthest <= 0.8 + 1e-9 && farthest > 0.6,
+                "{shape:?}: {farthest}"
+            );
             assert!(signed_volume(&mesh) > 0.0, "{shape:?} faces inward");
             // Closed: every edge is used exactly twice.
             let mut edges = std::collections::HashMap::new();

@@ -23,22 +23,37 @@ fn tiny_scene(shape: Shape) -> SceneDesc {
 }
 
 /// Pixels whose centre lies inside some projected triangle.
-fn rasterise(mesh: &TriMesh, width: u32, height: u32, project: impl Fn(DVec3) -> Option<DVec2>) -> Vec<bool> {
+fn rasterise(
+    mesh: &TriMesh,
+    width: u32,
+    height: u32,
+    project: impl Fn(DVec3) -> Option<DVec2>,
+) -> Vec<bool> {
     let mut inside = vec![false; (width * height) as usize];
     let projected: Vec<Option<DVec2>> = mesh.positions.iter().map(|&p| project(p)).collect();
     for t in &mesh.triangles {
-        let [Some(a), Some(b), Some(c)] = t.map(|i| projected[i as usize]) else { continue };
+        let [Some(a), Some(b), Some(c)] = t.map(|i| projected[i as usize]) else {
+            continue;
+        };
         let edge = |p: DVec2, q: DVec2, x: DVec2| (q - p).perp_dot(x - p);
         let area = edge(a, b, c);
         if area.abs() < 1e-12 {
             continue;
         }
         let lo = a.min(b).min(c).floor().max(DVec2::ZERO);
-        let hi = a.max(b).max(c).ceil().min(DVec2::new(f64::from(width - 1), f64::from(height - 1)));
+        let hi = a
+            .max(b)
+            .max(c)
+            .ceil()
+            .min(DVec2::new(f64::from(width - 1), f64::from(height - 1)));
         for y in lo.y as u32..=hi.y as u32 {
             for x in lo.x as u32..=hi.x as u32 {
                 let p = DVec2::new(f64::from(x), f64::from(y));
-                let (w0, w1, w2) = (edge(b, c, p) / area, edge(c, a, p) / area, edge(a, b, p) / area);
+                let (w0, w1, w2) = (
+                    edge(b, c, p) / area,
+                    edge(c, a, p) / area,
+                    edge(a, b, p) / area,
+                );
                 if w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0 {
                     inside[(y * width + x) as usize] = true;
                 }
@@ -61,22 +76,37 @@ fn iou(a: &[bool], b: &[bool]) -> f64 {
 }
 
 fn nerf_cameras(path: &Path) -> Vec<Camera> {
-    let doc: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let (w, h) = (doc["w"].as_u64().unwrap() as u32, doc["h"].as_u64().unwrap() as u32);
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let (w, h) = (
+        doc["w"].as_u64().unwrap() as u32,
+        doc["h"].as_u64().unwrap() as u32,
+    );
     let focal = 0.5 * f64::from(w) / (0.5 * doc["camera_angle_x"].as_f64().unwrap()).tan();
     // NeRF pixel centres are at +½ and the principal point at W/2.
-    let intrinsics =
-        Intrinsics { fx: focal, fy: focal, cx: f64::from(w) / 2.0 - 0.5, cy: f64::from(h) / 2.0 - 0.5, width: w, height: h };
+    let intrinsics = Intrinsics {
+        fx: focal,
+        fy: focal,
+        cx: f64::from(w) / 2.0 - 0.5,
+        cy: f64::from(h) / 2.0 - 0.5,
+        width: w,
+        height: h,
+    };
     doc["frames"]
         .as_array()
         .unwrap()
         .iter()
         .map(|f| {
-            let rows: Vec<Vec<f64>> = serde_json::from_value(f["transform_matrix"].clone()).unwrap();
+            let rows: Vec<Vec<f64>> =
+                serde_json::from_value(f["transform_matrix"].clone()).unwrap();
             let col = |c: usize| DVec4::new(rows[0][c], rows[1][c], rows[2][c], rows[3][c]);
             // OpenGL → OpenCV: flip the camera's y and z axes.
             let camera_to_world = glam::DMat4::from_cols(col(0), -col(1), -col(2), col(3));
-            Camera { intrinsics, distortion: None, camera_to_world }
+            Camera {
+                intrinsics,
+                distortion: None,
+                camera_to_world,
+            }
         })
         .collect()
 }
@@ -100,7 +130,12 @@ fn colmap_cameras(dir: &Path) -> Vec<Camera> {
         .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .map(|l| {
-            let x: Vec<f64> = l.split_whitespace().skip(1).take(7).map(|s| s.parse().unwrap()).collect();
+            let x: Vec<f64> = l
+                .split_whitespace()
+                .skip(1)
+                .take(7)
+                .map(|s| s.parse().unwrap())
+                .collect();
             let r = DMat3::from_quat(DQuat::from_xyzw(x[1], x[2], x[3], x[0]));
             let t = DVec3::new(x[4], x[5], x[6]);
             let rt = r.transpose();
@@ -111,7 +146,11 @@ fn colmap_cameras(dir: &Path) -> Vec<Camera> {
                 rt.z_axis.extend(0.0),
                 centre.extend(1.0),
             );
-            Camera { intrinsics, distortion: None, camera_to_world }
+            Camera {
+                intrinsics,
+                distortion: None,
+                camera_to_world,
+            }
         })
         .collect()
 }
@@ -120,7 +159,12 @@ fn neus_projections(path: &Path, count: usize) -> Vec<glam::DMat4> {
     let mut npz = npyz::npz::NpzArchive::open(path).unwrap();
     (0..count)
         .map(|i| {
-            let data: Vec<f64> = npz.by_name(&format!("world_mat_{i}")).unwrap().unwrap().into_vec().unwrap();
+            let data: Vec<f64> = npz
+                .by_name(&format!("world_mat_{i}"))
+                .unwrap()
+                .unwrap()
+                .into_vec()
+                .unwrap();
             glam::DMat4::from_cols_array(&data.try_into().unwrap()).transpose()
         })
         .collect()
@@ -154,7 +198,12 @@ fn written_cameras_in_every_layout_match_the_rendered_alpha() {
     let mesh = TriMesh::load(&out.join("gt/mesh.ply")).unwrap();
     assert_eq!(mesh.triangles, report.mesh.triangles);
 
-    let all: Vec<Camera> = report.train_cameras.iter().chain(&report.test_cameras).copied().collect();
+    let all: Vec<Camera> = report
+        .train_cameras
+        .iter()
+        .chain(&report.test_cameras)
+        .copied()
+        .collect();
     let images: Vec<String> = (0..report.train_cameras.len())
         .map(|i| format!("train/r_{i}.png"))
         .chain((0..report.test_cameras.len()).map(|i| format!("test/r_{i}.png")))
@@ -180,7 +229,10 @@ fn written_cameras_in_every_layout_match_the_rendered_alpha() {
         }
     }
     // NeuS: d·[x, y, 1] = world_mat·[X, 1] lands on the same silhouette.
-    for (p, image) in neus_projections(&out.join("cameras_sphere.npz"), all.len()).iter().zip(&images) {
+    for (p, image) in neus_projections(&out.join("cameras_sphere.npz"), all.len())
+        .iter()
+        .zip(&images)
+    {
         let (alpha, w, h) = alpha_mask(&out.join(image));
         let silhouette = rasterise(&mesh, w, h, |x| {
             let q = *p * x.extend(1.0);
@@ -188,18 +240,26 @@ fn written_cameras_in_every_layout_match_the_rendered_alpha() {
         });
         let score = iou(&silhouette, &alpha);
         assert!(score >= 0.98, "neus {image}: IoU {score}");
-        let mask = image::open(out.join("mask").join(format!("{:03}.png", images.iter().position(|i| i == image).unwrap())))
-            .unwrap()
-            .into_luma8();
+        let mask = image::open(out.join("mask").join(format!(
+            "{:03}.png",
+            images.iter().position(|i| i == image).unwrap()
+        )))
+        .unwrap()
+        .into_luma8();
         let mask: Vec<bool> = mask.pixels().map(|m| m.0[0] > 127).collect();
-        assert!(iou(&mask, &alpha) > 0.999, "mask/ disagrees with the alpha of {image}");
+        assert!(
+            iou(&mask, &alpha) > 0.999,
+            "mask/ disagrees with the alpha of {image}"
+        );
     }
     let metadata: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metadata.json")).unwrap()).unwrap();
     assert_eq!(metadata["seed"], 0);
     assert!(metadata["timing_s"]["total"].as_f64().unwrap() > 0.0);
-    let relight: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("transforms_test_relight.json")).unwrap()).unwrap();
+    let relight: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("transforms_test_relight.json")).unwrap(),
+    )
+    .unwrap();
     assert_eq!(relight["envmap"], "gt/env_relight.exr");
 }
 
@@ -207,10 +267,19 @@ fn written_cameras_in_every_layout_match_the_rendered_alpha() {
 fn assert_fails_cleanly(desc: &SceneDesc, expected: &str) {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let message = synth::synthesize(desc, &out, &|_| {}).unwrap_err().to_string();
-    assert!(message.contains(expected), "expected {expected:?} in {message:?}");
+    let message = synth::synthesize(desc, &out, &|_| {})
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains(expected),
+        "expected {expected:?} in {message:?}"
+    );
     assert!(!out.exists(), "output left behind for {expected}");
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0, "partial folder left behind for {expected}");
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "partial folder left behind for {expected}"
+    );
 }
 
 #[test]
@@ -221,11 +290,18 @@ fn bad_input_fails_with_a_clear_error_and_leaves_nothing() {
         std::fs::write(&p, text).unwrap();
         p
     };
-    let tetra_with_fin = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 0\nf 1 2 3\nf 1 2 4\nf 1 2 5\n";
+    let tetra_with_fin =
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nv 0 -1 0\nf 1 2 3\nf 1 2 4\nf 1 2 5\n";
     let cases = [
         (write("fin.obj", tetra_with_fin), "non-manifold"),
         (write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"), "no faces"),
-        (write("nan.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), "not finite"),
+        (
+            write(
+                "nan.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+            ),
+            "not finite",
+        ),
         (dir.path().join("absent.obj"), "absent.obj"),
     ];
     for (mesh, expected) in cases {
@@ -235,18 +311,34 @@ fn bad_input_fails_with_a_clear_error_and_leaves_nothing() {
         assert_fails_cleanly(&desc, expected);
     }
     let mut desc = tiny_scene(Shape::Blob);
-    desc.lighting.relight = EnvDesc { exr: Some(write("broken.exr", "not an exr")), ..EnvDesc::default() };
+    desc.lighting.relight = EnvDesc {
+        exr: Some(write("broken.exr", "not an exr")),
+        ..EnvDesc::default()
+    };
     assert_fails_cleanly(&desc, "broken.exr");
 
-    let toml = write("scene.toml", "[geometry]\nshape = \"blob\"\n[render]\nspp = 4\nbounces = 3\n");
+    let toml = write(
+        "scene.toml",
+        "[geometry]\nshape = \"blob\"\n[render]\nspp = 4\nbounces = 3\n",
+    );
     let message = SceneDesc::from_toml_file(&toml).unwrap_err().to_string();
-    assert!(message.contains("scene.toml") && message.contains("bounces"), "{message}");
-    assert!(SceneDesc::preset("chrome", None).unwrap_err().to_string().contains("unknown preset"));
+    assert!(
+        message.contains("scene.toml") && message.contains("bounces"),
+        "{message}"
+    );
+    assert!(
+        SceneDesc::preset("chrome", None)
+            .unwrap_err()
+            .to_string()
+            .contains("unknown preset")
+    );
 }
 
 #[test]
 fn an_existing_output_folder_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let message = synth::synthesize(&tiny_scene(Shape::Sphere), dir.path(), &|_| {}).unwrap_err().to_string();
+    let message = synth::synthesize(&tiny_scene(Shape::Sphere), dir.path(), &|_| {})
+        .unwrap_err()
+        .to_string();
     assert!(message.contains("already exists"), "{message}");
 }

@@ -43,7 +43,9 @@ pub fn run(args: Args) -> Result<()> {
         (Some(name), None) => SceneDesc::preset(name, args.mesh.as_deref())?,
         (None, Some(path)) => {
             if args.mesh.is_some() {
-                bail!("--mesh goes with --preset glossy-mesh; a scene file names its mesh under [geometry]");
+                bail!(
+                    "--mesh goes with --preset glossy-mesh; a scene file names its mesh under [geometry]"
+                );
             }
             SceneDesc::from_toml_file(path)?
         }
