@@ -448,27 +448,38 @@ mod tests {
             [0.3 + g, 0.3 + g, 0.4 + g]
         }));
         let cam = camera(16);
-        let mean = |strategy| {
-            let v = s.render_view(&cam, &light, &settings(512, strategy), 1, false);
-            v.radiance
-                .iter()
-                .map(|p| f64::from(p[0] + p[1] + p[2]))
-                .sum::<f64>()
-                / v.radiance.len() as f64
+        // Means over the whole image and over its four quadrants, so a strategy cannot be right only on average.
+        let means = |strategy| {
+            let v = s.render_view(&cam, &light, &settings(4096, strategy), 1, false);
+            let mut sums = [0.0f64; 5];
+            for (i, p) in v.radiance.iter().enumerate() {
+                let (x, y) = (i % 16, i / 16);
+                let value = f64::from(p[0] + p[1] + p[2]);
+                sums[0] += value;
+                sums[1 + (x / 8) + 2 * (y / 8)] += value;
+            }
+            sums
         };
         let (mis, light_only, bsdf_only) = (
-            mean(Strategy::Mis),
-            mean(Strategy::LightOnly),
-            mean(Strategy::BsdfOnly),
+            means(Strategy::Mis),
+            means(Strategy::LightOnly),
+            means(Strategy::BsdfOnly),
         );
-        assert!(
-            (light_only - mis).abs() < 0.02 * mis,
-            "light-only {light_only} vs MIS {mis}"
-        );
-        assert!(
-            (bsdf_only - mis).abs() < 0.02 * mis,
-            "BSDF-only {bsdf_only} vs MIS {mis}"
-        );
+        for k in 0..5 {
+            let tolerance = (if k == 0 { 0.02 } else { 0.04 }) * mis[k] + 1e-3;
+            assert!(
+                (light_only[k] - mis[k]).abs() < tolerance,
+                "region {k}: light-only {} vs MIS {}",
+                light_only[k],
+                mis[k]
+            );
+            assert!(
+                (bsdf_only[k] - mis[k]).abs() < tolerance,
+                "region {k}: BSDF-only {} vs MIS {}",
+                bsdf_only[k],
+                mis[k]
+            );
+        }
     }
 
     #[test]
