@@ -548,9 +548,13 @@ impl SceneDesc {
             }
         }
         let c = &self.cameras;
-        if c.views == 0 || c.resolution == 0 || !(c.fov_deg > 0.0 && c.fov_deg < 170.0) {
+        if c.views == 0
+            || c.test_views == 0
+            || c.resolution == 0
+            || !(c.fov_deg > 0.0 && c.fov_deg < 170.0)
+        {
             return fail(
-                "cameras.views and cameras.resolution must be > 0, cameras.fov_deg in (0, 170)"
+                "cameras.views, cameras.test_views and cameras.resolution must be > 0, cameras.fov_deg in (0, 170)"
                     .into(),
             );
         }

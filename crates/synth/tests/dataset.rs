@@ -342,3 +342,35 @@ fn an_existing_output_folder_is_refused() {
         .to_string();
     assert!(message.contains("already exists"), "{message}");
 }
+
+#[test]
+fn an_exr_environment_is_rotated_into_the_world_frame_and_written_back() {
+    use scene::envmap::EnvMap;
+    let dir = tempfile::tempdir().unwrap();
+    let source = EnvMap::from_fn(32, 16, |d| {
+        [d.x.max(0.0) * 4.0, d.y.max(0.0), 0.2 + d.z.max(0.0)]
+    });
+    let path = dir.path().join("studio.exr");
+    source.save_exr(&path).unwrap();
+    let mut desc = tiny_scene(Shape::Sphere);
+    desc.cameras.resolution = 16;
+    desc.render.spp = 2;
+    desc.lighting.train = EnvDesc {
+        exr: Some(path),
+        rotation_deg: 90.0,
+        ..EnvDesc::default()
+    };
+    let out = dir.path().join("out");
+    synth::synthesize(&desc, &out, &|_| {}).unwrap();
+    let written = EnvMap::load(&out.join("gt/env_train.exr")).unwrap();
+    // A quarter turn about +z takes the bright +x side to +y.
+    let (plus_y, plus_x) = (
+        written.radiance(glam::Vec3::Y),
+        written.radiance(glam::Vec3::X),
+    );
+    assert!(
+        (plus_y[0] - 4.0).abs() < 0.1 && plus_x[0] < 0.1,
+        "+y {plus_y:?}, +x {plus_x:?}"
+    );
+    assert_eq!(written, source.rotated_about_z(std::f32::consts::FRAC_PI_2));
+}
