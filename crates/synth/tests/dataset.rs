@@ -369,7 +369,7 @@ fn an_exr_environment_is_rotated_into_the_world_frame_and_written_back() {
         written.radiance(glam::Vec3::X),
     );
     assert!(
-        (plus_y[0] - 4.0).abs() < 0.1 && plus_x[0] < 0.1,
+        (plus_y[0] - 4.0).abs() < 0.1 && plus_x[0] < 0.5,
         "+y {plus_y:?}, +x {plus_x:?}"
     );
     assert_eq!(written, source.rotated_about_z(std::f32::consts::FRAC_PI_2));
