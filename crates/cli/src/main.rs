@@ -26,6 +26,8 @@ enum Command {
     Demo(commands::demo::Args),
     /// Measure kernel throughput on this machine.
     Bench(commands::bench::Args),
+    /// Render a ground-truth scene (views in three dataset layouts, material maps, relit views).
+    Synth(commands::synth::Args),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +45,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Demo(args) => commands::demo::run(args),
         Command::Bench(args) => commands::bench::run(args),
+        Command::Synth(args) => commands::synth::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,6 +9,7 @@ pub mod dataset;
 pub mod error;
 pub mod formats;
 pub mod image;
+pub mod envmap;
 pub mod mesh;
 pub mod normalization;
 pub mod projection;
