@@ -15,6 +15,8 @@ use crate::param::Parameter;
 const DENSE_BLOCK: usize = 1 << 15;
 /// Rows per parallel task of the sparse update.
 const SPARSE_BLOCK: usize = 1 << 14;
+/// Longest table of per-row bias corrections built per step (row step counts above it compute theirs directly).
+const MAX_CORRECTION_TABLE: usize = 1 << 16;
 
 /// Adam's constants (defaults: PyTorch's β = (0.9, 0.999), ε = 1e-8).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -97,6 +99,8 @@ pub struct Adam {
     pub step: u64,
     /// State per parameter, in the order of the parameter list.
     pub states: Vec<AdamState>,
+    /// Scratch: `corrections` for row step counts 1, 2, … of the current step (powers per row would dominate).
+    correction_table: Vec<(f32, f32)>,
 }
 
 impl Adam {
@@ -115,6 +119,7 @@ impl Adam {
             schedule,
             step: 0,
             states,
+            correction_table: Vec::new(),
         }
     }
 
@@ -146,6 +151,17 @@ impl Adam {
             match (&mut p.touched, &mut state.row_steps) {
                 (Some(touched), Some(row_steps)) => {
                     let f = touched.row_width;
+                    // A row has been stepped at most `self.step` times.
+                    let table_len = (self.step as usize).min(MAX_CORRECTION_TABLE);
+                    self.correction_table.clear();
+                    // Running powers β^t (relative rounding below t·1e-16) instead of a powi per entry.
+                    let (mut p1, mut p2) = (1.0f64, 1.0f64);
+                    self.correction_table.extend((0..table_len).map(|_| {
+                        p1 *= cfg.beta1 as f64;
+                        p2 *= cfg.beta2 as f64;
+                        ((lr / (1.0 - p1)) as f32, (1.0 - p2).sqrt() as f32)
+                    }));
+                    let table = &self.correction_table;
                     touched
                         .flags
                         .par_chunks_mut(SPARSE_BLOCK)
@@ -168,7 +184,11 @@ impl Adam {
                                 }
                                 *flag = 0;
                                 steps[r] += 1;
-                                let (size, bc2) = corrections(cfg, lr, steps[r] as u64);
+                                let t = steps[r] as usize;
+                                let (size, bc2) = table
+                                    .get(t - 1)
+                                    .copied()
+                                    .unwrap_or_else(|| corrections(cfg, lr, t as u64));
                                 let span = r * f..(r + 1) * f;
                                 update(
                                     cfg,

@@ -148,10 +148,18 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const
         // SAFETY: T is f32; NR identifies the instruction set `isa::dispatch` verified (see its constants).
         unsafe {
             match (NR, W) {
-                (AVX512_NR, 32) => return x86::micro_avx512::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
-                (AVX512_NR, 16) => return x86::micro_avx512::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
-                (AVX2_NR, 16) => return x86::micro_avx2::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
-                (AVX2_NR, 8) => return x86::micro_avx2::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc),
+                (AVX512_NR, 32) => {
+                    return x86::micro_avx512::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                }
+                (AVX512_NR, 16) => {
+                    return x86::micro_avx512::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                }
+                (AVX2_NR, 16) => {
+                    return x86::micro_avx2::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                }
+                (AVX2_NR, 8) => {
+                    return x86::micro_avx2::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                }
                 _ => {}
             }
         }

@@ -15,6 +15,7 @@ use rayon::prelude::*;
 
 use crate::error::{NnError, Result};
 use crate::isa::{ChunkKernel, dispatch};
+use crate::mlp::ensure_len;
 use crate::param::TensorView;
 use crate::real::Real;
 
@@ -72,13 +73,40 @@ impl<T> SharedMut<T> {
     }
 }
 
-/// A point's cell at one level: the 8 corner rows (within the level), their trilinear weights, the fractional
-/// position and d(position in cells)/d(input) per axis (zero along a clamped axis).
-struct Cell<T> {
-    rows: [usize; 8],
-    weights: [T; 8],
-    frac: [T; 3],
-    slope: [T; 3],
+/// The cells of a batch of points at one level, lane i for point i: the 8 corner rows (within the level), their
+/// trilinear weights, the fractional position and d(position in cells)/d(input) per axis (zero where clamped).
+struct CellBatch<T> {
+    rows: [[u32; GATHER_BATCH]; 8],
+    weights: [[T; GATHER_BATCH]; 8],
+    frac: [[T; GATHER_BATCH]; 3],
+    slope: [[T; GATHER_BATCH]; 3],
+}
+
+impl<T: Real> CellBatch<T> {
+    fn new() -> Self {
+        CellBatch {
+            rows: [[0; GATHER_BATCH]; 8],
+            weights: [[T::ZERO; GATHER_BATCH]; 8],
+            frac: [[T::ZERO; GATHER_BATCH]; 3],
+            slope: [[T::ZERO; GATHER_BATCH]; 3],
+        }
+    }
+}
+
+/// Points whose cells are computed (and their rows prefetched) before any of their rows is read, so that many
+/// table reads are in flight at once: the fine levels are bound by memory latency, not arithmetic.
+const GATHER_BATCH: usize = 16;
+
+/// Asks the cache for the line holding `p` (a hint; no effect on results).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: prefetch never faults, whatever the address.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p as *const i8)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
 }
 
 /// Corner c has offset bit d set when it lies at +1 along axis d.
@@ -184,68 +212,153 @@ impl HashGrid {
         }]
     }
 
+    /// Cells of up to `GATHER_BATCH` consecutive points `xs` at `level`, computed lane by lane (structure of
+    /// arrays, so the index and weight arithmetic vectorises), prefetching the rows of `rows_of` (table or gradient).
     #[inline(always)]
-    fn cell<T: Real>(&self, level: &Level, x: &[T]) -> Cell<T> {
+    fn batch_cells<T: Real, U>(
+        &self,
+        level: &Level,
+        xs: &[T],
+        rows_of: &[U],
+        b: &mut CellBatch<T>,
+    ) {
+        let n = xs.len() / 3;
         let bound = T::from_f64(self.config.bound as f64);
         let inv_width = T::ONE / (bound + bound);
         let res = T::from_f64(level.resolution as f64);
-        let mut vertex = [0u32; 3];
-        let mut frac = [T::ZERO; 3];
-        let mut slope = [T::ZERO; 3];
+        let last_cell = level.resolution - 1;
+        let mut vertex = [[0u32; GATHER_BATCH]; 3];
         for d in 0..3 {
-            let u = (x[d] + bound) * inv_width;
-            let inside = u >= T::ZERO && u <= T::ONE;
-            let pos = u.max(T::ZERO).min(T::ONE) * res;
-            // pos ≥ 0, so truncation is floor; the top face belongs to the last cell.
-            let i = (pos.to_f64() as u32).min(level.resolution - 1);
-            vertex[d] = i;
-            frac[d] = pos - T::from_f64(i as f64);
-            slope[d] = if inside { res * inv_width } else { T::ZERO };
+            for i in 0..GATHER_BATCH {
+                let x = if i < n { xs[i * 3 + d] } else { T::ZERO };
+                let u = (x + bound) * inv_width;
+                let inside = u >= T::ZERO && u <= T::ONE;
+                let pos = u.max(T::ZERO).min(T::ONE) * res;
+                // pos ≥ 0, so truncation is floor; the top face belongs to the last cell.
+                let v = (pos.to_f64() as u32).min(last_cell);
+                vertex[d][i] = v;
+                b.frac[d][i] = pos - T::from_f64(v as f64);
+                b.slope[d][i] = if inside { res * inv_width } else { T::ZERO };
+            }
         }
-        let rows = if level.dense {
-            let side = level.resolution as usize + 1;
-            let base = vertex[0] as usize + side * (vertex[1] as usize + side * vertex[2] as usize);
-            std::array::from_fn(|c| base + bit(c, 0) + side * (bit(c, 1) + side * bit(c, 2)))
+        if level.dense {
+            let side = level.resolution + 1;
+            for i in 0..GATHER_BATCH {
+                let base = vertex[0][i] + side * (vertex[1][i] + side * vertex[2][i]);
+                for c in 0..8 {
+                    b.rows[c][i] = base
+                        + bit(c, 0) as u32
+                        + side * (bit(c, 1) as u32 + side * bit(c, 2) as u32);
+                }
+            }
         } else {
-            let hashed = |d: usize, step: usize| (vertex[d] + step as u32).wrapping_mul(HASH_PRIMES[d]);
-            let mask = level.rows - 1;
-            std::array::from_fn(|c| (hashed(0, bit(c, 0)) ^ hashed(1, bit(c, 1)) ^ hashed(2, bit(c, 2))) as usize & mask)
-        };
-        let axis = |d: usize, c: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
-        let weights = std::array::from_fn(|c| axis(0, c) * axis(1, c) * axis(2, c));
-        Cell { rows, weights, frac, slope }
+            let mask = (level.rows - 1) as u32;
+            let mut hashed = [[[0u32; GATHER_BATCH]; 2]; 3];
+            for d in 0..3 {
+                for step in 0..2 {
+                    for i in 0..GATHER_BATCH {
+                        hashed[d][step][i] =
+                            (vertex[d][i] + step as u32).wrapping_mul(HASH_PRIMES[d]);
+                    }
+                }
+            }
+            for c in 0..8 {
+                for i in 0..GATHER_BATCH {
+                    b.rows[c][i] = (hashed[0][bit(c, 0)][i]
+                        ^ hashed[1][bit(c, 1)][i]
+                        ^ hashed[2][bit(c, 2)][i])
+                        & mask;
+                }
+            }
+            // Corners c and c+1 differ only in x, whose hash prime is 1: usually the same cache line.
+            let f = self.config.features_per_level;
+            for c in (0..8).step_by(2) {
+                for &row in &b.rows[c][..n] {
+                    prefetch(rows_of[row as usize * f..].as_ptr());
+                }
+            }
+        }
+        for c in 0..8 {
+            for i in 0..GATHER_BATCH {
+                let axis = |d: usize| {
+                    if bit(c, d) == 1 {
+                        b.frac[d][i]
+                    } else {
+                        T::ONE - b.frac[d][i]
+                    }
+                };
+                b.weights[c][i] = axis(0) * axis(1) * axis(2);
+            }
+        }
     }
 
-    /// Derivatives of corner `c`'s trilinear weight w.r.t. the three fractional coordinates.
+    /// Derivatives of corner `c`'s trilinear weight w.r.t. the three fractional coordinates of lane `i`.
     #[inline(always)]
-    fn weight_gradient<T: Real>(frac: &[T; 3], c: usize) -> [T; 3] {
-        let axis = |d: usize| if bit(c, d) == 1 { frac[d] } else { T::ONE - frac[d] };
+    fn weight_gradient<T: Real>(b: &CellBatch<T>, c: usize, i: usize) -> [T; 3] {
+        let axis = |d: usize| {
+            if bit(c, d) == 1 {
+                b.frac[d][i]
+            } else {
+                T::ONE - b.frac[d][i]
+            }
+        };
         let sign = |d: usize| if bit(c, d) == 1 { T::ONE } else { -T::ONE };
-        [sign(0) * axis(1) * axis(2), axis(0) * sign(1) * axis(2), axis(0) * axis(1) * sign(2)]
+        [
+            sign(0) * axis(1) * axis(2),
+            axis(0) * sign(1) * axis(2),
+            axis(0) * axis(1) * sign(2),
+        ]
     }
 
     fn check_lengths<T>(&self, table: &[T], positions: &[T], per_point: &[T]) -> usize {
         let n = positions.len() / 3;
-        assert_eq!(positions.len(), n * 3, "hash grid: positions must be points × 3");
+        assert_eq!(
+            positions.len(),
+            n * 3,
+            "hash grid: positions must be points × 3"
+        );
         assert_eq!(table.len(), self.table_len(), "hash grid: table length");
-        assert_eq!(per_point.len(), n * self.output_dim(), "hash grid: output length");
+        assert_eq!(
+            per_point.len(),
+            n * self.output_dim(),
+            "hash grid: output length"
+        );
         n
     }
 
     /// Encodes `positions` (`points × 3`) into `output` (`points × L·F`).
-    pub fn forward<T: Real>(&self, table: &[T], positions: &[T], output: &mut [T]) {
-        self.check_lengths(table, positions, output);
-        let width = self.output_dim();
-        // One large block per thread: each level's table is then visited by many points in a row, so its rows
-        // are reused from L2 instead of every level's table streaming through the cache for each small chunk.
-        let block = positions.len().div_ceil(3 * rayon::current_num_threads()).max(CHUNK_POINTS);
-        output.par_chunks_mut(block * width).zip(positions.par_chunks(block * 3)).for_each(|(out, xs)| {
-            dispatch(&mut ForwardChunk { grid: self, table, xs, out })
-        });
+    pub fn forward<T: Real>(
+        &self,
+        table: &[T],
+        positions: &[T],
+        output: &mut [T],
+        ws: &mut HashGridWorkspace<T>,
+    ) {
+        let n = self.check_lengths(table, positions, output);
+        let f = self.config.features_per_level;
+        ensure_len(&mut ws.level_major, self.config.levels * n * f);
+        ws.level_major
+            .par_chunks_mut(n * f)
+            .enumerate()
+            .for_each(|(l, out)| {
+                if l < self.active_levels {
+                    dispatch(&mut ForwardLevel {
+                        grid: self,
+                        l,
+                        table,
+                        positions,
+                        out,
+                    });
+                } else {
+                    out.iter_mut().for_each(|v| *v = T::ZERO);
+                }
+            });
+        self.level_major_to_points(&ws.level_major, output);
     }
 
     /// Adds the table gradient for `d_output` into `table_grad` and flags the touched rows; if given, overwrites
     /// `d_positions` (`points × 3`) with the gradient w.r.t. the positions.
+    #[allow(clippy::too_many_arguments)]
     pub fn backward<T: Real>(
         &self,
         table: &[T],
@@ -254,53 +367,160 @@ impl HashGrid {
         table_grad: &mut [T],
         touched: Option<&mut [u8]>,
         d_positions: Option<&mut [T]>,
+        ws: &mut HashGridWorkspace<T>,
     ) {
-        self.check_lengths(table, positions, d_output);
-        assert_eq!(table_grad.len(), self.table_len(), "hash grid: table gradient length");
+        let n = self.check_lengths(table, positions, d_output);
+        assert_eq!(
+            table_grad.len(),
+            self.table_len(),
+            "hash grid: table gradient length"
+        );
         if let Some(t) = &touched {
-            assert_eq!(t.len(), self.rows, "hash grid: touched flags must have one entry per row");
+            assert_eq!(
+                t.len(),
+                self.rows,
+                "hash grid: touched flags must have one entry per row"
+            );
         }
-        let f = self.config.features_per_level;
+        let (f, width) = (self.config.features_per_level, self.output_dim());
+        ensure_len(&mut ws.level_major, self.config.levels * n * f);
+        self.points_to_level_major(d_output, &mut ws.level_major);
+        let level_major = &ws.level_major;
         let grad_ptr = SharedMut(table_grad.as_mut_ptr());
         let touched_ptr = touched.map(|t| SharedMut(t.as_mut_ptr()));
-        self.levels[..self.active_levels].par_iter().enumerate().for_each(|(l, level)| {
-            // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
-            let grad =
-                unsafe { std::slice::from_raw_parts_mut(grad_ptr.get().add(level.first_row * f), level.rows * f) };
-            let flags = touched_ptr
-                .map(|p| unsafe { std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows) });
-            dispatch(&mut TableGradLevel { grid: self, l, positions, d_output, grad, flags });
-        });
+        self.levels[..self.active_levels]
+            .par_iter()
+            .enumerate()
+            .for_each(|(l, level)| {
+                // SAFETY: levels occupy disjoint row ranges of the table (and of the flags), and each level is one task.
+                let grad = unsafe {
+                    std::slice::from_raw_parts_mut(
+                        grad_ptr.get().add(level.first_row * f),
+                        level.rows * f,
+                    )
+                };
+                let flags = touched_ptr.map(|p| unsafe {
+                    std::slice::from_raw_parts_mut(p.get().add(level.first_row), level.rows)
+                });
+                let d_level = &level_major[l * n * f..(l + 1) * n * f];
+                dispatch(&mut TableGradLevel {
+                    grid: self,
+                    l,
+                    positions,
+                    d_level,
+                    grad,
+                    flags,
+                });
+            });
         if let Some(dx) = d_positions {
-            assert_eq!(dx.len(), positions.len(), "hash grid: position gradient length");
-            let width = self.output_dim();
+            assert_eq!(
+                dx.len(),
+                positions.len(),
+                "hash grid: position gradient length"
+            );
             dx.par_chunks_mut(CHUNK_POINTS * 3)
-                .zip(positions.par_chunks(CHUNK_POINTS * 3).zip(d_output.par_chunks(CHUNK_POINTS * width)))
-                .for_each(|(dx, (xs, gs))| dispatch(&mut PositionGradChunk { grid: self, table, xs, gs, dx }));
+                .zip(
+                    positions
+                        .par_chunks(CHUNK_POINTS * 3)
+                        .zip(d_output.par_chunks(CHUNK_POINTS * width)),
+                )
+                .for_each(|(dx, (xs, gs))| {
+                    dispatch(&mut PositionGradChunk {
+                        grid: self,
+                        table,
+                        xs,
+                        gs,
+                        dx,
+                    })
+                });
+        }
+    }
+
+    /// `points × L·F` from `L × points × F`, block by block so both sides stay in cache.
+    fn level_major_to_points<T: Real>(&self, level_major: &[T], output: &mut [T]) {
+        let (f, width) = (self.config.features_per_level, self.output_dim());
+        let n = output.len() / width;
+        output
+            .par_chunks_mut(CHUNK_POINTS * width)
+            .enumerate()
+            .for_each(|(b, out)| {
+                let p0 = b * CHUNK_POINTS;
+                for l in 0..self.config.levels {
+                    let src = &level_major[(l * n + p0) * f..];
+                    for (i, o) in out.chunks_exact_mut(width).enumerate() {
+                        o[l * f..(l + 1) * f].copy_from_slice(&src[i * f..(i + 1) * f]);
+                    }
+                }
+            });
+    }
+
+    /// `L × points × F` from `points × L·F` (the inverse of `level_major_to_points`).
+    fn points_to_level_major<T: Real>(&self, per_point: &[T], level_major: &mut [T]) {
+        let (f, width) = (self.config.features_per_level, self.output_dim());
+        let n = per_point.len() / width;
+        let dst = SharedMut(level_major.as_mut_ptr());
+        per_point
+            .par_chunks(CHUNK_POINTS * width)
+            .enumerate()
+            .for_each(|(b, rows)| {
+                let p0 = b * CHUNK_POINTS;
+                let count = rows.len() / width;
+                for l in 0..self.config.levels {
+                    // SAFETY: block b writes only points p0..p0+count of each level, disjoint from other blocks.
+                    let out = unsafe {
+                        std::slice::from_raw_parts_mut(dst.get().add((l * n + p0) * f), count * f)
+                    };
+                    for (i, r) in rows.chunks_exact(width).enumerate() {
+                        out[i * f..(i + 1) * f].copy_from_slice(&r[l * f..(l + 1) * f]);
+                    }
+                }
+            });
+    }
+}
+
+/// Scratch of a hash-grid pass: features (or their gradients) level by level, `L × points × F`, so that each level
+/// is one task sweeping contiguous memory while its table is hot in cache.
+#[derive(Debug, Default)]
+pub struct HashGridWorkspace<T> {
+    level_major: Vec<T>,
+}
+
+impl<T: Real> HashGridWorkspace<T> {
+    /// An empty workspace (it grows on first use and is then reused without allocation).
+    pub fn new() -> Self {
+        HashGridWorkspace {
+            level_major: Vec::new(),
         }
     }
 }
 
-/// Forward of one chunk of points, level after level (one level's table stays hot in cache).
-struct ForwardChunk<'a, T> {
+/// Forward of one level over all points.
+struct ForwardLevel<'a, T> {
     grid: &'a HashGrid,
+    l: usize,
     table: &'a [T],
-    xs: &'a [T],
+    positions: &'a [T],
     out: &'a mut [T],
 }
 
-impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
+impl<T: Real> ChunkKernel for ForwardLevel<'_, T> {
     #[inline(always)]
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
         let grid = self.grid;
-        let (f, width) = (grid.config.features_per_level, grid.output_dim());
-        self.out.iter_mut().for_each(|v| *v = T::ZERO);
-        for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
-            let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
-            for (o, x) in self.out.chunks_exact_mut(width).zip(self.xs.chunks_exact(3)) {
-                let cell = grid.cell(level, x);
-                let o = &mut o[l * f..(l + 1) * f];
-                for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
+        let f = grid.config.features_per_level;
+        let level = &grid.levels[self.l];
+        let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
+        let mut cells = CellBatch::new();
+        for (outs, xs) in self
+            .out
+            .chunks_mut(GATHER_BATCH * f)
+            .zip(self.positions.chunks(GATHER_BATCH * 3))
+        {
+            grid.batch_cells(level, xs, level_table, &mut cells);
+            for (i, o) in outs.chunks_exact_mut(f).enumerate() {
+                o.iter_mut().for_each(|v| *v = T::ZERO);
+                for c in 0..8 {
+                    let (row, w) = (cells.rows[c][i] as usize, cells.weights[c][i]);
                     for (ov, tv) in o.iter_mut().zip(&level_table[row * f..(row + 1) * f]) {
                         *ov = w.mul_add_opt::<FMA>(*tv, *ov);
                     }
@@ -315,7 +535,8 @@ struct TableGradLevel<'a, T> {
     grid: &'a HashGrid,
     l: usize,
     positions: &'a [T],
-    d_output: &'a [T],
+    /// This level's output gradient, `points × F`.
+    d_level: &'a [T],
     grad: &'a mut [T],
     flags: Option<&'a mut [u8]>,
 }
@@ -324,18 +545,25 @@ impl<T: Real> ChunkKernel for TableGradLevel<'_, T> {
     #[inline(always)]
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
         let grid = self.grid;
-        let (f, width, l) = (grid.config.features_per_level, grid.output_dim(), self.l);
-        let level = &grid.levels[l];
-        for (x, g) in self.positions.chunks_exact(3).zip(self.d_output.chunks_exact(width)) {
-            let cell = grid.cell(level, x);
-            let g = &g[l * f..(l + 1) * f];
-            for (&row, &w) in cell.rows.iter().zip(&cell.weights) {
-                for (gv, dv) in self.grad[row * f..(row + 1) * f].iter_mut().zip(g) {
-                    *gv = w.mul_add_opt::<FMA>(*dv, *gv);
+        let f = grid.config.features_per_level;
+        let level = &grid.levels[self.l];
+        let mut cells = CellBatch::new();
+        for (xs, gs) in self
+            .positions
+            .chunks(GATHER_BATCH * 3)
+            .zip(self.d_level.chunks(GATHER_BATCH * f))
+        {
+            grid.batch_cells(level, xs, self.grad, &mut cells);
+            for (i, g) in gs.chunks_exact(f).enumerate() {
+                for c in 0..8 {
+                    let (row, w) = (cells.rows[c][i] as usize, cells.weights[c][i]);
+                    for (gv, dv) in self.grad[row * f..(row + 1) * f].iter_mut().zip(g) {
+                        *gv = w.mul_add_opt::<FMA>(*dv, *gv);
+                    }
+                    if let Some(flags) = self.flags.as_deref_mut() {
+                        flags[row] = 1;
+                    }
                 }
-            }
-            if let Some(flags) = self.flags.as_deref_mut() {
-                cell.rows.iter().for_each(|&row| flags[row] = 1);
             }
         }
     }
@@ -356,24 +584,37 @@ impl<T: Real> ChunkKernel for PositionGradChunk<'_, T> {
         let grid = self.grid;
         let (f, width) = (grid.config.features_per_level, grid.output_dim());
         self.dx.iter_mut().for_each(|v| *v = T::ZERO);
+        let mut cells = CellBatch::new();
         for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
             let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
-            for ((d, x), g) in self.dx.chunks_exact_mut(3).zip(self.xs.chunks_exact(3)).zip(self.gs.chunks_exact(width)) {
-                let cell = grid.cell(level, x);
-                let g = &g[l * f..(l + 1) * f];
-                let mut d_frac = [T::ZERO; 3];
-                for (corner, &row) in cell.rows.iter().enumerate() {
-                    let dw = HashGrid::weight_gradient(&cell.frac, corner);
-                    let mut dot = T::ZERO;
-                    for (tv, gv) in level_table[row * f..(row + 1) * f].iter().zip(g) {
-                        dot += *tv * *gv;
+            for ((ds, xs), gs) in self
+                .dx
+                .chunks_mut(GATHER_BATCH * 3)
+                .zip(self.xs.chunks(GATHER_BATCH * 3))
+                .zip(self.gs.chunks(GATHER_BATCH * width))
+            {
+                grid.batch_cells(level, xs, level_table, &mut cells);
+                for (i, (d, g)) in ds
+                    .chunks_exact_mut(3)
+                    .zip(gs.chunks_exact(width))
+                    .enumerate()
+                {
+                    let g = &g[l * f..(l + 1) * f];
+                    let mut d_frac = [T::ZERO; 3];
+                    for c in 0..8 {
+                        let row = cells.rows[c][i] as usize;
+                        let dw = HashGrid::weight_gradient(&cells, c, i);
+                        let mut dot = T::ZERO;
+                        for (tv, gv) in level_table[row * f..(row + 1) * f].iter().zip(g) {
+                            dot += *tv * *gv;
+                        }
+                        for a in 0..3 {
+                            d_frac[a] += dw[a] * dot;
+                        }
                     }
                     for a in 0..3 {
-                        d_frac[a] += dw[a] * dot;
+                        d[a] += d_frac[a] * cells.slope[a][i];
                     }
-                }
-                for a in 0..3 {
-                    d[a] += d_frac[a] * cell.slope[a];
                 }
             }
         }

@@ -1,13 +1,20 @@
 //! Adam against a straightforward reference (dense and lazy sparse), the schedule, and exact resume.
 
 use nn::checkpoint;
-use nn::{Adam, AdamConfig, HashGrid, HashGridConfig, LrSchedule, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
 use nn::{Activation, TensorView};
+use nn::{
+    Adam, AdamConfig, HashGrid, HashGridConfig, HashGridWorkspace, LrSchedule, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter,
+};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
 fn flat_view(len: usize) -> Vec<TensorView> {
-    vec![TensorView { name: "values".into(), shape: vec![len], offset: 0 }]
+    vec![TensorView {
+        name: "values".into(),
+        shape: vec![len],
+        offset: 0,
+    }]
 }
 
 /// Textbook Adam in f64, one row at a time, with per-row step counts when `sparse`.
@@ -40,7 +47,9 @@ impl Reference {
 fn compare_with_reference(sparse: bool) {
     let (rows, width, steps) = (50, 2, 100);
     let mut rng = Pcg64::seed_from_u64(9);
-    let init: Vec<f32> = (0..rows * width).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let init: Vec<f32> = (0..rows * width)
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
     let lr = 1e-2;
     let mut param = if sparse {
         Parameter::sparse_rows("table", init.clone(), flat_view(rows * width), lr, width)
@@ -48,17 +57,30 @@ fn compare_with_reference(sparse: bool) {
         Parameter::dense("mlp", init.clone(), flat_view(rows * width), lr)
     };
     let mut params = vec![param.clone()];
-    let schedule = LrSchedule { warmup_steps: 10, total_steps: steps, alpha: 0.05 };
+    let schedule = LrSchedule {
+        warmup_steps: 10,
+        total_steps: steps,
+        alpha: 0.05,
+    };
     let mut adam = Adam::new(AdamConfig::default(), schedule, &params);
-    let mut reference = Reference { m: vec![0.0; init.len()], v: vec![0.0; init.len()], t: vec![0; rows] };
+    let mut reference = Reference {
+        m: vec![0.0; init.len()],
+        v: vec![0.0; init.len()],
+        t: vec![0; rows],
+    };
     let mut p_ref: Vec<f64> = init.iter().map(|&v| v as f64).collect();
     for it in 0..steps {
-        let g: Vec<f32> = (0..init.len()).map(|_| rng.random_range(-1.0..1.0)).collect();
-        let touched: Vec<bool> = (0..rows).map(|r| !sparse || (r + it as usize) % 3 == 0).collect();
+        let g: Vec<f32> = (0..init.len())
+            .map(|_| rng.random_range(-1.0..1.0))
+            .collect();
+        let touched: Vec<bool> = (0..rows)
+            .map(|r| !sparse || (r + it as usize) % 3 == 0)
+            .collect();
         param = params.pop().unwrap();
         for r in 0..rows {
             if touched[r] {
-                param.grad[r * width..(r + 1) * width].copy_from_slice(&g[r * width..(r + 1) * width]);
+                param.grad[r * width..(r + 1) * width]
+                    .copy_from_slice(&g[r * width..(r + 1) * width]);
                 if let Some(t) = &mut param.touched {
                     t.flags[r] = 1;
                 }
@@ -66,13 +88,35 @@ fn compare_with_reference(sparse: bool) {
         }
         params.push(param);
         let g64: Vec<f64> = g.iter().map(|&v| v as f64).collect();
-        reference.step(&mut p_ref, &g64, &touched, lr as f64 * schedule.factor(it), width);
+        reference.step(
+            &mut p_ref,
+            &g64,
+            &touched,
+            lr as f64 * schedule.factor(it),
+            width,
+        );
         adam.step(&mut params).unwrap();
-        assert!(params[0].grad.iter().all(|&g| g == 0.0), "the step clears the gradient");
+        assert!(
+            params[0].grad.iter().all(|&g| g == 0.0),
+            "the step clears the gradient"
+        );
     }
-    let worst = params[0].data.iter().zip(&p_ref).map(|(a, b)| (*a as f64 - b).abs()).fold(0.0, f64::max);
-    assert!(worst < 1e-6, "sparse={sparse}: largest difference from the reference {worst}");
-    let moved = params[0].data.iter().zip(&init).map(|(a, b)| (a - b).abs()).fold(0.0, f32::max);
+    let worst = params[0]
+        .data
+        .iter()
+        .zip(&p_ref)
+        .map(|(a, b)| (*a as f64 - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-6,
+        "sparse={sparse}: largest difference from the reference {worst}"
+    );
+    let moved = params[0]
+        .data
+        .iter()
+        .zip(&init)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f32::max);
     assert!(moved > 0.1, "parameters moved: {moved}");
 }
 
@@ -88,7 +132,11 @@ fn sparse_adam_matches_reference() {
 
 #[test]
 fn schedule_warms_up_then_decays_to_alpha() {
-    let s = LrSchedule { warmup_steps: 5000, total_steps: 300_000, alpha: 0.05 };
+    let s = LrSchedule {
+        warmup_steps: 5000,
+        total_steps: 300_000,
+        alpha: 0.05,
+    };
     assert_eq!(s.factor(0), 0.0);
     assert!((s.factor(2500) - 0.5).abs() < 1e-12);
     assert!((s.factor(5000) - 1.0).abs() < 1e-12);
@@ -125,11 +173,35 @@ fn model() -> Model {
     let mlp = Mlp::new(config).unwrap();
     let mut rng = Pcg64::seed_from_u64(21);
     let params = vec![
-        Parameter::sparse_rows("grid", grid.init_table(&mut rng), grid.tensor_views(), 1e-2, 2),
-        Parameter::dense("mlp", mlp.init_params(MlpInit::Default, &mut rng), mlp.tensor_views(), 1e-3),
+        Parameter::sparse_rows(
+            "grid",
+            grid.init_table(&mut rng),
+            grid.tensor_views(),
+            1e-2,
+            2,
+        ),
+        Parameter::dense(
+            "mlp",
+            mlp.init_params(MlpInit::Default, &mut rng),
+            mlp.tensor_views(),
+            1e-3,
+        ),
     ];
-    let adam = Adam::new(AdamConfig::default(), LrSchedule { warmup_steps: 3, total_steps: 20, alpha: 0.1 }, &params);
-    Model { grid, mlp, params, adam }
+    let adam = Adam::new(
+        AdamConfig::default(),
+        LrSchedule {
+            warmup_steps: 3,
+            total_steps: 20,
+            alpha: 0.1,
+        },
+        &params,
+    );
+    Model {
+        grid,
+        mlp,
+        params,
+        adam,
+    }
 }
 
 fn train(m: &mut Model, from: u64, to: u64) {
@@ -137,17 +209,26 @@ fn train(m: &mut Model, from: u64, to: u64) {
     let (mut feat, mut out) = (vec![0.0f32; n * 8], vec![0.0f32; n * 3]);
     let mut d_feat = vec![0.0f32; n * 8];
     let mut ws = MlpWorkspace::new();
+    let mut grid_ws = HashGridWorkspace::new();
     for it in from..to {
         let mut rng = Pcg64::seed_from_u64(1000 + it);
         let x: Vec<f32> = (0..n * 3).map(|_| rng.random_range(-1.0..1.0)).collect();
         let (grid_p, mlp_p) = m.params.split_at_mut(1);
-        m.grid.forward(&grid_p[0].data, &x, &mut feat);
+        m.grid.forward(&grid_p[0].data, &x, &mut feat, &mut grid_ws);
         m.mlp.forward(&mlp_p[0].data, &feat, &mut out, &mut ws);
         let d_out: Vec<f32> = out.iter().zip(&x).map(|(o, t)| o - t.sin()).collect();
         let mlp_s = mlp_p[0].split();
-        m.mlp.backward(mlp_s.data, &feat, &d_out, mlp_s.grad, Some(&mut d_feat), &mut ws);
+        m.mlp.backward(
+            mlp_s.data,
+            &feat,
+            &d_out,
+            mlp_s.grad,
+            Some(&mut d_feat),
+            &mut ws,
+        );
         let g = grid_p[0].split();
-        m.grid.backward(g.data, &x, &d_feat, g.grad, g.touched, None);
+        m.grid
+            .backward(g.data, &x, &d_feat, g.grad, g.touched, None, &mut grid_ws);
         m.adam.step(&mut m.params).unwrap();
     }
 }
@@ -168,7 +249,10 @@ fn save_load_continue_equals_uninterrupted() {
     for (a, b) in straight.params.iter().zip(&resumed.params) {
         assert!(a.data == b.data, "{} differs after resume", a.name);
     }
-    assert!(straight.params[0].data != model().params[0].data, "training changed the table");
+    assert!(
+        straight.params[0].data != model().params[0].data,
+        "training changed the table"
+    );
 }
 
 #[test]
@@ -179,9 +263,16 @@ fn loading_a_mismatched_checkpoint_names_the_tensor() {
     checkpoint::save(&path, &m.params, &m.adam).unwrap();
     let mut other = model();
     other.params[1].name = "colour".into();
-    let err = checkpoint::load(&path, &mut other.params, &mut other.adam).unwrap_err().to_string();
-    assert!(err.contains("ckpt.safetensors") && err.contains("colour.layers.0.weight_v is missing"), "{err}");
+    let err = checkpoint::load(&path, &mut other.params, &mut other.adam)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("ckpt.safetensors") && err.contains("colour.layers.0.weight_v is missing"),
+        "{err}"
+    );
     std::fs::write(&path, b"garbage").unwrap();
-    let err = checkpoint::load(&path, &mut other.params, &mut other.adam).unwrap_err().to_string();
+    let err = checkpoint::load(&path, &mut other.params, &mut other.adam)
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("not a safetensors file"), "{err}");
 }

@@ -1,6 +1,6 @@
 //! Central finite-difference checks (f64) of the frequency encoding and the hash grid.
 
-use nn::{FrequencyEncoding, HashGrid, HashGridConfig};
+use nn::{FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -39,7 +39,11 @@ fn frequency_encoding_layout_and_gradient() {
             weighted_sum(&out, &c)
         };
         let want = (e(STEP) - e(-STEP)) / (2.0 * STEP);
-        assert!((dx[i] - want).abs() < TOLERANCE * (1.0 + want.abs()), "input {i}: {} vs {want}", dx[i]);
+        assert!(
+            (dx[i] - want).abs() < TOLERANCE * (1.0 + want.abs()),
+            "input {i}: {} vs {want}",
+            dx[i]
+        );
     }
 }
 
@@ -60,17 +64,30 @@ fn small_grid() -> HashGrid {
 fn hash_grid_gradients_match_finite_differences() {
     let grid = small_grid();
     let mut rng = Pcg64::seed_from_u64(11);
-    let table: Vec<f64> = (0..grid.table_len()).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let table: Vec<f64> = (0..grid.table_len())
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
     let n = 40;
     let xs: Vec<f64> = (0..n * 3).map(|_| rng.random_range(-0.99..0.99)).collect();
-    let c: Vec<f64> = (0..n * grid.output_dim()).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let c: Vec<f64> = (0..n * grid.output_dim())
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
     let mut out = vec![0.0; c.len()];
     let mut table_grad = vec![0.0; table.len()];
     let mut touched = vec![0u8; grid.rows()];
     let mut dx = vec![0.0; xs.len()];
-    grid.backward(&table, &xs, &c, &mut table_grad, Some(&mut touched), Some(&mut dx));
-    let loss = |t: &[f64], x: &[f64], out: &mut Vec<f64>| {
-        grid.forward(t, x, out);
+    let mut ws = HashGridWorkspace::new();
+    grid.backward(
+        &table,
+        &xs,
+        &c,
+        &mut table_grad,
+        Some(&mut touched),
+        Some(&mut dx),
+        &mut ws,
+    );
+    let mut loss = |t: &[f64], x: &[f64], out: &mut Vec<f64>| {
+        grid.forward(t, x, out, &mut ws);
         weighted_sum(out, &c)
     };
     let mut checked = 0;
@@ -79,19 +96,35 @@ fn hash_grid_gradients_match_finite_differences() {
         tp[i] += STEP;
         tm[i] -= STEP;
         let want = (loss(&tp, &xs, &mut out) - loss(&tm, &xs, &mut out)) / (2.0 * STEP);
-        assert!((table_grad[i] - want).abs() < TOLERANCE * (1.0 + want.abs()), "table {i}: {} vs {want}", table_grad[i]);
+        assert!(
+            (table_grad[i] - want).abs() < TOLERANCE * (1.0 + want.abs()),
+            "table {i}: {} vs {want}",
+            table_grad[i]
+        );
         if want != 0.0 {
-            assert_eq!(touched[i / 2], 1, "row {} has a gradient but is not flagged", i / 2);
+            assert_eq!(
+                touched[i / 2],
+                1,
+                "row {} has a gradient but is not flagged",
+                i / 2
+            );
         }
         checked += (want != 0.0) as usize;
     }
-    assert!(checked > 50, "too few table entries received gradient: {checked}");
+    assert!(
+        checked > 50,
+        "too few table entries received gradient: {checked}"
+    );
     for i in 0..xs.len() {
         let (mut xp, mut xm) = (xs.clone(), xs.clone());
         xp[i] += STEP;
         xm[i] -= STEP;
         let want = (loss(&table, &xp, &mut out) - loss(&table, &xm, &mut out)) / (2.0 * STEP);
-        assert!((dx[i] - want).abs() < 1e-5 * (1.0 + want.abs()), "position {i}: {} vs {want}", dx[i]);
+        assert!(
+            (dx[i] - want).abs() < 1e-5 * (1.0 + want.abs()),
+            "position {i}: {} vs {want}",
+            dx[i]
+        );
     }
 }
 
@@ -102,16 +135,42 @@ fn inactive_levels_output_zero_and_get_no_gradient() {
     let table = vec![0.5f64; grid.table_len()];
     let xs = [0.1f64, 0.2, -0.3];
     let mut out = vec![0.0; grid.output_dim()];
-    grid.forward(&table, &xs, &mut out);
-    assert!(out[..4].iter().all(|v| (v - 0.5).abs() < 1e-12), "active levels interpolate: {out:?}");
-    assert!(out[4..].iter().all(|v| *v == 0.0), "inactive levels are zero: {out:?}");
+    let mut ws = HashGridWorkspace::new();
+    grid.forward(&table, &xs, &mut out, &mut ws);
+    assert!(
+        out[..4].iter().all(|v| (v - 0.5).abs() < 1e-12),
+        "active levels interpolate: {out:?}"
+    );
+    assert!(
+        out[4..].iter().all(|v| *v == 0.0),
+        "inactive levels are zero: {out:?}"
+    );
     let mut grad = vec![0.0; table.len()];
     let mut touched = vec![0u8; grid.rows()];
-    grid.backward(&table, &xs, &[1.0; 8], &mut grad, Some(&mut touched), None);
-    let first_hashed_row = (0..2).map(|l| (grid.level_resolution(l) as usize + 1).pow(3)).sum::<usize>();
-    assert!(touched[..first_hashed_row].iter().filter(|&&t| t == 1).count() == 16);
+    grid.backward(
+        &table,
+        &xs,
+        &[1.0; 8],
+        &mut grad,
+        Some(&mut touched),
+        None,
+        &mut ws,
+    );
+    let first_hashed_row = (0..2)
+        .map(|l| (grid.level_resolution(l) as usize + 1).pow(3))
+        .sum::<usize>();
+    assert!(
+        touched[..first_hashed_row]
+            .iter()
+            .filter(|&&t| t == 1)
+            .count()
+            == 16
+    );
     assert!(touched[first_hashed_row..].iter().all(|&t| t == 0));
-    assert!((grad.iter().sum::<f64>() - 4.0).abs() < 1e-12, "weights of 2 levels × 2 features sum to 4");
+    assert!(
+        (grad.iter().sum::<f64>() - 4.0).abs() < 1e-12,
+        "weights of 2 levels × 2 features sum to 4"
+    );
 }
 
 #[test]

@@ -8,8 +8,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use nn::{
-    Activation, Adam, AdamConfig, FrequencyEncoding, HashGrid, HashGridConfig, LrSchedule, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter,
+    Activation, Adam, AdamConfig, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace,
+    LrSchedule, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter,
 };
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
@@ -77,7 +77,10 @@ struct Report {
 /// Runs the benchmark.
 pub fn run(args: Args) -> Result<()> {
     let Target::Nn(args) = args.target;
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(args.threads).build().context("building the thread pool")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()
+        .context("building the thread pool")?;
     pool.install(|| run_nn(&args))
 }
 
@@ -96,7 +99,10 @@ fn median_seconds(repeats: usize, mut f: impl FnMut()) -> f64 {
 }
 
 fn rate(points: usize, flops_per_point: f64, seconds: f64) -> Rate {
-    Rate { points_per_s: points as f64 / seconds, gflops: points as f64 * flops_per_point / seconds / 1e9 }
+    Rate {
+        points_per_s: points as f64 / seconds,
+        gflops: points as f64 * flops_per_point / seconds / 1e9,
+    }
 }
 
 fn uniform(n: usize, lo: f32, hi: f32, rng: &mut Pcg64) -> Vec<f32> {
@@ -130,7 +136,11 @@ fn grid() -> Result<HashGrid> {
 /// FLOPs per point of MLP forward + backward; the input gradient of layer 0 only `with_input_grad`.
 fn mlp_flops(mlp: &Mlp, first_in: usize, first_out: usize, with_input_grad: bool) -> f64 {
     let macs = mlp.macs_per_point() as f64;
-    let skipped = if with_input_grad { 0.0 } else { (first_in * first_out) as f64 };
+    let skipped = if with_input_grad {
+        0.0
+    } else {
+        (first_in * first_out) as f64
+    };
     2.0 * (3.0 * macs - skipped)
 }
 
@@ -146,8 +156,12 @@ fn run_nn(args: &NnArgs) -> Result<()> {
 
     // 1. MLP forward + backward (with input gradient).
     let mlp = small_mlp()?;
-    let mut mlp_param =
-        Parameter::dense("mlp", mlp.init_params(MlpInit::Default, &mut rng), mlp.tensor_views(), 1e-3);
+    let mut mlp_param = Parameter::dense(
+        "mlp",
+        mlp.init_params(MlpInit::Default, &mut rng),
+        mlp.tensor_views(),
+        1e-3,
+    );
     let x = uniform(BATCH * 32, -1.0, 1.0, &mut rng);
     let d_out = uniform(BATCH * 16, -1.0, 1.0, &mut rng);
     let (mut y, mut dx) = (vec![0.0f32; BATCH * 16], vec![0.0f32; BATCH * 32]);
@@ -157,25 +171,48 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         mlp.forward(p.data, &x, &mut y, &mut ws);
         mlp.backward(p.data, &x, &d_out, p.grad, Some(&mut dx), &mut ws);
     });
-    let fwd_s = median_seconds(repeats, || mlp.forward(&mlp_param.data, &x, &mut y, &mut ws));
-    kernels.push(("mlp forward", BATCH as f64 * 2.0 * mlp.macs_per_point() as f64 / fwd_s / 1e9));
-    kernels.push(("mlp backward", BATCH as f64 * 4.0 * mlp.macs_per_point() as f64 / (mlp_s - fwd_s) / 1e9));
+    let fwd_s = median_seconds(repeats, || {
+        mlp.forward(&mlp_param.data, &x, &mut y, &mut ws)
+    });
+    kernels.push((
+        "mlp forward",
+        BATCH as f64 * 2.0 * mlp.macs_per_point() as f64 / fwd_s / 1e9,
+    ));
+    kernels.push((
+        "mlp backward",
+        BATCH as f64 * 4.0 * mlp.macs_per_point() as f64 / (mlp_s - fwd_s) / 1e9,
+    ));
     let mlp_rate = rate(BATCH, mlp_flops(&mlp, 32, 64, true), mlp_s);
 
     // 2. Hash grid forward + table backward.
     let grid = grid()?;
-    let mut table = Parameter::sparse_rows("grid", grid.init_table(&mut rng), grid.tensor_views(), 1e-2, 2);
+    let mut table = Parameter::sparse_rows(
+        "grid",
+        grid.init_table(&mut rng),
+        grid.tensor_views(),
+        1e-2,
+        2,
+    );
     let pos = uniform(BATCH * 3, -1.0, 1.0, &mut rng);
     let mut feat = vec![0.0f32; BATCH * grid.output_dim()];
     let d_feat = uniform(BATCH * grid.output_dim(), -1.0, 1.0, &mut rng);
+    let mut grid_ws = HashGridWorkspace::new();
     let grid_s = median_seconds(repeats, || {
-        grid.forward(&table.data, &pos, &mut feat);
+        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws);
         let t = table.split();
-        grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None);
+        grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None, &mut grid_ws);
     });
-    let gfwd_s = median_seconds(repeats, || grid.forward(&table.data, &pos, &mut feat));
-    kernels.push(("grid forward", BATCH as f64 * grid_flops(&grid) / 2.0 / gfwd_s / 1e9));
-    kernels.push(("grid backward", BATCH as f64 * grid_flops(&grid) / 2.0 / (grid_s - gfwd_s) / 1e9));
+    let gfwd_s = median_seconds(repeats, || {
+        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws)
+    });
+    kernels.push((
+        "grid forward",
+        BATCH as f64 * grid_flops(&grid) / 2.0 / gfwd_s / 1e9,
+    ));
+    kernels.push((
+        "grid backward",
+        BATCH as f64 * grid_flops(&grid) / 2.0 / (grid_s - gfwd_s) / 1e9,
+    ));
     let grid_rate = rate(BATCH, grid_flops(&grid), grid_s);
 
     // 3. Full step: grid → MLP → MLP backward → grid backward → Adam (sparse table, dense MLP).
@@ -189,26 +226,55 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     let mut adam_s = 0.0;
     let step_s = median_seconds(repeats, || {
         let (g, m) = params.split_at_mut(1);
-        grid.forward(&g[0].data, &pos, &mut feat);
+        grid.forward(&g[0].data, &pos, &mut feat, &mut grid_ws);
         mlp.forward(&m[0].data, &feat, &mut y, &mut ws);
-        d_y.iter_mut().zip(y.iter().zip(&target)).for_each(|(d, (a, b))| *d = (a - b) / BATCH as f32);
+        d_y.iter_mut()
+            .zip(y.iter().zip(&target))
+            .for_each(|(d, (a, b))| *d = (a - b) / BATCH as f32);
         let ms = m[0].split();
         mlp.backward(ms.data, &feat, &d_y, ms.grad, Some(&mut d_grid), &mut ws);
         let gs = g[0].split();
-        grid.backward(gs.data, &pos, &d_grid, gs.grad, gs.touched, None);
+        grid.backward(
+            gs.data,
+            &pos,
+            &d_grid,
+            gs.grad,
+            gs.touched,
+            None,
+            &mut grid_ws,
+        );
         let t = Instant::now();
-        adam.step(&mut params).expect("optimiser state matches its parameters");
+        adam.step(&mut params)
+            .expect("optimiser state matches its parameters");
         adam_s = t.elapsed().as_secs_f64();
     });
     kernels.push(("adam step (ms)", adam_s * 1e3));
-    let step_rate = rate(BATCH, grid_flops(&grid) + mlp_flops(&mlp, 32, 64, true), step_s);
+    let step_rate = rate(
+        BATCH,
+        grid_flops(&grid) + mlp_flops(&mlp, 32, 64, true),
+        step_s,
+    );
 
     // 4. The paper's SDF network: γ₆ → 8×256 Softplus(100), skip at 4, weight norm → 257.
     let enc = FrequencyEncoding::new(3, 6)?;
-    let paper = Mlp::new(MlpConfig::neus(39, 256, 8, 257, Some(4), Activation::Softplus { beta: 100.0 }, true))?;
+    let paper = Mlp::new(MlpConfig::neus(
+        39,
+        256,
+        8,
+        257,
+        Some(4),
+        Activation::Softplus { beta: 100.0 },
+        true,
+    ))?;
     let mut paper_param = Parameter::dense(
         "sdf",
-        paper.init_params(MlpInit::Geometric { radius: 0.5, raw_dims: 3 }, &mut rng),
+        paper.init_params(
+            MlpInit::Geometric {
+                radius: 0.5,
+                raw_dims: 3,
+            },
+            &mut rng,
+        ),
         paper.tensor_views(),
         5e-4,
     );
@@ -225,7 +291,10 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     });
     let paper_rate = rate(PAPER_BATCH, mlp_flops(&paper, 39, 256, false), paper_s);
 
-    let ceiling = Ceiling { sgemm_gflops: sgemm_ceiling(repeats), copy_gbps: copy_bandwidth(repeats) };
+    let ceiling = Ceiling {
+        sgemm_gflops: sgemm_ceiling(repeats),
+        copy_gbps: copy_bandwidth(repeats),
+    };
     let report = Report {
         cpu: format!("{} [{}]", cpu_name(), nn::isa::current().name()),
         threads: rayon::current_num_threads(),
@@ -239,13 +308,30 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         println!("{}", serde_json::to_string(&report)?);
         return Ok(());
     }
-    println!("cpu {}, {} threads, median of {} repeats", report.cpu, report.threads, repeats);
-    for (name, r) in [("mlp", mlp_rate), ("grid", grid_rate), ("step", step_rate), ("paper_sdf", paper_rate)] {
-        println!("{name:<10} {:>12.0} points/s {:>8.1} GFLOP/s", r.points_per_s, r.gflops);
+    println!(
+        "cpu {}, {} threads, median of {} repeats",
+        report.cpu, report.threads, repeats
+    );
+    for (name, r) in [
+        ("mlp", mlp_rate),
+        ("grid", grid_rate),
+        ("step", step_rate),
+        ("paper_sdf", paper_rate),
+    ] {
+        println!(
+            "{name:<10} {:>12.0} points/s {:>8.1} GFLOP/s",
+            r.points_per_s, r.gflops
+        );
     }
-    println!("ceiling    sgemm {:.1} GFLOP/s, copy {:.1} GB/s", report.ceiling.sgemm_gflops, report.ceiling.copy_gbps);
+    println!(
+        "ceiling    sgemm {:.1} GFLOP/s, copy {:.1} GB/s",
+        report.ceiling.sgemm_gflops, report.ceiling.copy_gbps
+    );
     for (name, v) in kernels {
-        println!("  kernel {name:<16} {v:>8.1}{}", if name.contains("ms") { "" } else { " GFLOP/s" });
+        println!(
+            "  kernel {name:<16} {v:>8.1}{}",
+            if name.contains("ms") { "" } else { " GFLOP/s" }
+        );
     }
     Ok(())
 }
@@ -263,7 +349,20 @@ fn sgemm_ceiling(repeats: usize) -> f64 {
             // SAFETY: a, b and c are n×n row-major buffers of the stated strides.
             unsafe {
                 matrixmultiply::sgemm(
-                    n, n, n, 1.0, a.as_ptr(), n as isize, 1, b.as_ptr(), n as isize, 1, 0.0, c.as_mut_ptr(), n as isize, 1,
+                    n,
+                    n,
+                    n,
+                    1.0,
+                    a.as_ptr(),
+                    n as isize,
+                    1,
+                    b.as_ptr(),
+                    n as isize,
+                    1,
+                    0.0,
+                    c.as_mut_ptr(),
+                    n as isize,
+                    1,
                 )
             };
         });
@@ -279,7 +378,9 @@ fn copy_bandwidth(repeats: usize) -> f64 {
     let src: Vec<Vec<f32>> = (0..threads).map(|t| vec![t as f32; len]).collect();
     let mut dst: Vec<Vec<f32>> = (0..threads).map(|_| vec![0.0f32; len]).collect();
     let s = median_seconds(repeats, || {
-        dst.par_iter_mut().zip(&src).for_each(|(d, s)| d.copy_from_slice(s));
+        dst.par_iter_mut()
+            .zip(&src)
+            .for_each(|(d, s)| d.copy_from_slice(s));
     });
     (COPY_BYTES * threads) as f64 / s / 1e9
 }
@@ -287,6 +388,11 @@ fn copy_bandwidth(repeats: usize) -> f64 {
 fn cpu_name() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
-        .and_then(|s| s.lines().find(|l| l.starts_with("model name")).and_then(|l| l.split(':').nth(1)).map(|s| s.trim().to_string()))
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_string())
+        })
         .unwrap_or_else(|| std::env::consts::ARCH.to_string())
 }

@@ -12,6 +12,7 @@ mod workspace;
 
 pub use init::MlpInit;
 pub use workspace::MlpWorkspace;
+pub(crate) use workspace::ensure_len;
 
 use crate::activation::Activation;
 use crate::error::{NnError, Result};
