@@ -128,7 +128,12 @@ impl HashGrid {
                 config.log2_table_size
             ));
         }
-        if config.base_resolution < 1 || !(config.growth_factor >= 1.0) || !(config.bound > 0.0) {
+        if config.base_resolution < 1
+            || config.growth_factor.is_nan()
+            || config.growth_factor < 1.0
+            || config.bound.is_nan()
+            || config.bound <= 0.0
+        {
             return bad(format!(
                 "needs base resolution >= 1, growth >= 1 and bound > 0, got {config:?}"
             ));
@@ -215,6 +220,7 @@ impl HashGrid {
     /// Cells of up to `GATHER_BATCH` consecutive points `xs` at `level`, computed lane by lane (structure of
     /// arrays, so the index and weight arithmetic vectorises), prefetching the rows of `rows_of` (table or gradient).
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays vectorise best as index loops
     fn batch_cells<T: Real, U>(
         &self,
         level: &Level,

@@ -74,7 +74,7 @@ fn compare_with_reference(sparse: bool) {
             .map(|_| rng.random_range(-1.0..1.0))
             .collect();
         let touched: Vec<bool> = (0..rows)
-            .map(|r| !sparse || (r + it as usize) % 3 == 0)
+            .map(|r| !sparse || (r + it as usize).is_multiple_of(3))
             .collect();
         param = params.pop().unwrap();
         for r in 0..rows {

@@ -22,7 +22,8 @@ fn frequency_encoding_layout_and_gradient() {
     assert_eq!(&y[..3], &x);
     assert!((y[3 + 1] - (-0.7f64).sin()).abs() < 1e-15);
     assert!((y[6 + 2] - (0.1f64).cos()).abs() < 1e-15);
-    assert!((y[3 + 6 * 5 + 0] - (32.0 * 0.3f64).sin()).abs() < 1e-12);
+    // sin(2^5·x₀) starts the last sin block, at 3 + 6·5.
+    assert!((y[33] - (32.0 * 0.3f64).sin()).abs() < 1e-12);
     let mut rng = Pcg64::seed_from_u64(5);
     let n = 7;
     let xs: Vec<f64> = (0..n * 3).map(|_| rng.random_range(-1.0..1.0)).collect();

@@ -46,14 +46,20 @@ mod tests {
     fn curve_round_trips_and_derivative_matches_finite_differences() {
         for i in 0..=1000 {
             let x = i as f32 / 1000.0;
-            assert!((srgb_to_linear(linear_to_srgb(x)) - x).abs() < 2e-6, "round trip at {x}");
+            assert!(
+                (srgb_to_linear(linear_to_srgb(x)) - x).abs() < 2e-6,
+                "round trip at {x}"
+            );
         }
         for &x in &[0.001_f64, 0.01, 0.2, 0.5, 0.9] {
             let h = 1e-4;
             let f = |v: f64| linear_to_srgb(v as f32) as f64;
             let numeric = (f(x + h) - f(x - h)) / (2.0 * h);
             let analytic = linear_to_srgb_derivative(x as f32) as f64;
-            assert!((numeric - analytic).abs() < 1e-2 * analytic.abs(), "x={x}: {numeric} vs {analytic}");
+            assert!(
+                (numeric - analytic).abs() < 1e-2 * analytic.abs(),
+                "x={x}: {numeric} vs {analytic}"
+            );
         }
     }
 }
