@@ -187,3 +187,30 @@ fn geometric_init_is_a_sphere_sdf() {
         "SDF grows with the radius: {sdf:?}"
     );
 }
+
+#[test]
+fn backward_is_bit_identical_across_runs_for_a_thread_count() {
+    let config = MlpConfig::neus(39, 64, 4, 9, Some(2), Activation::Softplus { beta: 100.0 }, true);
+    let mlp = Mlp::new(config).unwrap();
+    let mut rng = Pcg64::seed_from_u64(17);
+    let params = mlp.init_params(MlpInit::Geometric { radius: 0.5, raw_dims: 3 }, &mut rng);
+    let n = 3000;
+    let x: Vec<f32> = (0..n * 39).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let d_out: Vec<f32> = (0..n * 9).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+    let run = || {
+        pool.install(|| {
+            let mut ws = MlpWorkspace::new();
+            let mut y = vec![0.0f32; n * 9];
+            let mut grads = vec![0.0f32; params.len()];
+            mlp.forward(&params, &x, &mut y, &mut ws);
+            mlp.backward(&params, &x, &d_out, &mut grads, None, &mut ws);
+            // A second pass accumulates: the sum must be exactly twice the first (same order, same bits).
+            let once = grads.clone();
+            mlp.backward(&params, &x, &d_out, &mut grads, None, &mut ws);
+            assert!(once.iter().zip(&grads).all(|(a, b)| 2.0 * a == *b));
+            grads
+        })
+    };
+    assert!(run() == run(), "gradients differ between identical runs");
+}
