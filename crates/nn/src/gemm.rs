@@ -272,7 +272,7 @@ mod x86 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::isa::{ChunkKernel, dispatch};
+    use crate::isa::{ChunkKernel, Isa, dispatch_as};
 
     struct Case<'a> {
         m: usize,
@@ -297,33 +297,39 @@ mod tests {
     }
 
     #[test]
-    fn matches_naive_product_on_odd_shapes() {
-        for &(m, n, depth) in &[(1, 1, 1), (13, 39, 7), (64, 257, 33), (9, 217, 5)] {
-            let a: Vec<f32> = (0..m * depth)
-                .map(|i| ((i * 37 % 17) as f32 - 8.0) / 8.0)
-                .collect();
-            let b: Vec<f32> = (0..depth * n)
-                .map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0)
-                .collect();
-            let mut c = vec![0.5f32; m * n];
-            dispatch(&mut Case {
-                m,
-                n,
-                depth,
-                a: &a,
-                b: &b,
-                c: &mut c,
-            });
-            for i in 0..m {
-                for j in 0..n {
-                    let want: f64 = 0.5
-                        + (0..depth)
-                            .map(|k| a[k * m + i] as f64 * b[k * n + j] as f64)
-                            .sum::<f64>();
-                    assert!(
-                        (c[i * n + j] as f64 - want).abs() < 1e-4,
-                        "({m},{n},{depth}) at {i},{j}"
-                    );
+    fn every_instruction_set_matches_naive_product_on_odd_shapes() {
+        for isa in [Isa::Avx512, Isa::Avx2, Isa::Baseline] {
+            for &(m, n, depth) in &[(1, 1, 1), (13, 39, 7), (64, 257, 33), (9, 217, 5)] {
+                let a: Vec<f32> = (0..m * depth)
+                    .map(|i| ((i * 37 % 17) as f32 - 8.0) / 8.0)
+                    .collect();
+                let b: Vec<f32> = (0..depth * n)
+                    .map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0)
+                    .collect();
+                let mut c = vec![0.5f32; m * n];
+                dispatch_as(
+                    isa,
+                    &mut Case {
+                        m,
+                        n,
+                        depth,
+                        a: &a,
+                        b: &b,
+                        c: &mut c,
+                    },
+                );
+                for i in 0..m {
+                    for j in 0..n {
+                        let want: f64 = 0.5
+                            + (0..depth)
+                                .map(|k| a[k * m + i] as f64 * b[k * n + j] as f64)
+                                .sum::<f64>();
+                        let got = c[i * n + j] as f64;
+                        assert!(
+                            (got - want).abs() < 1e-4,
+                            "{isa:?} ({m},{n},{depth}) at {i},{j}"
+                        );
+                    }
                 }
             }
         }

@@ -191,6 +191,12 @@ impl HashGrid {
         self.levels[l].resolution
     }
 
+    /// Cell edge length of the finest active level in input units: the natural finite-difference step for
+    /// normals (Neuralangelo ties it to this level as levels are activated).
+    pub fn finest_active_cell_size(&self) -> f64 {
+        2.0 * self.config.bound as f64 / self.levels[self.active_levels - 1].resolution as f64
+    }
+
     /// Levels currently in use (the coarsest ones).
     pub fn active_levels(&self) -> usize {
         self.active_levels
@@ -341,6 +347,9 @@ impl HashGrid {
         ws: &mut HashGridWorkspace<T>,
     ) {
         let n = self.check_lengths(table, positions, output);
+        if n == 0 {
+            return;
+        }
         let f = self.config.features_per_level;
         ensure_len(&mut ws.level_major, self.config.levels * n * f);
         ws.level_major
@@ -376,6 +385,9 @@ impl HashGrid {
         ws: &mut HashGridWorkspace<T>,
     ) {
         let n = self.check_lengths(table, positions, d_output);
+        if n == 0 {
+            return;
+        }
         assert_eq!(
             table_grad.len(),
             self.table_len(),

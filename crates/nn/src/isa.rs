@@ -37,6 +37,7 @@ pub fn current() -> Isa {
 #[cfg(target_arch = "x86_64")]
 fn detect() -> Isa {
     if is_x86_feature_detected!("avx512f")
+        && is_x86_feature_detected!("avx2")
         && is_x86_feature_detected!("avx512vl")
         && is_x86_feature_detected!("avx512bw")
         && is_x86_feature_detected!("avx512dq")
@@ -67,13 +68,21 @@ pub trait ChunkKernel {
 /// Runs `kernel` with the best instruction set of this CPU.
 #[inline]
 pub fn dispatch<K: ChunkKernel>(kernel: &mut K) {
-    match current() {
+    dispatch_as(current(), kernel);
+}
+
+/// Runs `kernel` with `isa`, or with the best supported level below it (so tests and benchmarks can exercise
+/// every path a CPU supports).
+#[inline]
+pub fn dispatch_as<K: ChunkKernel>(isa: Isa, kernel: &mut K) {
+    let best = current();
+    match (isa, best) {
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: `current()` verified the features at run time.
-        Isa::Avx512 => unsafe { run_avx512(kernel) },
+        // SAFETY: `current()` verified AVX-512 (and with it AVX2 and FMA) at run time.
+        (Isa::Avx512, Isa::Avx512) => unsafe { run_avx512(kernel) },
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: as above.
-        Isa::Avx2 => unsafe { run_avx2(kernel) },
+        // SAFETY: as above; every AVX-512 CPU detected here also has AVX2 and FMA.
+        (Isa::Avx512 | Isa::Avx2, Isa::Avx512 | Isa::Avx2) => unsafe { run_avx2(kernel) },
         _ => run_baseline(kernel),
     }
 }

@@ -187,3 +187,15 @@ fn bad_grid_configuration_is_an_error() {
     .unwrap_err();
     assert!(err.to_string().contains("levels and features > 0"), "{err}");
 }
+
+#[test]
+fn empty_batches_are_no_ops() {
+    let grid = small_grid();
+    let table = vec![0.5f32; grid.table_len()];
+    let mut grad = vec![0.0f32; grid.table_len()];
+    let mut ws = HashGridWorkspace::new();
+    grid.forward(&table, &[], &mut [], &mut ws);
+    grid.backward(&table, &[], &[], &mut grad, None, None, &mut ws);
+    assert!(grad.iter().all(|g| *g == 0.0));
+    assert!((grid.finest_active_cell_size() - 2.0 / grid.level_resolution(3) as f64).abs() < 1e-12);
+}

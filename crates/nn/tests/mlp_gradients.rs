@@ -190,14 +190,31 @@ fn geometric_init_is_a_sphere_sdf() {
 
 #[test]
 fn backward_is_bit_identical_across_runs_for_a_thread_count() {
-    let config = MlpConfig::neus(39, 64, 4, 9, Some(2), Activation::Softplus { beta: 100.0 }, true);
+    let config = MlpConfig::neus(
+        39,
+        64,
+        4,
+        9,
+        Some(2),
+        Activation::Softplus { beta: 100.0 },
+        true,
+    );
     let mlp = Mlp::new(config).unwrap();
     let mut rng = Pcg64::seed_from_u64(17);
-    let params = mlp.init_params(MlpInit::Geometric { radius: 0.5, raw_dims: 3 }, &mut rng);
+    let params = mlp.init_params(
+        MlpInit::Geometric {
+            radius: 0.5,
+            raw_dims: 3,
+        },
+        &mut rng,
+    );
     let n = 3000;
     let x: Vec<f32> = (0..n * 39).map(|_| rng.random_range(-1.0..1.0)).collect();
     let d_out: Vec<f32> = (0..n * 9).map(|_| rng.random_range(-1.0..1.0)).collect();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap();
     let run = || {
         pool.install(|| {
             let mut ws = MlpWorkspace::new();
