@@ -3,8 +3,8 @@
 use nn::checkpoint;
 use nn::{Activation, TensorView};
 use nn::{
-    Adam, AdamConfig, HashGrid, HashGridConfig, LrSchedule, Mlp, MlpConfig, MlpInit, MlpWorkspace,
-    Parameter,
+    Adam, AdamConfig, HashGrid, HashGridConfig, HashGridWorkspace, LrSchedule, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter,
 };
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
@@ -74,7 +74,7 @@ fn compare_with_reference(sparse: bool) {
             .map(|_| rng.random_range(-1.0..1.0))
             .collect();
         let touched: Vec<bool> = (0..rows)
-            .map(|r| !sparse || (r + it as usize) % 3 == 0)
+            .map(|r| !sparse || (r + it as usize).is_multiple_of(3))
             .collect();
         param = params.pop().unwrap();
         for r in 0..rows {
@@ -209,11 +209,12 @@ fn train(m: &mut Model, from: u64, to: u64) {
     let (mut feat, mut out) = (vec![0.0f32; n * 8], vec![0.0f32; n * 3]);
     let mut d_feat = vec![0.0f32; n * 8];
     let mut ws = MlpWorkspace::new();
+    let mut grid_ws = HashGridWorkspace::new();
     for it in from..to {
         let mut rng = Pcg64::seed_from_u64(1000 + it);
         let x: Vec<f32> = (0..n * 3).map(|_| rng.random_range(-1.0..1.0)).collect();
         let (grid_p, mlp_p) = m.params.split_at_mut(1);
-        m.grid.forward(&grid_p[0].data, &x, &mut feat);
+        m.grid.forward(&grid_p[0].data, &x, &mut feat, &mut grid_ws);
         m.mlp.forward(&mlp_p[0].data, &feat, &mut out, &mut ws);
         let d_out: Vec<f32> = out.iter().zip(&x).map(|(o, t)| o - t.sin()).collect();
         let mlp_s = mlp_p[0].split();
@@ -227,7 +228,7 @@ fn train(m: &mut Model, from: u64, to: u64) {
         );
         let g = grid_p[0].split();
         m.grid
-            .backward(g.data, &x, &d_feat, g.grad, g.touched, None);
+            .backward(g.data, &x, &d_feat, g.grad, g.touched, None, &mut grid_ws);
         m.adam.step(&mut m.params).unwrap();
     }
 }

@@ -1,6 +1,6 @@
 //! Central finite-difference checks (f64) of the frequency encoding and the hash grid.
 
-use nn::{FrequencyEncoding, HashGrid, HashGridConfig};
+use nn::{FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -22,7 +22,8 @@ fn frequency_encoding_layout_and_gradient() {
     assert_eq!(&y[..3], &x);
     assert!((y[3 + 1] - (-0.7f64).sin()).abs() < 1e-15);
     assert!((y[6 + 2] - (0.1f64).cos()).abs() < 1e-15);
-    assert!((y[3 + 6 * 5 + 0] - (32.0 * 0.3f64).sin()).abs() < 1e-12);
+    // sin(2^5·x₀) starts the last sin block, at 3 + 6·5.
+    assert!((y[33] - (32.0 * 0.3f64).sin()).abs() < 1e-12);
     let mut rng = Pcg64::seed_from_u64(5);
     let n = 7;
     let xs: Vec<f64> = (0..n * 3).map(|_| rng.random_range(-1.0..1.0)).collect();
@@ -76,6 +77,7 @@ fn hash_grid_gradients_match_finite_differences() {
     let mut table_grad = vec![0.0; table.len()];
     let mut touched = vec![0u8; grid.rows()];
     let mut dx = vec![0.0; xs.len()];
+    let mut ws = HashGridWorkspace::new();
     grid.backward(
         &table,
         &xs,
@@ -83,9 +85,10 @@ fn hash_grid_gradients_match_finite_differences() {
         &mut table_grad,
         Some(&mut touched),
         Some(&mut dx),
+        &mut ws,
     );
-    let loss = |t: &[f64], x: &[f64], out: &mut Vec<f64>| {
-        grid.forward(t, x, out);
+    let mut loss = |t: &[f64], x: &[f64], out: &mut Vec<f64>| {
+        grid.forward(t, x, out, &mut ws);
         weighted_sum(out, &c)
     };
     let mut checked = 0;
@@ -133,7 +136,8 @@ fn inactive_levels_output_zero_and_get_no_gradient() {
     let table = vec![0.5f64; grid.table_len()];
     let xs = [0.1f64, 0.2, -0.3];
     let mut out = vec![0.0; grid.output_dim()];
-    grid.forward(&table, &xs, &mut out);
+    let mut ws = HashGridWorkspace::new();
+    grid.forward(&table, &xs, &mut out, &mut ws);
     assert!(
         out[..4].iter().all(|v| (v - 0.5).abs() < 1e-12),
         "active levels interpolate: {out:?}"
@@ -144,7 +148,15 @@ fn inactive_levels_output_zero_and_get_no_gradient() {
     );
     let mut grad = vec![0.0; table.len()];
     let mut touched = vec![0u8; grid.rows()];
-    grid.backward(&table, &xs, &[1.0; 8], &mut grad, Some(&mut touched), None);
+    grid.backward(
+        &table,
+        &xs,
+        &[1.0; 8],
+        &mut grad,
+        Some(&mut touched),
+        None,
+        &mut ws,
+    );
     let first_hashed_row = (0..2)
         .map(|l| (grid.level_resolution(l) as usize + 1).pow(3))
         .sum::<usize>();
@@ -174,4 +186,16 @@ fn bad_grid_configuration_is_an_error() {
     })
     .unwrap_err();
     assert!(err.to_string().contains("levels and features > 0"), "{err}");
+}
+
+#[test]
+fn empty_batches_are_no_ops() {
+    let grid = small_grid();
+    let table = vec![0.5f32; grid.table_len()];
+    let mut grad = vec![0.0f32; grid.table_len()];
+    let mut ws = HashGridWorkspace::new();
+    grid.forward(&table, &[], &mut [], &mut ws);
+    grid.backward(&table, &[], &[], &mut grad, None, None, &mut ws);
+    assert!(grad.iter().all(|g| *g == 0.0));
+    assert!((grid.finest_active_cell_size() - 2.0 / grid.level_resolution(3) as f64).abs() < 1e-12);
 }

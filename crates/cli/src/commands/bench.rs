@@ -8,8 +8,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use nn::{
-    Activation, Adam, AdamConfig, FrequencyEncoding, HashGrid, HashGridConfig, LrSchedule, Mlp,
-    MlpConfig, MlpInit, MlpWorkspace, Parameter,
+    Activation, Adam, AdamConfig, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace,
+    LrSchedule, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter,
 };
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
@@ -196,12 +196,15 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     let pos = uniform(BATCH * 3, -1.0, 1.0, &mut rng);
     let mut feat = vec![0.0f32; BATCH * grid.output_dim()];
     let d_feat = uniform(BATCH * grid.output_dim(), -1.0, 1.0, &mut rng);
+    let mut grid_ws = HashGridWorkspace::new();
     let grid_s = median_seconds(repeats, || {
-        grid.forward(&table.data, &pos, &mut feat);
+        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws);
         let t = table.split();
-        grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None);
+        grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None, &mut grid_ws);
     });
-    let gfwd_s = median_seconds(repeats, || grid.forward(&table.data, &pos, &mut feat));
+    let gfwd_s = median_seconds(repeats, || {
+        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws)
+    });
     kernels.push((
         "grid forward",
         BATCH as f64 * grid_flops(&grid) / 2.0 / gfwd_s / 1e9,
@@ -223,7 +226,7 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     let mut adam_s = 0.0;
     let step_s = median_seconds(repeats, || {
         let (g, m) = params.split_at_mut(1);
-        grid.forward(&g[0].data, &pos, &mut feat);
+        grid.forward(&g[0].data, &pos, &mut feat, &mut grid_ws);
         mlp.forward(&m[0].data, &feat, &mut y, &mut ws);
         d_y.iter_mut()
             .zip(y.iter().zip(&target))
@@ -231,7 +234,15 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         let ms = m[0].split();
         mlp.backward(ms.data, &feat, &d_y, ms.grad, Some(&mut d_grid), &mut ws);
         let gs = g[0].split();
-        grid.backward(gs.data, &pos, &d_grid, gs.grad, gs.touched, None);
+        grid.backward(
+            gs.data,
+            &pos,
+            &d_grid,
+            gs.grad,
+            gs.touched,
+            None,
+            &mut grid_ws,
+        );
         let t = Instant::now();
         adam.step(&mut params)
             .expect("optimiser state matches its parameters");
