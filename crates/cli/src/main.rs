@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Render a built-in glossy scene and run the pipeline on it.
     Demo(commands::demo::Args),
+    /// Load a dataset and print its cameras, region of interest and warnings.
+    Inspect(commands::inspect::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         .init();
     let result = match cli.command {
         Command::Demo(args) => commands::demo::run(args),
+        Command::Inspect(args) => commands::inspect::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

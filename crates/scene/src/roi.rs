@@ -19,8 +19,9 @@ const HULL_PASSES: usize = 2;
 pub const HULL_MARGIN: f64 = 1.1;
 /// Fraction of sparse points the sphere must hold (the rest are treated as outliers).
 const SPARSE_PERCENTILE: f64 = 0.9;
-/// The look-at ROI fills this fraction of the narrowest half field of view at the median camera distance.
-const LOOK_AT_FILL: f64 = 0.5;
+/// The look-at ROI fills this fraction of the narrowest half field of view at the median camera distance: captures
+/// frame the object to fill most of the picture.
+const LOOK_AT_FILL: f64 = 0.9;
 /// A frame counts as "the ROI leaves the image" when more than this fraction of the ROI's outline is off the image.
 const OUTLINE_OFF_IMAGE_FRACTION: f64 = 0.5;
 /// Fraction of frames above which that is reported.

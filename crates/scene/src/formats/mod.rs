@@ -121,7 +121,13 @@ pub(crate) fn read(root: &Path, format: DatasetFormat, strict: bool) -> Result<R
     if !missing.is_empty() {
         let names: Vec<String> = missing
             .iter()
-            .map(|f| f.image_path.display().to_string())
+            .map(|f| {
+                f.image_path
+                    .strip_prefix(root)
+                    .unwrap_or(&f.image_path)
+                    .display()
+                    .to_string()
+            })
             .collect();
         let message = format!(
             "{} of {listed} listed frames have no image file: {}",

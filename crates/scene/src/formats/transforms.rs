@@ -102,7 +102,9 @@ impl JsonIntrinsics {
             (Some(x), Some(y)) => (x, y),
             (Some(f), None) | (None, Some(f)) => (f, f),
             (None, None) => {
-                return Err("no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into());
+                return Err(
+                    "no focal length (fl_x, fl_y, camera_angle_x or camera_angle_y)".into(),
+                );
             }
         };
         if !(fx.is_finite() && fy.is_finite() && fx > 0.0 && fy > 0.0) {
@@ -144,7 +146,13 @@ impl JsonIntrinsics {
 
 /// Negates the y and z axes of a pose: OpenGL ↔ OpenCV camera (its own inverse).
 pub(crate) fn flip_gl_cv(pose: DMat4) -> DMat4 {
-    DMat4::from_cols(pose.x_axis, -pose.y_axis, -pose.z_axis, pose.w_axis)
+    // Rebuilt from the 3-vectors so the bottom row stays 0 0 0 1 rather than 0 −0 −0 1.
+    DMat4::from_cols(
+        pose.x_axis,
+        (-pose.y_axis.truncate()).extend(0.0),
+        (-pose.z_axis.truncate()).extend(0.0),
+        pose.w_axis,
+    )
 }
 
 /// Checks a camera-to-world matrix is finite and rigid (orthonormal rotation, last row 0 0 0 1).
