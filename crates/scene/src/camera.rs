@@ -117,6 +117,13 @@ impl Ray {
     pub fn at(&self, t: f64) -> DVec3 {
         self.origin + t * self.direction
     }
+
+    /// NeuS's near/far for a NORMALISED ray (METHOD.md §0): a chord of length 2 centred on the point closest to the
+    /// origin, t_mid = −(o·d)/(d·d), near = t_mid − 1, far = t_mid + 1, not clamped.
+    pub fn unit_sphere_near_far(&self) -> (f64, f64) {
+        let mid = -self.origin.dot(self.direction) / self.direction.length_squared();
+        (mid - 1.0, mid + 1.0)
+    }
 }
 
 impl Intrinsics {
@@ -319,6 +326,15 @@ mod tests {
             (small.intrinsics.width, small.intrinsics.height),
             (270, 480)
         );
+    }
+
+    #[test]
+    fn near_far_is_a_chord_of_length_two_around_the_closest_point() {
+        let ray = Ray {
+            origin: DVec3::new(0.0, 0.5, -3.0),
+            direction: DVec3::Z,
+        };
+        assert_eq!(ray.unit_sphere_near_far(), (2.0, 4.0));
     }
 
     #[test]

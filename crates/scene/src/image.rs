@@ -325,6 +325,18 @@ pub fn write_exr(path: &Path, image: &RgbImage) -> Result<()> {
     })
 }
 
+/// Writes a linear Radiance HDR (RGBE).
+pub fn write_hdr(path: &Path, image: &RgbImage) -> Result<()> {
+    let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
+        .ok_or_else(|| SceneError::new(path, "image buffer does not match its size"))?;
+    let dynamic = DynamicImage::ImageRgb32F(buffer);
+    write_atomically(path, |tmp| {
+        dynamic
+            .save_with_format(tmp, ImageFormat::Hdr)
+            .map_err(|e| e.to_string())
+    })
+}
+
 /// Writes a mask as an 8-bit grey PNG (white = object).
 pub fn write_mask_png(path: &Path, mask: &Mask) -> Result<()> {
     let bytes = mask
@@ -389,6 +401,44 @@ mod tests {
         let back = read_image(&path).unwrap();
         assert_eq!(back.colour_space, ColourSpace::Linear);
         assert_eq!(back.rgb.data, img.data);
+    }
+
+    #[test]
+    fn hdr_round_trip_is_linear_within_rgbe_precision() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.hdr");
+        let mut img = gradient(5, 4);
+        img.data[3] = 12.0;
+        write_hdr(&path, &img).unwrap();
+        let back = read_image(&path).unwrap();
+        assert_eq!(back.colour_space, ColourSpace::Linear);
+        for (a, b) in img.data.iter().zip(&back.rgb.data) {
+            // RGBE keeps 8 mantissa bits of the pixel's largest channel.
+            assert!(
+                (a - b).abs() <= 1.0 / 128.0 * 12.0_f32.max(*a),
+                "{a} vs {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn sixteen_bit_png_decodes_through_the_srgb_curve() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("deep.png");
+        let codes: Vec<u16> = vec![0, 1000, 32768, 65535, 20000, 50000];
+        image::ImageBuffer::<image::Rgb<u16>, _>::from_raw(2, 1, codes.clone())
+            .unwrap()
+            .save(&path)
+            .unwrap();
+        let back = read_image(&path).unwrap();
+        assert!(back.alpha.is_none());
+        for (code, v) in codes.iter().zip(&back.rgb.data) {
+            let expected = srgb_to_linear(f32::from(*code) / 65535.0);
+            assert!(
+                (v - expected).abs() < 1e-7,
+                "code {code}: {v} vs {expected}"
+            );
+        }
     }
 
     #[test]

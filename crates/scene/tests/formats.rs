@@ -102,13 +102,11 @@ fn masks_are_read_from_mask_files_and_alpha_and_give_a_visual_hull_roi() {
             "{format}"
         );
         assert_eq!(back.roi_source, RoiSource::VisualHull, "{format}");
+        // The ROI holds the whole object and is not much larger (8 views on a ring elongate the hull along z).
         let roi = back.roi();
+        let reach = (roi.center - OBJECT.center).length() + OBJECT.radius;
         assert!(
-            (roi.center - OBJECT.center).length() < 0.1 * OBJECT.radius,
-            "{format}: {roi:?}"
-        );
-        assert!(
-            roi.radius > OBJECT.radius && roi.radius < 1.5 * OBJECT.radius,
+            reach <= roi.radius && roi.radius < 1.5 * OBJECT.radius,
             "{format}: {roi:?}"
         );
         assert!(back.warnings.is_empty(), "{format}: {:?}", back.warnings);

@@ -80,6 +80,7 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         .map_err(|e| SceneError::new(&npz_path, format!("cannot open npz: {e}")))?;
     let mut raw = RawDataset::default();
     let mut skewed = 0;
+    let mut differing_scale_mats = 0;
     for (i, image_path) in images.iter().enumerate() {
         let name = stem(image_path);
         let world_mat = read_matrix(&mut archive, &npz_path, &format!("world_mat_{i}"))?
@@ -106,18 +107,9 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             skewed += 1;
         }
         let camera = normalization.to_world_camera(&projection::to_camera(&decomposed, 0, 0));
-        match raw.scale_mat {
-            None => raw.scale_mat = Some(normalization),
-            Some(first)
-                if !same_similarity(&first, &normalization)
-                    && raw.warnings.iter().all(|w| !w.contains("scale_mat")) =>
-            {
-                raw.warnings.push(format!(
-                    "{}: scale_mat_{i} differs from scale_mat_0; the ROI uses scale_mat_0",
-                    npz_path.display()
-                ));
-            }
-            Some(_) => {}
+        let first = *raw.scale_mat.get_or_insert(normalization);
+        if !same_similarity(&first, &normalization) {
+            differing_scale_mats += 1;
         }
         raw.frames.push(RawFrame {
             name,
@@ -126,6 +118,12 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             image_path: image_path.clone(),
             mask_path: masks.get(i).cloned(),
         });
+    }
+    if differing_scale_mats > 0 {
+        raw.warnings.push(format!(
+            "{}: {differing_scale_mats} scale_mat_i differ from scale_mat_0; the ROI uses scale_mat_0",
+            npz_path.display()
+        ));
     }
     if skewed > 0 {
         raw.warnings.push(format!(
