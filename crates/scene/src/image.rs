@@ -278,6 +278,11 @@ pub fn image_size(path: &Path) -> Result<(u32, u32)> {
         .map_err(|e| SceneError::new(path, format!("cannot read image size: {e}")))
 }
 
+/// The error for an image whose buffer length does not match its width and height.
+fn mismatch(path: &Path) -> SceneError {
+    SceneError::new(path, "image buffer does not match its size")
+}
+
 /// Writes an 8-bit sRGB PNG (values clipped to [0, 1]); with a mask it becomes the alpha channel.
 pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<()> {
     let encode = |v: f32| (linear_to_srgb(v.clamp(0.0, 1.0)).clamp(0.0, 1.0) * 255.0).round() as u8;
@@ -296,13 +301,15 @@ pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<
                 .flat_map(|(px, &a)| [encode(px[0]), encode(px[1]), encode(px[2]), to_byte(a)])
                 .collect();
             DynamicImage::ImageRgba8(
-                image::RgbaImage::from_raw(image.width, image.height, bytes).expect("sized"),
+                image::RgbaImage::from_raw(image.width, image.height, bytes)
+                    .ok_or_else(|| mismatch(path))?,
             )
         }
         None => {
             let bytes = image.data.iter().map(|&v| encode(v)).collect();
             DynamicImage::ImageRgb8(
-                image::RgbImage::from_raw(image.width, image.height, bytes).expect("sized"),
+                image::RgbImage::from_raw(image.width, image.height, bytes)
+                    .ok_or_else(|| mismatch(path))?,
             )
         }
     };
@@ -316,7 +323,7 @@ pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<
 /// Writes a linear float EXR.
 pub fn write_exr(path: &Path, image: &RgbImage) -> Result<()> {
     let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
-        .ok_or_else(|| SceneError::new(path, "image buffer does not match its size"))?;
+        .ok_or_else(|| mismatch(path))?;
     let dynamic = DynamicImage::ImageRgb32F(buffer);
     write_atomically(path, |tmp| {
         dynamic
@@ -328,7 +335,7 @@ pub fn write_exr(path: &Path, image: &RgbImage) -> Result<()> {
 /// Writes a linear Radiance HDR (RGBE).
 pub fn write_hdr(path: &Path, image: &RgbImage) -> Result<()> {
     let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
-        .ok_or_else(|| SceneError::new(path, "image buffer does not match its size"))?;
+        .ok_or_else(|| mismatch(path))?;
     let dynamic = DynamicImage::ImageRgb32F(buffer);
     write_atomically(path, |tmp| {
         dynamic
@@ -344,8 +351,8 @@ pub fn write_mask_png(path: &Path, mask: &Mask) -> Result<()> {
         .iter()
         .map(|&v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
         .collect();
-    let buffer = image::GrayImage::from_raw(mask.width, mask.height, bytes)
-        .ok_or_else(|| SceneError::new(path, "mask buffer does not match its size"))?;
+    let buffer =
+        image::GrayImage::from_raw(mask.width, mask.height, bytes).ok_or_else(|| mismatch(path))?;
     write_atomically(path, |tmp| {
         buffer
             .save_with_format(tmp, ImageFormat::Png)
