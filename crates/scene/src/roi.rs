@@ -22,8 +22,11 @@ const SPARSE_PERCENTILE: f64 = 0.9;
 /// The look-at ROI fills this fraction of the narrowest half field of view at the median camera distance: captures
 /// frame the object to fill most of the picture.
 const LOOK_AT_FILL: f64 = 0.9;
-/// A frame counts as "the ROI leaves the image" when more than this fraction of the ROI's outline is off the image.
-const OUTLINE_OFF_IMAGE_FRACTION: f64 = 0.5;
+/// A frame counts as "the ROI leaves the image" when less than this fraction of the ROI's projected disc is in view.
+const MIN_DISC_IN_VIEW: f64 = 0.5;
+/// Rings × spokes of the area-uniform samples of the ROI's projected disc.
+const DISC_RINGS: usize = 12;
+const DISC_SPOKES: usize = 24;
 /// Fraction of frames above which that is reported.
 const CLIPPED_FRACTION: f64 = 0.5;
 
@@ -202,47 +205,67 @@ pub fn roi_warnings(names: &[&str], cameras: &[Camera], roi: Sphere) -> Vec<Stri
     }
     let clipped = cameras
         .iter()
-        .filter(|c| outline_off_image(c, roi) > OUTLINE_OFF_IMAGE_FRACTION)
+        .filter(|c| disc_in_view(c, roi) < MIN_DISC_IN_VIEW)
         .count();
     if clipped as f64 > CLIPPED_FRACTION * cameras.len() as f64 {
         warnings.push(format!(
-            "the region of interest leaves the image (most of its outline is off the image) in {clipped} of {} frames; \
-             pass --roi to tighten it",
+            "the region of interest leaves the image (less than half of it is in view) in {clipped} of {} frames; \
+             pass --roi to move or tighten it",
             cameras.len()
         ));
     }
     warnings
 }
 
-/// Points of the sphere's silhouette circle as seen from `camera` (empty when the camera is inside the sphere).
-pub fn silhouette(camera: &Camera, sphere: Sphere, samples: usize) -> Vec<DVec3> {
+/// The circle where the cone from the camera touches the sphere: (centre, radius, two axes spanning its plane);
+/// `None` when the camera is inside the sphere.
+fn silhouette_circle(camera: &Camera, sphere: Sphere) -> Option<(DVec3, f64, DVec3, DVec3)> {
     let to_center = sphere.center - camera.centre();
     let d2 = to_center.length_squared();
     let r2 = sphere.radius * sphere.radius;
     if d2 <= r2 {
-        return Vec::new();
+        return None;
     }
     let axis = to_center / d2.sqrt();
-    let circle_center = camera.centre() + to_center * (1.0 - r2 / d2);
-    let circle_radius = sphere.radius * (d2 - r2).sqrt() / d2.sqrt();
     let u = axis.any_orthonormal_vector();
-    let v = axis.cross(u);
+    let centre = camera.centre() + to_center * (1.0 - r2 / d2);
+    Some((
+        centre,
+        sphere.radius * (d2 - r2).sqrt() / d2.sqrt(),
+        u,
+        axis.cross(u),
+    ))
+}
+
+/// Points of the sphere's silhouette circle as seen from `camera` (empty when the camera is inside the sphere).
+pub fn silhouette(camera: &Camera, sphere: Sphere, samples: usize) -> Vec<DVec3> {
+    let Some((centre, radius, u, v)) = silhouette_circle(camera, sphere) else {
+        return Vec::new();
+    };
     (0..samples)
         .map(|i| {
             let a = std::f64::consts::TAU * i as f64 / samples as f64;
-            circle_center + circle_radius * (a.cos() * u + a.sin() * v)
+            centre + radius * (a.cos() * u + a.sin() * v)
         })
         .collect()
 }
 
-/// Fraction of the sphere's outline that falls off the image (1 when the camera is inside the sphere).
-fn outline_off_image(camera: &Camera, roi: Sphere) -> f64 {
-    const SAMPLES: usize = 64;
-    let outline = silhouette(camera, roi, SAMPLES);
-    if outline.is_empty() {
-        return 1.0;
+/// Fraction of the sphere's image (the projected silhouette disc) that falls inside the image; 0 from inside it.
+fn disc_in_view(camera: &Camera, roi: Sphere) -> f64 {
+    let Some((centre, radius, u, v)) = silhouette_circle(camera, roi) else {
+        return 0.0;
+    };
+    let mut inside = 0;
+    for ring in 0..DISC_RINGS {
+        // sqrt spacing makes the samples uniform in area.
+        let r = radius * ((ring as f64 + 0.5) / DISC_RINGS as f64).sqrt();
+        for spoke in 0..DISC_SPOKES {
+            let a = std::f64::consts::TAU * (spoke as f64 + 0.5 * (ring % 2) as f64)
+                / DISC_SPOKES as f64;
+            inside += usize::from(camera.sees(centre + r * (a.cos() * u + a.sin() * v)));
+        }
     }
-    outline.iter().filter(|p| !camera.sees(**p)).count() as f64 / outline.len() as f64
+    inside as f64 / (DISC_RINGS * DISC_SPOKES) as f64
 }
 
 #[cfg(test)]
