@@ -28,6 +28,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// Render a ground-truth scene (views in three dataset layouts, material maps, relit views).
     Synth(commands::synth::Args),
+    /// Load a dataset and print its cameras, region of interest and warnings.
+    Inspect(commands::inspect::Args),
 }
 
 fn main() -> ExitCode {
@@ -46,6 +48,7 @@ fn main() -> ExitCode {
         Command::Demo(args) => commands::demo::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
+        Command::Inspect(args) => commands::inspect::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -278,6 +278,11 @@ pub fn image_size(path: &Path) -> Result<(u32, u32)> {
         .map_err(|e| SceneError::new(path, format!("cannot read image size: {e}")))
 }
 
+/// The error for an image whose buffer length does not match its width and height.
+fn mismatch(path: &Path) -> SceneError {
+    SceneError::new(path, "image buffer does not match its size")
+}
+
 /// Writes an 8-bit sRGB PNG (values clipped to [0, 1]); with a mask it becomes the alpha channel.
 pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<()> {
     let encode = |v: f32| (linear_to_srgb(v.clamp(0.0, 1.0)).clamp(0.0, 1.0) * 255.0).round() as u8;
@@ -296,13 +301,15 @@ pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<
                 .flat_map(|(px, &a)| [encode(px[0]), encode(px[1]), encode(px[2]), to_byte(a)])
                 .collect();
             DynamicImage::ImageRgba8(
-                image::RgbaImage::from_raw(image.width, image.height, bytes).expect("sized"),
+                image::RgbaImage::from_raw(image.width, image.height, bytes)
+                    .ok_or_else(|| mismatch(path))?,
             )
         }
         None => {
             let bytes = image.data.iter().map(|&v| encode(v)).collect();
             DynamicImage::ImageRgb8(
-                image::RgbImage::from_raw(image.width, image.height, bytes).expect("sized"),
+                image::RgbImage::from_raw(image.width, image.height, bytes)
+                    .ok_or_else(|| mismatch(path))?,
             )
         }
     };
@@ -316,11 +323,23 @@ pub fn write_png(path: &Path, image: &RgbImage, alpha: Option<&Mask>) -> Result<
 /// Writes a linear float EXR.
 pub fn write_exr(path: &Path, image: &RgbImage) -> Result<()> {
     let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
-        .ok_or_else(|| SceneError::new(path, "image buffer does not match its size"))?;
+        .ok_or_else(|| mismatch(path))?;
     let dynamic = DynamicImage::ImageRgb32F(buffer);
     write_atomically(path, |tmp| {
         dynamic
             .save_with_format(tmp, ImageFormat::OpenExr)
+            .map_err(|e| e.to_string())
+    })
+}
+
+/// Writes a linear Radiance HDR (RGBE).
+pub fn write_hdr(path: &Path, image: &RgbImage) -> Result<()> {
+    let buffer = image::Rgb32FImage::from_raw(image.width, image.height, image.data.clone())
+        .ok_or_else(|| mismatch(path))?;
+    let dynamic = DynamicImage::ImageRgb32F(buffer);
+    write_atomically(path, |tmp| {
+        dynamic
+            .save_with_format(tmp, ImageFormat::Hdr)
             .map_err(|e| e.to_string())
     })
 }
@@ -332,8 +351,8 @@ pub fn write_mask_png(path: &Path, mask: &Mask) -> Result<()> {
         .iter()
         .map(|&v| (v.clamp(0.0, 1.0) * 255.0).round() as u8)
         .collect();
-    let buffer = image::GrayImage::from_raw(mask.width, mask.height, bytes)
-        .ok_or_else(|| SceneError::new(path, "mask buffer does not match its size"))?;
+    let buffer =
+        image::GrayImage::from_raw(mask.width, mask.height, bytes).ok_or_else(|| mismatch(path))?;
     write_atomically(path, |tmp| {
         buffer
             .save_with_format(tmp, ImageFormat::Png)
@@ -389,6 +408,44 @@ mod tests {
         let back = read_image(&path).unwrap();
         assert_eq!(back.colour_space, ColourSpace::Linear);
         assert_eq!(back.rgb.data, img.data);
+    }
+
+    #[test]
+    fn hdr_round_trip_is_linear_within_rgbe_precision() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a.hdr");
+        let mut img = gradient(5, 4);
+        img.data[3] = 12.0;
+        write_hdr(&path, &img).unwrap();
+        let back = read_image(&path).unwrap();
+        assert_eq!(back.colour_space, ColourSpace::Linear);
+        for (a, b) in img.data.iter().zip(&back.rgb.data) {
+            // RGBE keeps 8 mantissa bits of the pixel's largest channel.
+            assert!(
+                (a - b).abs() <= 1.0 / 128.0 * 12.0_f32.max(*a),
+                "{a} vs {b}"
+            );
+        }
+    }
+
+    #[test]
+    fn sixteen_bit_png_decodes_through_the_srgb_curve() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("deep.png");
+        let codes: Vec<u16> = vec![0, 1000, 32768, 65535, 20000, 50000];
+        image::ImageBuffer::<image::Rgb<u16>, _>::from_raw(2, 1, codes.clone())
+            .unwrap()
+            .save(&path)
+            .unwrap();
+        let back = read_image(&path).unwrap();
+        assert!(back.alpha.is_none());
+        for (code, v) in codes.iter().zip(&back.rgb.data) {
+            let expected = srgb_to_linear(f32::from(*code) / 65535.0);
+            assert!(
+                (v - expected).abs() < 1e-7,
+                "code {code}: {v} vs {expected}"
+            );
+        }
     }
 
     #[test]

@@ -146,7 +146,13 @@ impl JsonIntrinsics {
 
 /// Negates the y and z axes of a pose: OpenGL ↔ OpenCV camera (its own inverse).
 pub(crate) fn flip_gl_cv(pose: DMat4) -> DMat4 {
-    DMat4::from_cols(pose.x_axis, -pose.y_axis, -pose.z_axis, pose.w_axis)
+    // Rebuilt from the 3-vectors so the bottom row stays 0 0 0 1 rather than 0 −0 −0 1.
+    DMat4::from_cols(
+        pose.x_axis,
+        (-pose.y_axis.truncate()).extend(0.0),
+        (-pose.z_axis.truncate()).extend(0.0),
+        pose.w_axis,
+    )
 }
 
 /// Checks a camera-to-world matrix is finite and rigid (orthonormal rotation, last row 0 0 0 1).
