@@ -6,10 +6,10 @@
 pub mod camera;
 pub mod colour;
 pub mod dataset;
+pub mod envmap;
 pub mod error;
 pub mod formats;
 pub mod image;
-pub mod envmap;
 pub mod mesh;
 pub mod normalization;
 pub mod projection;

@@ -2,5 +2,5 @@
 
 pub mod bench;
 pub mod demo;
-pub mod synth;
 pub mod inspect;
+pub mod synth;

@@ -5,8 +5,8 @@
 //! starts as the SDF of a sphere of `init_radius`.
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, Mlp, MlpConfig, MlpInit, MlpWorkspace,
-    Parameter,
+    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter,
 };
 use rand::Rng;
 
@@ -15,7 +15,7 @@ use crate::error::{NeusError, Result};
 
 /// Softplus sharpness of the SDF MLP's hidden layers (NeuS: β = 100).
 const SOFTPLUS_BETA: f32 = 100.0;
-/// The hash grid covers [−1, 1]³ (the unit sphere's bounding cube).
+/// The hash grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
 const GRID_BOUND: f32 = 1.0;
 /// Raw position channels at the start of the MLP input.
 const RAW_DIMS: usize = 3;
@@ -45,6 +45,7 @@ pub struct SdfWorkspace {
     d_mlp_in: Vec<f32>,
     d_grid: Vec<f32>,
     mlp: MlpWorkspace<f32>,
+    grid: HashGridWorkspace<f32>,
 }
 
 impl SdfField {
@@ -153,10 +154,7 @@ impl SdfField {
     /// The finite-difference step for normals: `cells` × the finest active hash cell, or `fixed` for γ_L.
     pub fn normal_step(&self, cells: f32, fixed: f32) -> f32 {
         match &self.encoding {
-            Encoding::Hash(grid) => {
-                let finest = grid.level_resolution(grid.active_levels() - 1) as f32;
-                cells * 2.0 * GRID_BOUND / finest
-            }
+            Encoding::Hash(grid) => cells * grid.finest_active_cell_size() as f32,
             Encoding::Frequency(_) => fixed,
         }
     }
@@ -177,7 +175,7 @@ impl SdfField {
                 let width = grid.output_dim();
                 ws.grid_out.resize(n * width, 0.0);
                 let table = &params[self.grid_param.expect("hash encoding has a table")].data;
-                grid.forward(table, points, &mut ws.grid_out);
+                grid.forward(table, points, &mut ws.grid_out, &mut ws.grid);
                 for ((row, p), g) in ws
                     .mlp_in
                     .chunks_exact_mut(input_dim)
@@ -232,6 +230,7 @@ impl SdfField {
                 table.grad,
                 table.touched,
                 None,
+                &mut ws.grid,
             );
         }
     }
