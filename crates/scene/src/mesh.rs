@@ -2,7 +2,8 @@
 //!
 //! Readers accept OBJ (`v`, `f` with `i`, `i/t`, `i//n`, `i/t/n` and negative indices; polygons are fan
 //! triangulated) and PLY (`ascii 1.0` and `binary_little_endian 1.0`; a `vertex` element with `x y z` and a `face`
-//! element with a `vertex_indices`/`vertex_index` list). [`TriMesh::load`] validates what it read, so a mesh that
+//! element with a `vertex_indices`/`vertex_index` list; optional `red green blue` vertex colours, also read from
+//! OBJ `v x y z r g b` lines by [`TriMesh::load_with_colours`]). [`TriMesh::load`] validates what it read, so a mesh that
 //! comes out of it has faces, finite positions, in-range indices and no edge shared by more than two triangles.
 
 use std::collections::HashMap;
@@ -58,6 +59,9 @@ pub enum MeshError {
     },
 }
 
+/// One RGB colour per vertex, as stored in the file (values in [0, 1]).
+pub type VertexColours = Vec<[f32; 3]>;
+
 /// PLY payload encodings this module reads and writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PlyEncoding {
@@ -70,6 +74,13 @@ pub enum PlyEncoding {
 impl TriMesh {
     /// Reads an OBJ or PLY file (by extension) and validates it (see [`TriMesh::validate`]).
     pub fn load(path: &Path) -> Result<TriMesh, MeshError> {
+        Self::load_with_colours(path).map(|(mesh, _)| mesh)
+    }
+
+    /// Like [`TriMesh::load`], plus per-vertex colours when the file has them for every vertex: PLY `red green
+    /// blue` properties (integers scaled to [0, 1], floats as stored) or OBJ `v x y z r g b` lines. The values
+    /// are returned as stored (usually sRGB-encoded).
+    pub fn load_with_colours(path: &Path) -> Result<(TriMesh, Option<VertexColours>), MeshError> {
         let bytes = fs::read(path).map_err(|error| MeshError::Io {
             path: path.to_path_buf(),
             error,
@@ -78,7 +89,7 @@ impl TriMesh {
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
-        let mesh = match ext.as_deref() {
+        let (mesh, colours) = match ext.as_deref() {
             Some("obj") => parse_obj(path, &bytes)?,
             Some("ply") => parse_ply(path, &bytes)?,
             _ => {
@@ -88,7 +99,9 @@ impl TriMesh {
             }
         };
         mesh.validate(path)?;
-        Ok(mesh)
+        let colours =
+            (!colours.is_empty() && colours.len() == mesh.positions.len()).then_some(colours);
+        Ok((mesh, colours))
     }
 
     /// Checks that the mesh has faces, finite positions, in-range indices, no degenerate index triples and no
@@ -236,10 +249,14 @@ fn parse_error(path: &Path, line: usize, message: impl Into<String>) -> MeshErro
     }
 }
 
-fn parse_obj(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
+/// A parsed mesh and the per-vertex colours found (possibly fewer than the vertices).
+type Parsed = (TriMesh, Vec<[f32; 3]>);
+
+fn parse_obj(path: &Path, bytes: &[u8]) -> Result<Parsed, MeshError> {
     let text =
         std::str::from_utf8(bytes).map_err(|_| parse_error(path, 0, "file is not UTF-8 text"))?;
     let mut mesh = TriMesh::default();
+    let mut colours = Vec::new();
     let mut polygon: Vec<u32> = Vec::new();
     for (line_index, line) in text.lines().enumerate() {
         let line_no = line_index + 1;
@@ -256,6 +273,11 @@ fn parse_obj(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
                     })?;
                 }
                 mesh.positions.push(DVec3::from_array(xyz));
+                // Optional vertex colour: `v x y z r g b`.
+                let rgb: Vec<f32> = words.filter_map(|w| w.parse().ok()).collect();
+                if let [r, g, b] = rgb[..] {
+                    colours.push([r, g, b]);
+                }
             }
             Some("f") => {
                 polygon.clear();
@@ -287,7 +309,7 @@ fn parse_obj(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
             _ => {}
         }
     }
-    Ok(mesh)
+    Ok((mesh, colours))
 }
 
 /// A PLY scalar type.
@@ -324,6 +346,16 @@ impl PlyScalar {
             PlyScalar::I16 | PlyScalar::U16 => 2,
             PlyScalar::I32 | PlyScalar::U32 | PlyScalar::F32 => 4,
             PlyScalar::F64 => 8,
+        }
+    }
+
+    /// Full-scale value of an integer colour channel (1 for floats).
+    fn colour_scale(self) -> f64 {
+        match self {
+            PlyScalar::U8 | PlyScalar::I8 => 255.0,
+            PlyScalar::U16 | PlyScalar::I16 => 65535.0,
+            PlyScalar::I32 | PlyScalar::U32 => f64::from(u32::MAX),
+            PlyScalar::F32 | PlyScalar::F64 => 1.0,
         }
     }
 
@@ -394,7 +426,7 @@ impl PlyCursor<'_> {
     }
 }
 
-fn parse_ply(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
+fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Parsed, MeshError> {
     const END_HEADER: &[u8] = b"end_header";
     let header_end = bytes
         .windows(END_HEADER.len())
@@ -481,17 +513,21 @@ fn parse_ply(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
         },
     };
     let mut mesh = TriMesh::default();
+    let mut colours = Vec::new();
     let mut face_list: Vec<u32> = Vec::new();
     for element in &elements {
         let position_slots: Vec<Option<usize>> = element
             .properties
             .iter()
             .map(|p| match p {
-                PlyProperty::Scalar { name, .. } => ["x", "y", "z"].iter().position(|a| a == name),
+                PlyProperty::Scalar { name, .. } => VERTEX_SLOTS.iter().position(|a| a == name),
                 PlyProperty::List { .. } => None,
             })
             .collect();
-        if element.name == "vertex" && position_slots.iter().flatten().count() != 3 {
+        let has_colour = position_slots.iter().flatten().filter(|&&s| s >= 3).count() == 3;
+        if element.name == "vertex"
+            && position_slots.iter().flatten().filter(|&&s| s < 3).count() != 3
+        {
             return Err(parse_error(
                 path,
                 0,
@@ -499,13 +535,17 @@ fn parse_ply(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
             ));
         }
         for _ in 0..element.count {
-            let mut xyz = [0.0; 3];
+            let mut values = [0.0; VERTEX_SLOTS.len()];
             for (property, slot) in element.properties.iter().zip(&position_slots) {
                 match property {
                     PlyProperty::Scalar { ty, .. } => {
                         let value = cursor.next(*ty, path)?;
                         if let Some(s) = slot {
-                            xyz[*s] = value;
+                            values[*s] = if *s >= 3 {
+                                value / ty.colour_scale()
+                            } else {
+                                value
+                            };
                         }
                     }
                     PlyProperty::List { name, count, item } => {
@@ -540,12 +580,19 @@ fn parse_ply(path: &Path, bytes: &[u8]) -> Result<TriMesh, MeshError> {
                 }
             }
             if element.name == "vertex" {
-                mesh.positions.push(DVec3::from_array(xyz));
+                mesh.positions
+                    .push(DVec3::new(values[0], values[1], values[2]));
+                if has_colour {
+                    colours.push([values[3] as f32, values[4] as f32, values[5] as f32]);
+                }
             }
         }
     }
-    Ok(mesh)
+    Ok((mesh, colours))
 }
+
+/// Vertex properties the PLY reader keeps: position, then colour.
+const VERTEX_SLOTS: [&str; 6] = ["x", "y", "z", "red", "green", "blue"];
 
 #[cfg(test)]
 mod tests {
@@ -622,6 +669,36 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(missing.contains("missing.ply"), "{missing}");
+    }
+
+    #[test]
+    fn vertex_colours_are_read_from_ply_and_obj() {
+        let dir = tempfile::tempdir().unwrap();
+        let ply = dir.path().join("c.ply");
+        let header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n\
+                      property uchar red\nproperty uchar green\nproperty uchar blue\nelement face 1\n\
+                      property list uchar int vertex_indices\nend_header\n";
+        fs::write(
+            &ply,
+            format!("{header}0 0 0 255 0 51\n1 0 0 0 255 0\n0 1 0 0 0 255\n3 0 1 2\n"),
+        )
+        .unwrap();
+        let (mesh, colours) = TriMesh::load_with_colours(&ply).unwrap();
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+        assert_eq!(colours.unwrap()[0], [1.0, 0.0, 0.2]);
+        let obj = dir.path().join("c.obj");
+        fs::write(
+            &obj,
+            "v 0 0 0 0.5 0.25 1\nv 1 0 0 0 0 0\nv 0 1 0 1 1 1\nf 1 2 3\n",
+        )
+        .unwrap();
+        assert_eq!(
+            TriMesh::load_with_colours(&obj).unwrap().1.unwrap()[0],
+            [0.5, 0.25, 1.0]
+        );
+        let plain = dir.path().join("p.obj");
+        fs::write(&plain, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        assert_eq!(TriMesh::load_with_colours(&plain).unwrap().1, None);
     }
 
     #[test]

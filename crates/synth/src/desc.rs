@@ -110,6 +110,10 @@ pub struct MaterialDesc {
     /// Roughness r.
     #[serde(default = "defaults::roughness")]
     pub roughness: Field<f32>,
+    /// Use the mesh file's per-vertex colours (read as sRGB, converted to linear, interpolated over each
+    /// triangle) as the diffuse albedo instead of `diffuse`.
+    #[serde(default)]
+    pub diffuse_from_mesh: bool,
 }
 
 impl Default for MaterialDesc {
@@ -118,6 +122,7 @@ impl Default for MaterialDesc {
             diffuse: defaults::diffuse(),
             specular: defaults::specular(),
             roughness: defaults::roughness(),
+            diffuse_from_mesh: false,
         }
     }
 }
@@ -405,6 +410,7 @@ impl SceneDesc {
                     diffuse: Field::Constant([0.55, 0.22, 0.12]),
                     specular: Field::Constant([0.3, 0.3, 0.3]),
                     roughness: Field::Constant(0.25),
+                    diffuse_from_mesh: false,
                 },
             ),
             "glossy-mesh" => {
@@ -423,6 +429,7 @@ impl SceneDesc {
                         diffuse: Field::Constant([0.2, 0.35, 0.6]),
                         specular: Field::Constant([0.25, 0.25, 0.25]),
                         roughness: Field::Constant(0.3),
+                        diffuse_from_mesh: false,
                     },
                 )
             }
@@ -444,6 +451,7 @@ impl SceneDesc {
                         b: 0.7,
                         scale: 2.5,
                     },
+                    diffuse_from_mesh: false,
                 },
             ),
             "diffuse" => (
@@ -452,6 +460,7 @@ impl SceneDesc {
                     diffuse: Field::Constant([0.6, 0.6, 0.55]),
                     specular: Field::Constant([0.02, 0.02, 0.02]),
                     roughness: Field::Constant(0.9),
+                    diffuse_from_mesh: false,
                 },
             ),
             "metal" => (
@@ -460,6 +469,7 @@ impl SceneDesc {
                     diffuse: Field::Constant([0.0, 0.0, 0.0]),
                     specular: Field::Constant([0.95, 0.64, 0.54]),
                     roughness: Field::Constant(0.3),
+                    diffuse_from_mesh: false,
                 },
             ),
             other => {
@@ -527,6 +537,12 @@ impl SceneDesc {
         }
         if g.radius.is_nan() || g.radius <= 0.0 || g.tessellation < 8 {
             return fail("geometry.radius must be > 0 and geometry.tessellation ≥ 8".into());
+        }
+        if self.material.diffuse_from_mesh && g.mesh.is_none() {
+            return fail(
+                "material.diffuse_from_mesh needs geometry.mesh (a file with vertex colours)"
+                    .into(),
+            );
         }
         for (name, env) in [
             ("lighting.train", &self.lighting.train),

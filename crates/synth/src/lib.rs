@@ -19,6 +19,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use scene::camera::Camera;
+use scene::colour::srgb_to_linear;
 use scene::envmap::EnvMapError;
 use scene::mesh::{MeshError, PlyEncoding, TriMesh};
 use serde_json::json;
@@ -98,7 +99,21 @@ pub fn synthesize(
     if out.exists() {
         return Err(SynthError::OutputExists(out.to_path_buf()));
     }
-    let mesh = shapes::build_geometry(&desc.geometry)?;
+    let (mesh, colours) = shapes::build_geometry(&desc.geometry)?;
+    let vertex_diffuse: Option<Vec<[f32; 3]>> = if desc.material.diffuse_from_mesh {
+        let colours = colours.ok_or_else(|| SynthError::Config {
+            origin: desc
+                .geometry
+                .mesh
+                .as_ref()
+                .map_or("mesh".into(), |p| p.display().to_string()),
+            message: "material.diffuse_from_mesh is set but the mesh has no per-vertex colours"
+                .into(),
+        })?;
+        Some(colours.iter().map(|c| c.map(srgb_to_linear)).collect())
+    } else {
+        None
+    };
     let train_light = EnvLight::new(lighting::build_env_map(&desc.lighting.train)?);
     let relight_light = EnvLight::new(lighting::build_env_map(&desc.lighting.relight)?);
     let file_name = out.file_name().ok_or_else(|| SynthError::Config {
@@ -120,6 +135,7 @@ pub fn synthesize(
         desc,
         &tmp,
         &mesh,
+        vertex_diffuse.as_deref(),
         &train_light,
         &relight_light,
         progress,
@@ -167,6 +183,7 @@ fn write_dataset(
     desc: &SceneDesc,
     dir: &Path,
     mesh: &TriMesh,
+    vertex_diffuse: Option<&[[f32; 3]]>,
     train_light: &EnvLight,
     relight_light: &EnvLight,
     progress: &dyn Fn(&str),
@@ -184,7 +201,7 @@ fn write_dataset(
         output::create_dir(&dir.join(sub))?;
     }
     let (train_cameras, test_cameras) = cameras::rig(&desc.cameras);
-    let scene = TraceScene::new(mesh, desc.material.clone());
+    let scene = TraceScene::new(mesh, desc.material.clone(), vertex_diffuse);
     let settings = RenderSettings {
         spp: desc.render.spp,
         max_bounces: desc.render.max_bounces,
@@ -263,13 +280,20 @@ fn write_dataset(
     }
     let roi_radius = desc.geometry.radius * ROI_MARGIN;
     output::write_neus_npz(&dir.join("cameras_sphere.npz"), &all_cameras, roi_radius)?;
-    let material = &desc.material;
+    let vertex_colours: Vec<[f32; 3]> = match vertex_diffuse {
+        Some(c) => c.to_vec(),
+        None => mesh
+            .positions
+            .iter()
+            .map(|p| desc.material.diffuse.at(p.as_vec3()))
+            .collect(),
+    };
     output::write_colmap(
         &dir.join("sparse/0"),
         &all_cameras,
         &neus_names,
         mesh,
-        |p| material.diffuse.at(p.as_vec3()),
+        &vertex_colours,
         COLMAP_MAX_POINTS,
     )?;
 

@@ -280,13 +280,13 @@ pub fn write_neus_npz(path: &Path, cameras: &[Camera], roi_radius: f64) -> Resul
 }
 
 /// Writes COLMAP text `cameras.txt`, `images.txt`, `points3D.txt` under `dir`; image names are `names`, points
-/// are up to `max_points` mesh vertices with their albedo colour (empty tracks).
+/// are up to `max_points` mesh vertices with their linear albedo `colours` (one per vertex; empty tracks).
 pub fn write_colmap(
     dir: &Path,
     cameras: &[Camera],
     names: &[String],
     mesh: &TriMesh,
-    colour: impl Fn(DVec3) -> [f32; 3],
+    colours: &[[f32; 3]],
     max_points: usize,
 ) -> Result<(), SynthError> {
     let k = cameras[0].intrinsics;
@@ -336,8 +336,8 @@ pub fn write_colmap(
             w,
             "# 3D point list with one line of data per point:\n#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[]"
         )?;
-        for (id, p) in mesh.positions.iter().step_by(step).enumerate() {
-            let c = colour(*p).map(|x| to_u8(linear_to_srgb(x)));
+        for (id, (p, c)) in mesh.positions.iter().zip(colours).step_by(step).enumerate() {
+            let c = c.map(|x| to_u8(linear_to_srgb(x)));
             writeln!(
                 w,
                 "{} {} {} {} {} {} {} 0",

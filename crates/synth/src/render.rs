@@ -57,6 +57,8 @@ pub struct TraceScene {
     triangles: Vec<[u32; 3]>,
     face_normals: Vec<Vec3>,
     material: MaterialDesc,
+    /// Linear diffuse albedo per vertex, replacing `material.diffuse` when present.
+    vertex_diffuse: Option<Vec<Vec3>>,
     offset: f32,
 }
 
@@ -100,8 +102,13 @@ struct Surface {
 }
 
 impl TraceScene {
-    /// Builds the BVH and smooth vertex normals for `mesh` (world frame) with `material`.
-    pub fn new(mesh: &TriMesh, material: MaterialDesc) -> TraceScene {
+    /// Builds the BVH and smooth vertex normals for `mesh` (world frame) with `material`; `vertex_diffuse`
+    /// (linear, one per vertex) overrides the material's diffuse albedo.
+    pub fn new(
+        mesh: &TriMesh,
+        material: MaterialDesc,
+        vertex_diffuse: Option<&[[f32; 3]]>,
+    ) -> TraceScene {
         let positions: Vec<Vec3> = mesh.positions.iter().map(|p| p.as_vec3()).collect();
         let corners: Vec<[Vec3; 3]> = mesh
             .triangles
@@ -129,6 +136,8 @@ impl TraceScene {
             triangles: mesh.triangles.clone(),
             face_normals,
             material,
+            vertex_diffuse: vertex_diffuse
+                .map(|c| c.iter().map(|&v| Vec3::from_array(v)).collect()),
             offset: RAY_OFFSET * (radius as f32).max(1e-3),
         }
     }
@@ -153,11 +162,17 @@ impl TraceScene {
             geometric_normal = -geometric_normal;
             shading = -shading;
         }
+        let mut material = self.material.at(position);
+        if let Some(colours) = &self.vertex_diffuse {
+            material.diffuse = w * colours[t[0] as usize]
+                + hit.u * colours[t[1] as usize]
+                + hit.v * colours[t[2] as usize];
+        }
         Surface {
             position,
             geometric_normal,
             frame: Frame::new(shading),
-            material: self.material.at(position),
+            material,
         }
     }
 
@@ -395,7 +410,7 @@ mod tests {
             up: UpAxis::Z,
             tessellation: 48,
         };
-        TraceScene::new(&build_geometry(&geometry).unwrap(), material)
+        TraceScene::new(&build_geometry(&geometry).unwrap().0, material, None)
     }
 
     fn settings(spp: u32, strategy: Strategy) -> RenderSettings {
@@ -414,6 +429,7 @@ mod tests {
             diffuse: Field::Constant([1.0; 3]),
             specular: Field::Constant([0.0; 3]),
             roughness: Field::Constant(0.5),
+            diffuse_from_mesh: false,
         };
         let s = scene(Shape::Sphere, material);
         let light = EnvLight::new(EnvMap::from_fn(32, 16, |_| [0.7; 3]));
@@ -440,6 +456,7 @@ mod tests {
             diffuse: Field::Constant([0.5, 0.3, 0.2]),
             specular: Field::Constant([0.3; 3]),
             roughness: Field::Constant(0.4),
+            diffuse_from_mesh: false,
         };
         let s = scene(Shape::TorusKnot, material);
         let sun = Vec3::new(0.4, 0.3, 0.85).normalize();

@@ -4,7 +4,7 @@ use std::f64::consts::{PI, TAU};
 use std::path::Path;
 
 use glam::{DMat3, DVec3};
-use scene::mesh::TriMesh;
+use scene::mesh::{TriMesh, VertexColours};
 
 use crate::SynthError;
 use crate::desc::{GeometryDesc, Shape, UpAxis};
@@ -12,11 +12,14 @@ use crate::desc::{GeometryDesc, Shape, UpAxis};
 /// Tube radius of the torus knot relative to its unit-scale curve.
 const KNOT_TUBE_RADIUS: f64 = 0.28;
 
-/// The object in the world frame: a procedural shape or the mesh file, oriented z-up and normalised.
-pub fn build_geometry(desc: &GeometryDesc) -> Result<TriMesh, SynthError> {
+/// The object in the world frame (a procedural shape or the mesh file, oriented z-up and normalised) and the
+/// mesh file's per-vertex colours as stored, when it has them.
+pub fn build_geometry(desc: &GeometryDesc) -> Result<(TriMesh, Option<VertexColours>), SynthError> {
+    let mut colours = None;
     let mut mesh = match (desc.shape, &desc.mesh) {
         (_, Some(path)) => {
-            let mut m = TriMesh::load(path)?;
+            let (mut m, c) = TriMesh::load_with_colours(path)?;
+            colours = c;
             if desc.up == UpAxis::Y {
                 // y-up → z-up: (x, y, z) ↦ (x, −z, y), a +90° rotation about x.
                 let r = DMat3::from_rotation_x(PI / 2.0);
@@ -37,7 +40,7 @@ pub fn build_geometry(desc: &GeometryDesc) -> Result<TriMesh, SynthError> {
     orient_outward(&mut mesh);
     mesh.normalise_into_sphere(desc.radius);
     mesh.validate(Path::new("procedural mesh"))?;
-    Ok(mesh)
+    Ok((mesh, colours))
 }
 
 /// Radius of the blob along unit direction d: two bulges, a deep dimple and a ripple, always > 0.
@@ -163,7 +166,7 @@ mod tests {
                 up: UpAxis::Z,
                 tessellation: 48,
             };
-            let mesh = build_geometry(&desc).unwrap();
+            let (mesh, _) = build_geometry(&desc).unwrap();
             let farthest = mesh
                 .positions
                 .iter()

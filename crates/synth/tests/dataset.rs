@@ -374,3 +374,68 @@ fn an_exr_environment_is_rotated_into_the_world_frame_and_written_back() {
     );
     assert_eq!(written, source.rotated_about_z(std::f32::consts::FRAC_PI_2));
 }
+
+#[test]
+fn per_vertex_colours_become_the_diffuse_albedo() {
+    use scene::colour::srgb_to_linear;
+    use synth::desc::{GeometryDesc, UpAxis};
+    let dir = tempfile::tempdir().unwrap();
+    let geometry = GeometryDesc {
+        shape: Some(Shape::Sphere),
+        mesh: None,
+        radius: 1.0,
+        up: UpAxis::Z,
+        tessellation: 24,
+    };
+    let (sphere, _) = synth::shapes::build_geometry(&geometry).unwrap();
+    let mut ply = format!(
+        "ply\nformat ascii 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\n\
+         property uchar red\nproperty uchar green\nproperty uchar blue\nelement face {}\n\
+         property list uchar int vertex_indices\nend_header\n",
+        sphere.positions.len(),
+        sphere.triangles.len()
+    );
+    for p in &sphere.positions {
+        ply += &format!("{} {} {} 200 100 50\n", p.x, p.y, p.z);
+    }
+    for t in &sphere.triangles {
+        ply += &format!("3 {} {} {}\n", t[0], t[1], t[2]);
+    }
+    let path = dir.path().join("coloured.ply");
+    std::fs::write(&path, ply).unwrap();
+    let mut desc = tiny_scene(Shape::Sphere);
+    desc.geometry.shape = None;
+    desc.geometry.mesh = Some(path);
+    desc.material.diffuse_from_mesh = true;
+    desc.cameras.resolution = 24;
+    desc.render.spp = 2;
+    let out = dir.path().join("out");
+    synth::synthesize(&desc, &out, &|_| {}).unwrap();
+    let albedo = image::open(out.join("gt/test/000_diffuse_albedo.exr"))
+        .unwrap()
+        .into_rgb32f();
+    let mask = image::open(out.join("gt/test/000_mask.png"))
+        .unwrap()
+        .into_luma8();
+    let expected = [200.0f32, 100.0, 50.0].map(|c| srgb_to_linear(c / 255.0));
+    let mut checked = 0;
+    for (a, m) in albedo.pixels().zip(mask.pixels()) {
+        if m.0[0] == 255 {
+            assert!(
+                (0..3).all(|k| (a.0[k] - expected[k]).abs() < 1e-4),
+                "{:?} vs {expected:?}",
+                a.0
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 20);
+
+    let mut plain = tiny_scene(Shape::Sphere);
+    let obj = dir.path().join("plain.obj");
+    sphere.write_obj(&obj).unwrap();
+    plain.geometry.shape = None;
+    plain.geometry.mesh = Some(obj);
+    plain.material.diffuse_from_mesh = true;
+    assert_fails_cleanly(&plain, "no per-vertex colours");
+}
