@@ -55,6 +55,8 @@ pub struct Stage1Config {
     pub checkpoint_every: u64,
     /// Steps between log records.
     pub log_every: u64,
+    /// Steps between validation renders of one held-out view (0: none).
+    pub validate_every: u64,
     /// The SDF field.
     pub sdf: SdfConfig,
     /// The colour heads.

@@ -66,6 +66,30 @@ impl Stage1Model {
         Ok(model)
     }
 
+    /// Reads a trained model from a checkpoint written by [`crate::stage1::Trainer::save`]; returns it with the
+    /// number of steps it was trained for (its progressive levels set accordingly).
+    pub fn load(config: &Stage1Config, path: &std::path::Path) -> Result<(Self, u64)> {
+        let mut model = Self::new(config, 0)?;
+        let mut adam = nn::Adam::new(nn::AdamConfig::default(), nn::LrSchedule::constant(), &model.params);
+        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| crate::error::NeusError::Checkpoint {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        model.set_step(adam.step);
+        Ok((model, adam.step))
+    }
+
+    /// The occupancy grid the sampler uses, built from the current SDF (`None` when the configuration has none).
+    pub fn occupancy_grid(&self) -> Option<crate::occupancy::OccupancyGrid> {
+        let sampler = &self.config.sampler;
+        (sampler.occupancy_resolution > 0).then(|| {
+            let mut grid = crate::occupancy::OccupancyGrid::new(sampler.occupancy_resolution);
+            let values = self.sdf_values(&grid.cell_centres());
+            grid.update_from_sdf(&values, sampler.occupancy_band / self.inv_s().value);
+            grid
+        })
+    }
+
     /// inv_s = exp(10 v) (clipped) and its derivative with respect to v.
     pub fn inv_s(&self) -> InvS<f32> {
         InvS::from_variance(self.params[self.variance].data[0])

@@ -133,11 +133,7 @@ impl Trainer {
 
     /// Recomputes the occupancy grid from the current SDF.
     fn update_grid(&mut self) {
-        let Some(grid) = &mut self.grid else { return };
-        let centres = grid.cell_centres();
-        let values = self.model.sdf_values(&centres);
-        let band = self.model.config.sampler.occupancy_band / self.model.inv_s().value;
-        grid.update_from_sdf(&values, band);
+        self.grid = self.model.occupancy_grid();
     }
 
     /// Runs one optimisation step on a fresh batch; fails (naming the step) if a loss is not finite.

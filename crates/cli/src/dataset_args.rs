@@ -1,0 +1,126 @@
+//! The dataset options every command shares (`--data`, `--format`, `--downscale`, `--holdout`, `--masks`, …),
+//! recorded in the run folder so `render` and `eval` reuse them unless told otherwise.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use glam::DVec3;
+use scene::dataset::{Dataset, LoadOptions};
+use scene::formats::DatasetFormat;
+use scene::roi::Sphere;
+use serde::{Deserialize, Serialize};
+
+/// Whether to train with masks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum MaskMode {
+    /// Use masks when every frame has one.
+    Auto,
+    /// Require masks.
+    On,
+    /// Ignore masks.
+    Off,
+}
+
+/// Command-line dataset options.
+#[derive(Clone, Debug, clap::Args)]
+pub struct DatasetArgs {
+    /// Dataset folder (NeuS/IDR, NeRF-synthetic, instant-ngp/nerfstudio or COLMAP layout).
+    #[arg(long)]
+    pub data: Option<PathBuf>,
+    /// Read the folder as this format instead of detecting it: neus, blender, ngp, colmap.
+    #[arg(long)]
+    pub format: Option<String>,
+    /// Box-filter images down by this integer factor.
+    #[arg(long)]
+    pub downscale: Option<u32>,
+    /// Frame indices (load order) held out of training as test views, e.g. 8,13,16.
+    #[arg(long, value_delimiter = ',')]
+    pub holdout: Option<Vec<usize>>,
+    /// Masks: auto (use them when present), on (require them), off.
+    #[arg(long, value_enum)]
+    pub masks: Option<MaskMode>,
+    /// Region of interest in world units, cx,cy,cz,r (overrides the automatic estimate).
+    #[arg(long, value_delimiter = ',', num_args = 4, allow_hyphen_values = true)]
+    pub roi: Option<Vec<f64>>,
+}
+
+/// The resolved dataset options, as stored in `run.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DatasetSpec {
+    /// Dataset folder (absolute).
+    pub data: PathBuf,
+    /// Format override.
+    pub format: Option<String>,
+    /// Downscale factor.
+    pub downscale: u32,
+    /// Held-out frame indices.
+    pub holdout: Vec<usize>,
+    /// Mask use.
+    pub masks: MaskMode,
+    /// ROI override.
+    pub roi: Option<[f64; 4]>,
+}
+
+impl DatasetArgs {
+    /// Resolves the options over `base` (a run's recorded spec), or from scratch when there is none.
+    pub fn resolve(&self, base: Option<&DatasetSpec>) -> Result<DatasetSpec> {
+        let data = match (&self.data, base) {
+            (Some(d), _) => std::path::absolute(d).with_context(|| format!("cannot resolve {}", d.display()))?,
+            (None, Some(b)) => b.data.clone(),
+            (None, None) => bail!("--data DATASET_FOLDER is required"),
+        };
+        let roi = match &self.roi {
+            Some(v) if v.len() == 4 => Some([v[0], v[1], v[2], v[3]]),
+            Some(v) => bail!("--roi takes cx,cy,cz,r (4 numbers), got {}", v.len()),
+            None => base.and_then(|b| b.roi),
+        };
+        Ok(DatasetSpec {
+            data,
+            format: self.format.clone().or_else(|| base.and_then(|b| b.format.clone())),
+            downscale: self.downscale.or(base.map(|b| b.downscale)).unwrap_or(1),
+            holdout: self.holdout.clone().or_else(|| base.map(|b| b.holdout.clone())).unwrap_or_default(),
+            masks: self.masks.or(base.map(|b| b.masks)).unwrap_or(MaskMode::Auto),
+            roi,
+        })
+    }
+}
+
+impl DatasetSpec {
+    /// Loads the dataset.
+    pub fn load(&self) -> Result<Dataset> {
+        let format = match &self.format {
+            Some(name) => Some(name.parse::<DatasetFormat>().map_err(|e| anyhow::anyhow!("--format: {e}"))?),
+            None => None,
+        };
+        if let Some([_, _, _, r]) = self.roi
+            && !(r > 0.0)
+        {
+            bail!("--roi radius must be positive, got {r}");
+        }
+        let options = LoadOptions {
+            format,
+            downscale: self.downscale,
+            holdout: self.holdout.clone(),
+            roi: self.roi.map(|[x, y, z, r]| Sphere { center: DVec3::new(x, y, z), radius: r }),
+            masks: self.masks != MaskMode::Off,
+            ..LoadOptions::default()
+        };
+        let dataset = Dataset::load(&self.data, &options)?;
+        for warning in &dataset.warnings {
+            tracing::warn!("{warning}");
+        }
+        if self.masks == MaskMode::On && !dataset.has_masks() {
+            bail!("--masks on, but {} has frames without a mask", self.data.display());
+        }
+        Ok(dataset)
+    }
+
+    /// Whether training uses masks for this dataset.
+    pub fn use_masks(&self, dataset: &Dataset) -> bool {
+        match self.masks {
+            MaskMode::Off => false,
+            MaskMode::On | MaskMode::Auto => dataset.has_masks(),
+        }
+    }
+}
