@@ -35,7 +35,56 @@ pub fn gemm_acc<T: Real, const FMA: bool, const MR: usize, const NR: usize>(
     c: &mut [T],
     ldc: usize,
 ) {
-    if m == 0 || n == 0 || depth == 0 {
+    gemm::<T, FMA, MR, NR>(m, n, depth, a, b, ldb, c, ldc, None);
+}
+
+/// C[i][j] = bias[j] + Σ_k A(i,k)·B[k][j]: a linear layer's forward in one pass over C (no separate bias copy).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn gemm_bias<T: Real, const FMA: bool, const MR: usize, const NR: usize>(
+    m: usize,
+    n: usize,
+    depth: usize,
+    a: StridedA<'_, T>,
+    b: &[T],
+    ldb: usize,
+    c: &mut [T],
+    ldc: usize,
+    bias: &[T],
+) {
+    assert!(bias.len() >= n);
+    gemm::<T, FMA, MR, NR>(m, n, depth, a, b, ldb, c, ldc, Some(bias));
+}
+
+/// Accumulates into C, or overwrites it with `bias` + A·B.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn gemm<T: Real, const FMA: bool, const MR: usize, const NR: usize>(
+    m: usize,
+    n: usize,
+    depth: usize,
+    a: StridedA<'_, T>,
+    b: &[T],
+    ldb: usize,
+    c: &mut [T],
+    ldc: usize,
+    bias: Option<&[T]>,
+) {
+    if m == 0 || n == 0 {
+        return;
+    }
+    let bias = bias.map_or(std::ptr::null(), |b| b.as_ptr());
+    if depth == 0 {
+        // Nothing to multiply: only the bias (if any) is written.
+        if !bias.is_null() {
+            for row in c.chunks_mut(ldc).take(m) {
+                // SAFETY: gemm_bias checked bias.len() >= n.
+                row[..n]
+                    .iter_mut()
+                    .enumerate()
+                    .for_each(|(j, v)| *v = unsafe { *bias.add(j) });
+            }
+        }
         return;
     }
     assert!((m - 1) * a.row_stride + (depth - 1) * a.col_stride < a.data.len());
@@ -44,12 +93,12 @@ pub fn gemm_acc<T: Real, const FMA: bool, const MR: usize, const NR: usize>(
     let mut i = 0;
     while i + MR <= m {
         // SAFETY: the asserts above bound every index the panel touches.
-        unsafe { row_panel::<T, FMA, MR, NR>(i, n, depth, a, b, ldb, c, ldc) };
+        unsafe { row_panel::<T, FMA, MR, NR>(i, n, depth, a, b, ldb, c, ldc, bias) };
         i += MR;
     }
     while i < m {
         // SAFETY: as above.
-        unsafe { row_panel::<T, FMA, 1, NR>(i, n, depth, a, b, ldb, c, ldc) };
+        unsafe { row_panel::<T, FMA, 1, NR>(i, n, depth, a, b, ldb, c, ldc, bias) };
         i += 1;
     }
 }
@@ -69,7 +118,15 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     ldb: usize,
     c: &mut [T],
     ldc: usize,
+    bias: *const T,
 ) {
+    let bias_at = |j: usize| {
+        if bias.is_null() {
+            bias
+        } else {
+            unsafe { bias.add(j) }
+        }
+    };
     let a_ptr = unsafe { a.data.as_ptr().add(i0 * a.row_stride) };
     let c_ptr = unsafe { c.as_mut_ptr().add(i0 * ldc) };
     let b_ptr = b.as_ptr();
@@ -77,7 +134,17 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     let mut j = 0;
     while j + NR <= n {
         unsafe {
-            micro::<T, FMA, R, NR, NR>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+            micro::<T, FMA, R, NR, NR>(
+                depth,
+                a_ptr,
+                rs,
+                cs,
+                b_ptr.add(j),
+                ldb,
+                c_ptr.add(j),
+                ldc,
+                bias_at(j),
+            )
         };
         j += NR;
     }
@@ -94,6 +161,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
                         ldb,
                         c_ptr.add(j),
                         ldc,
+                        bias_at(j),
                     ),
                     1 => micro::<T, FMA, R, NR, 8>(
                         depth,
@@ -104,6 +172,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
                         ldb,
                         c_ptr.add(j),
                         ldc,
+                        bias_at(j),
                     ),
                     _ => micro::<T, FMA, R, NR, 4>(
                         depth,
@@ -114,6 +183,7 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
                         ldb,
                         c_ptr.add(j),
                         ldc,
+                        bias_at(j),
                     ),
                 }
             }
@@ -122,14 +192,25 @@ unsafe fn row_panel<T: Real, const FMA: bool, const R: usize, const NR: usize>(
     }
     while j < n {
         unsafe {
-            micro::<T, FMA, R, NR, 1>(depth, a_ptr, rs, cs, b_ptr.add(j), ldb, c_ptr.add(j), ldc)
+            micro::<T, FMA, R, NR, 1>(
+                depth,
+                a_ptr,
+                rs,
+                cs,
+                b_ptr.add(j),
+                ldb,
+                c_ptr.add(j),
+                ldc,
+                bias_at(j),
+            )
         };
         j += 1;
     }
 }
 
 /// The register block: `R` × `W` accumulators held across the whole depth, written once at the end (`NR` is the
-/// instruction set's main block width).
+/// instruction set's main block width). A non-null `bias` (W values) starts every row and C is overwritten;
+/// otherwise the block is added to C.
 #[inline(always)]
 #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const W: usize>(
@@ -141,6 +222,7 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const
     ldb: usize,
     c: *mut T,
     ldc: usize,
+    bias: *const T,
 ) {
     #[cfg(target_arch = "x86_64")]
     if FMA && std::any::TypeId::of::<T>() == std::any::TypeId::of::<f32>() {
@@ -149,16 +231,56 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const
         unsafe {
             match (NR, W) {
                 (AVX512_NR, 32) => {
-                    return x86::micro_avx512::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                    return x86::micro_avx512::<R, 2>(
+                        depth,
+                        a,
+                        a_rs,
+                        a_cs,
+                        b,
+                        ldb,
+                        c,
+                        ldc,
+                        bias as *const f32,
+                    );
                 }
                 (AVX512_NR, 16) => {
-                    return x86::micro_avx512::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                    return x86::micro_avx512::<R, 1>(
+                        depth,
+                        a,
+                        a_rs,
+                        a_cs,
+                        b,
+                        ldb,
+                        c,
+                        ldc,
+                        bias as *const f32,
+                    );
                 }
                 (AVX2_NR, 16) => {
-                    return x86::micro_avx2::<R, 2>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                    return x86::micro_avx2::<R, 2>(
+                        depth,
+                        a,
+                        a_rs,
+                        a_cs,
+                        b,
+                        ldb,
+                        c,
+                        ldc,
+                        bias as *const f32,
+                    );
                 }
                 (AVX2_NR, 8) => {
-                    return x86::micro_avx2::<R, 1>(depth, a, a_rs, a_cs, b, ldb, c, ldc);
+                    return x86::micro_avx2::<R, 1>(
+                        depth,
+                        a,
+                        a_rs,
+                        a_cs,
+                        b,
+                        ldb,
+                        c,
+                        ldc,
+                        bias as *const f32,
+                    );
                 }
                 _ => {}
             }
@@ -166,6 +288,10 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const
     }
     // Portable block (f64, the baseline, and narrow tails): the compiler vectorises the inner loop.
     let mut acc = [[T::ZERO; W]; R];
+    if !bias.is_null() {
+        let b_init = unsafe { std::ptr::read_unaligned(bias as *const [T; W]) };
+        acc.iter_mut().for_each(|row| *row = b_init);
+    }
     for k in 0..depth {
         let b_row = unsafe { std::ptr::read_unaligned(b.add(k * ldb) as *const [T; W]) };
         let a_col = unsafe { a.add(k * a_cs) };
@@ -179,7 +305,13 @@ unsafe fn micro<T: Real, const FMA: bool, const R: usize, const NR: usize, const
     for i in 0..R {
         let c_row = unsafe { c.add(i * ldc) };
         for jj in 0..W {
-            unsafe { *c_row.add(jj) += acc[i][jj] };
+            unsafe {
+                if bias.is_null() {
+                    *c_row.add(jj) += acc[i][jj];
+                } else {
+                    *c_row.add(jj) = acc[i][jj];
+                }
+            }
         }
     }
 }
@@ -203,9 +335,16 @@ mod x86 {
         ldb: usize,
         c: *mut f32,
         ldc: usize,
+        bias: *const f32,
     ) {
         unsafe {
             let mut acc = [[_mm512_setzero_ps(); V]; R];
+            if !bias.is_null() {
+                for v in 0..V {
+                    let b_init = _mm512_loadu_ps(bias.add(16 * v));
+                    acc.iter_mut().for_each(|row| row[v] = b_init);
+                }
+            }
             for k in 0..depth {
                 let b_row = b.add(k * ldb);
                 let mut bv = [_mm512_setzero_ps(); V];
@@ -223,7 +362,11 @@ mod x86 {
             for i in 0..R {
                 for v in 0..V {
                     let p = c.add(i * ldc + 16 * v);
-                    _mm512_storeu_ps(p, _mm512_add_ps(_mm512_loadu_ps(p), acc[i][v]));
+                    if bias.is_null() {
+                        _mm512_storeu_ps(p, _mm512_add_ps(_mm512_loadu_ps(p), acc[i][v]));
+                    } else {
+                        _mm512_storeu_ps(p, acc[i][v]);
+                    }
                 }
             }
         }
@@ -242,9 +385,16 @@ mod x86 {
         ldb: usize,
         c: *mut f32,
         ldc: usize,
+        bias: *const f32,
     ) {
         unsafe {
             let mut acc = [[_mm256_setzero_ps(); V]; R];
+            if !bias.is_null() {
+                for v in 0..V {
+                    let b_init = _mm256_loadu_ps(bias.add(8 * v));
+                    acc.iter_mut().for_each(|row| row[v] = b_init);
+                }
+            }
             for k in 0..depth {
                 let b_row = b.add(k * ldb);
                 let mut bv = [_mm256_setzero_ps(); V];
@@ -262,7 +412,11 @@ mod x86 {
             for i in 0..R {
                 for v in 0..V {
                     let p = c.add(i * ldc + 8 * v);
-                    _mm256_storeu_ps(p, _mm256_add_ps(_mm256_loadu_ps(p), acc[i][v]));
+                    if bias.is_null() {
+                        _mm256_storeu_ps(p, _mm256_add_ps(_mm256_loadu_ps(p), acc[i][v]));
+                    } else {
+                        _mm256_storeu_ps(p, acc[i][v]);
+                    }
                 }
             }
         }
@@ -281,6 +435,7 @@ mod tests {
         a: &'a [f32],
         b: &'a [f32],
         c: &'a mut [f32],
+        bias: Option<&'a [f32]>,
     }
     impl ChunkKernel for Case<'_> {
         #[inline(always)]
@@ -290,9 +445,11 @@ mod tests {
                 row_stride: 1,
                 col_stride: self.m,
             };
-            gemm_acc::<f32, FMA, MR, NR>(
-                self.m, self.n, self.depth, a, self.b, self.n, self.c, self.n,
-            );
+            let (m, n, d) = (self.m, self.n, self.depth);
+            match self.bias {
+                None => gemm_acc::<f32, FMA, MR, NR>(m, n, d, a, self.b, n, self.c, n),
+                Some(bias) => gemm_bias::<f32, FMA, MR, NR>(m, n, d, a, self.b, n, self.c, n, bias),
+            }
         }
     }
 
@@ -306,16 +463,32 @@ mod tests {
                 let b: Vec<f32> = (0..depth * n)
                     .map(|i| ((i * 11 % 23) as f32 - 11.0) / 11.0)
                     .collect();
+                let bias: Vec<f32> = (0..n).map(|j| j as f32 * 0.25).collect();
                 let mut c = vec![0.5f32; m * n];
+                let (a, b) = (&a[..], &b[..]);
                 dispatch_as(
                     isa,
                     &mut Case {
                         m,
                         n,
                         depth,
-                        a: &a,
-                        b: &b,
+                        a,
+                        b,
                         c: &mut c,
+                        bias: None,
+                    },
+                );
+                let mut c_bias = vec![f32::NAN; m * n];
+                dispatch_as(
+                    isa,
+                    &mut Case {
+                        m,
+                        n,
+                        depth,
+                        a,
+                        b,
+                        c: &mut c_bias,
+                        bias: Some(&bias),
                     },
                 );
                 for i in 0..m {
@@ -328,6 +501,12 @@ mod tests {
                         assert!(
                             (got - want).abs() < 1e-4,
                             "{isa:?} ({m},{n},{depth}) at {i},{j}"
+                        );
+                        // Bias mode overwrites C (the NaN start) with bias + A·B.
+                        let got_bias = (c_bias[i * n + j] - bias[j]) as f64 + 0.5;
+                        assert!(
+                            (got_bias - want).abs() < 1e-4,
+                            "{isa:?} bias ({m},{n},{depth})"
                         );
                     }
                 }

@@ -6,9 +6,14 @@ use rayon::prelude::*;
 /// Values per task when reducing per-slab buffers.
 const REDUCE_BLOCK: usize = 1 << 14;
 
-/// Splits `n_chunks` chunks into consecutive slabs, one per thread: returns (chunks per slab, number of slabs).
+/// Slabs per worker thread: more than one, so that work stealing evens out a thread that was preempted, at the
+/// cost of one more gradient buffer per slab.
+const SLABS_PER_THREAD: usize = 4;
+
+/// Splits `n_chunks` chunks into consecutive slabs (a fixed number per thread): returns (chunks per slab, number
+/// of slabs). The split depends only on the thread count, so the gradient sum order does too.
 pub(crate) fn slab_layout(n_chunks: usize) -> (usize, usize) {
-    let slabs = rayon::current_num_threads().clamp(1, n_chunks.max(1));
+    let slabs = (SLABS_PER_THREAD * rayon::current_num_threads()).clamp(1, n_chunks.max(1));
     let per = n_chunks.div_ceil(slabs).max(1);
     (per, n_chunks.div_ceil(per))
 }

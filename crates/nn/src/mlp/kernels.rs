@@ -5,7 +5,7 @@ use rayon::prelude::*;
 
 use super::workspace::{Slab, ensure_len};
 use super::{CHUNK_POINTS, Layer, Mlp, MlpWorkspace};
-use crate::gemm::{StridedA, gemm_acc};
+use crate::gemm::{StridedA, gemm_acc, gemm_bias};
 use crate::isa::{ChunkKernel, dispatch};
 use crate::parallel::{slab_layout, sum_in_order};
 use crate::real::Real;
@@ -239,8 +239,6 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
             let (done, rest) = self.acts.split_at_mut(layer.act);
             let y = &mut rest[..rows * n_out];
             let bias = &self.params[layer.bias..layer.bias + n_out];
-            y.chunks_exact_mut(n_out)
-                .for_each(|r| r.copy_from_slice(bias));
             let w = &self.w_fwd[layer.eff..layer.eff + n_in * n_out];
             let x = StridedA {
                 data: self.x,
@@ -248,7 +246,7 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
                 col_stride: 1,
             };
             if l == 0 {
-                gemm_acc::<T, FMA, MR, NR>(rows, n_out, n_in, x, w, n_out, y, n_out);
+                gemm_bias::<T, FMA, MR, NR>(rows, n_out, n_in, x, w, n_out, y, n_out, bias);
             } else {
                 let prev = &mlp.layers[l - 1];
                 let h = StridedA {
@@ -257,7 +255,7 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
                     col_stride: 1,
                 };
                 let split = layer.hidden_in * n_out;
-                gemm_acc::<T, FMA, MR, NR>(
+                gemm_bias::<T, FMA, MR, NR>(
                     rows,
                     n_out,
                     layer.hidden_in,
@@ -266,6 +264,7 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
                     n_out,
                     y,
                     n_out,
+                    bias,
                 );
                 if n_in > layer.hidden_in {
                     gemm_acc::<T, FMA, MR, NR>(rows, n_out, n_x, x, &w[split..], n_out, y, n_out);
