@@ -23,7 +23,7 @@ pub enum MaskMode {
 }
 
 /// Command-line dataset options.
-#[derive(Clone, Debug, clap::Args)]
+#[derive(Clone, Debug, Default, clap::Args)]
 pub struct DatasetArgs {
     /// Dataset folder (NeuS/IDR, NeRF-synthetic, instant-ngp/nerfstudio or COLMAP layout).
     #[arg(long)]

@@ -1,9 +1,16 @@
 //! `factored-neus`: photos of a (possibly glossy) object in, a relightable 3D asset out.
 
 mod commands;
+mod dataset_args;
+mod images;
+mod mesh_export;
 mod plot;
 mod report;
 mod run_folder;
+mod run_meta;
+mod stage1_run;
+mod summary;
+mod trained;
 
 use std::process::ExitCode;
 
@@ -30,6 +37,12 @@ enum Command {
     Synth(commands::synth::Args),
     /// Load a dataset and print its cameras, region of interest and warnings.
     Inspect(commands::inspect::Args),
+    /// Reconstruct a dataset into a run folder (stage 1: mesh with a diffuse/specular split).
+    Train(commands::train::Args),
+    /// Render a run's views of a dataset split (colour, normal, diffuse, specular, opacity).
+    Render(commands::render::Args),
+    /// Measure a run against ground truth (PSNR/SSIM, Chamfer, silhouette IoU) into metrics.json.
+    Eval(commands::eval::Args),
 }
 
 fn main() -> ExitCode {
@@ -45,7 +58,10 @@ fn main() -> ExitCode {
         .with_target(false)
         .init();
     let result = match cli.command {
-        Command::Demo(args) => commands::demo::run(args),
+        Command::Demo(args) => commands::demo::run(args, cli.quiet),
+        Command::Train(args) => commands::train::run(args, cli.quiet),
+        Command::Render(args) => commands::render::run(args),
+        Command::Eval(args) => commands::eval::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
         Command::Inspect(args) => commands::inspect::run(args),

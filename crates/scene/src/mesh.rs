@@ -236,9 +236,15 @@ fn write_with(
         path: path.to_path_buf(),
         error,
     };
-    let mut w = BufWriter::new(fs::File::create(path).map_err(io)?);
+    // Written under a temporary sibling name and renamed, so an interrupted write never leaves a truncated mesh.
+    let mut temporary = path.as_os_str().to_owned();
+    temporary.push(".tmp");
+    let temporary = std::path::PathBuf::from(temporary);
+    let mut w = BufWriter::new(fs::File::create(&temporary).map_err(io)?);
     body(&mut w).map_err(io)?;
-    w.flush().map_err(io)
+    w.flush().map_err(io)?;
+    drop(w);
+    fs::rename(&temporary, path).map_err(io)
 }
 
 fn parse_error(path: &Path, line: usize, message: impl Into<String>) -> MeshError {

@@ -2,5 +2,8 @@
 
 pub mod bench;
 pub mod demo;
+pub mod eval;
 pub mod inspect;
+pub mod render;
 pub mod synth;
+pub mod train;

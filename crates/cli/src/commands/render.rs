@@ -1,0 +1,54 @@
+//! `factored-neus render`: render a run's views of a dataset split with every auxiliary image.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use scene::dataset::Split;
+
+use crate::dataset_args::DatasetArgs;
+use crate::images::{render_view, write_view_set};
+use crate::trained::Trained;
+
+/// Options of `render`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The run folder.
+    pub run: PathBuf,
+    #[command(flatten)]
+    pub dataset: DatasetArgs,
+    /// Which views: train, val or test.
+    #[arg(long, default_value = "test")]
+    pub split: String,
+    /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// Parses a split name.
+pub fn parse_split(name: &str) -> Result<Split> {
+    Ok(match name {
+        "train" => Split::Train,
+        "val" => Split::Val,
+        "test" => Split::Test,
+        other => bail!("unknown split `{other}` (train, val or test)"),
+    })
+}
+
+/// Runs `render`.
+pub fn run(args: Args) -> Result<()> {
+    let split = parse_split(&args.split)?;
+    let trained = Trained::open(&args.run, &args.dataset)?;
+    let indices = trained.dataset.indices(split);
+    if indices.is_empty() {
+        bail!("{} has no {} frames", trained.dataset.root.display(), split.name());
+    }
+    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+    for &index in &indices {
+        let frame = &trained.dataset.frames[index];
+        let view = render_view(&trained.model, trained.grid.as_ref(), &trained.dataset, index, trained.meta.surface_branch, u32::MAX);
+        write_view_set(&args.out, &frame.name, &view, &trained.dataset)?;
+        tracing::info!("rendered {}", frame.name);
+    }
+    println!("wrote {} views to {}", indices.len(), args.out.display());
+    Ok(())
+}
