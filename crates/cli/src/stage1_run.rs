@@ -47,6 +47,9 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
     let stage = &config.stage1;
     let mut trainer = Trainer::new(stage, dataset, options.train.clone())?;
     let checkpoint = run.path(CHECKPOINT);
+    if let Some(dir) = checkpoint.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
     if options.resume && checkpoint.exists() {
         trainer.load(&checkpoint).with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
         tracing::info!("resuming stage 1 from step {}", trainer.step_count());
