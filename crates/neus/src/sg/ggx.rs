@@ -1,0 +1,259 @@
+//! The specular GGX BRDF as a spherical Gaussian (PhySG/IndiSG approximation, METHOD.md §3.4): NDF lobe, spherical
+//! warp into light space, Schlick–SG Fresnel, Smith–Schlick shadowing and the specular-albedo modulation.
+//!
+//! The view direction is detached (as in the code) and the normal comes from the frozen SDF, so the lobe's axis and
+//! the Fresnel term are constants: only roughness r and specular albedo s receive gradients.
+
+use super::lobe::Sg;
+use super::real::{Real, V3, normalize};
+
+/// Fresnel reflectance at normal incidence, fixed and white (METHOD.md §3.3).
+pub const FRESNEL_F0: f64 = 0.02;
+/// Spherical-Gaussian Schlick exponent 2^{(−A·(v·h) − B)·(v·h)} (METHOD.md §3.4).
+const FRESNEL_EXP_A: f64 = 5.55473;
+/// See [`FRESNEL_EXP_A`].
+const FRESNEL_EXP_B: f64 = 6.8316;
+/// Guard in the warp sharpness λ_D/(4(v·n) + ε), in G₁ and in M_o (`TINY_NUMBER` of the code).
+const TINY: f64 = 1e-6;
+/// NDF lobe sharpness λ_D = NDF_SHARPNESS/r⁴ (METHOD.md §3.4).
+const NDF_SHARPNESS: f64 = 2.0;
+
+/// Which amplitude the NDF lobe gets (METHOD.md §5 item 4).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NdfAmplitude {
+    /// μ_D = 2/(π r⁴), the value of the released code (parity; the factor 2 is absorbed by light and s).
+    #[default]
+    Code,
+    /// μ_D = 1/(π r⁴) = 1/(π α²), the textbook SG fit of GGX with α = r², normalised like the real NDF.
+    Textbook,
+}
+
+impl NdfAmplitude {
+    /// The numerator c of μ_D = c/(π r⁴).
+    fn numerator(self) -> f64 {
+        match self {
+            Self::Code => 2.0,
+            Self::Textbook => 1.0,
+        }
+    }
+}
+
+/// The NDF lobe about the normal: λ_D = 2/r⁴, μ_D = c/(π r⁴) (grey).
+#[inline]
+pub fn ndf_lobe<T: Real>(normal: V3<T>, roughness: T, ndf: NdfAmplitude) -> Sg<T> {
+    let r2 = roughness * roughness;
+    let inv_r4 = T::ONE / (r2 * r2);
+    let amplitude = T::from_f64(ndf.numerator() / std::f64::consts::PI) * inv_r4;
+    Sg::new(
+        normal,
+        T::from_f64(NDF_SHARPNESS) * inv_r4,
+        V3::splat(amplitude),
+    )
+}
+
+/// Schlick Fresnel with the spherical-Gaussian exponent: F = F₀ + (1 − F₀)·2^{(−5.55473(v·h) − 6.8316)(v·h)}.
+#[inline]
+pub fn fresnel_schlick_sg<T: Real>(v_dot_h: T) -> T {
+    let f0 = T::from_f64(FRESNEL_F0);
+    let exponent = (-T::from_f64(FRESNEL_EXP_A) * v_dot_h - T::from_f64(FRESNEL_EXP_B)) * v_dot_h;
+    f0 + (T::ONE - f0) * exponent.exp2()
+}
+
+/// The Smith–Schlick (UE4) constant k = (r + 1)²/8.
+#[inline]
+pub fn smith_schlick_k<T: Real>(roughness: T) -> T {
+    let rp1 = roughness + T::ONE;
+    rp1 * rp1 / T::from_f64(8.0)
+}
+
+/// Smith–Schlick G₁(c) = c/(c(1 − k) + k + 1e-6) for a cosine c clamped ≥ 0 by the caller.
+#[inline]
+pub fn smith_schlick_g1<T: Real>(cos: T, k: T) -> T {
+    cos / (cos * (T::ONE - k) + k + T::from_f64(TINY))
+}
+
+/// ∂G₁/∂k of [`smith_schlick_g1`].
+#[inline]
+fn smith_schlick_g1_dk<T: Real>(cos: T, k: T) -> T {
+    let den = cos * (T::ONE - k) + k + T::from_f64(TINY);
+    -cos * (T::ONE - cos) / (den * den)
+}
+
+/// The real GGX normal distribution D(h) = α²/(π((n·h)²(α² − 1) + 1)²) with α = r², which the SG lobe approximates.
+#[inline]
+pub fn ggx_ndf<T: Real>(n_dot_h: T, roughness: T) -> T {
+    let a2 = roughness * roughness * roughness * roughness;
+    let d = n_dot_h * n_dot_h * (a2 - T::ONE) + T::ONE;
+    a2 / (T::from_f64(std::f64::consts::PI) * d * d)
+}
+
+/// The reference microfacet specular BRDF D·F·G/(4(n·l)(n·v)) with the real GGX D and the same Fresnel and
+/// shadowing as the SG lobe (specular albedo not applied); zero below either horizon.
+#[inline]
+pub fn microfacet_specular<T: Real>(normal: V3<T>, view: V3<T>, light: V3<T>, roughness: T) -> T {
+    let (nl, nv) = (normal.dot(light), normal.dot(view));
+    if nl <= T::ZERO || nv <= T::ZERO {
+        return T::ZERO;
+    }
+    let h = normalize(light + view);
+    let k = smith_schlick_k(roughness);
+    let g = smith_schlick_g1(nl, k) * smith_schlick_g1(nv, k);
+    let f = fresnel_schlick_sg(view.dot(h).max(T::ZERO));
+    ggx_ndf(normal.dot(h).max(T::ZERO), roughness) * f * g / (T::from_f64(4.0) * nl * nv)
+}
+
+/// The roughness-independent part of the warped lobe: its axis, v·n, n·ξ_w (both clamped ≥ 0) and the Fresnel term.
+struct Warp<T> {
+    axis: V3<T>,
+    n_dot_v: T,
+    n_dot_axis: T,
+    fresnel: T,
+}
+
+#[inline]
+fn warp<T: Real>(normal: V3<T>, view: V3<T>) -> Warp<T> {
+    let n_dot_v = view.dot(normal).max(T::ZERO);
+    let axis = normalize(normal * (T::from_f64(2.0) * n_dot_v) - view);
+    let half = normalize(axis + view);
+    let fresnel = fresnel_schlick_sg(view.dot(half).max(T::ZERO));
+    Warp {
+        axis,
+        n_dot_v,
+        n_dot_axis: normal.dot(axis).max(T::ZERO),
+        fresnel,
+    }
+}
+
+/// The specular BRDF lobe in light space for view direction `view` (point → camera, unit):
+/// ξ_w = normalise(2(v·n)n − v), λ_w = λ_D/(4(v·n) + 1e-6), μ_w' = s ⊙ μ_D·M_o with M_o = F·G/(4(n·ξ_w)(n·v) + 1e-6).
+///
+/// Pass `specular_albedo` = 1 to leave the lobe unmodulated (`sai_on_direct = false` for the direct term).
+#[inline]
+pub fn specular_lobe<T: Real>(
+    normal: V3<T>,
+    view: V3<T>,
+    roughness: T,
+    specular_albedo: V3<T>,
+    ndf: NdfAmplitude,
+) -> Sg<T> {
+    let w = warp(normal, view);
+    let d = ndf_lobe(normal, roughness, ndf);
+    let k = smith_schlick_k(roughness);
+    let g = smith_schlick_g1(w.n_dot_axis, k) * smith_schlick_g1(w.n_dot_v, k);
+    let m_o = w.fresnel * g / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
+    let sharpness = d.sharpness / (T::from_f64(4.0) * w.n_dot_v + T::from_f64(TINY));
+    Sg::new(w.axis, sharpness, specular_albedo * (d.amplitude.x * m_o))
+}
+
+/// Backward of [`specular_lobe`]: (∂L/∂r, ∂L/∂s) from the lobe's adjoint (its axis adjoint is ignored: the axis
+/// depends only on the detached view and the frozen normal).
+#[inline]
+pub fn specular_lobe_backward<T: Real>(
+    normal: V3<T>,
+    view: V3<T>,
+    roughness: T,
+    specular_albedo: V3<T>,
+    ndf: NdfAmplitude,
+    d_lobe: &Sg<T>,
+) -> (T, V3<T>) {
+    let w = warp(normal, view);
+    let d = ndf_lobe(normal, roughness, ndf);
+    let mu_d = d.amplitude.x;
+    let k = smith_schlick_k(roughness);
+    let (g1_l, g1_v) = (
+        smith_schlick_g1(w.n_dot_axis, k),
+        smith_schlick_g1(w.n_dot_v, k),
+    );
+    let inv_den = T::ONE / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
+    let m_o = w.fresnel * g1_l * g1_v * inv_den;
+
+    // λ_D = 2/r⁴ and μ_D = c/(πr⁴) both scale as r⁻⁴: d/dr = −4/r·(value)
+    let minus_four_over_r = -T::from_f64(4.0) / roughness;
+    let d_sharpness_dr =
+        minus_four_over_r * d.sharpness / (T::from_f64(4.0) * w.n_dot_v + T::from_f64(TINY));
+    let dk_dr = (roughness + T::ONE) / T::from_f64(4.0);
+    let dg_dr = (smith_schlick_g1_dk(w.n_dot_axis, k) * g1_v
+        + g1_l * smith_schlick_g1_dk(w.n_dot_v, k))
+        * dk_dr;
+    let d_mu_dr = minus_four_over_r * mu_d * m_o + mu_d * w.fresnel * dg_dr * inv_den;
+
+    let d_r = d_lobe.sharpness * d_sharpness_dr + d_lobe.amplitude.dot(specular_albedo) * d_mu_dr;
+    (d_r, d_lobe.amplitude * (mu_d * m_o))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sg::testing::{assert_grad_close, central_diff};
+
+    fn setup() -> (V3<f64>, V3<f64>) {
+        (
+            normalize(V3::new(0.1, -0.2, 0.95)),
+            normalize(V3::new(0.5, 0.3, 0.8)),
+        )
+    }
+
+    #[test]
+    fn specular_lobe_backward_matches_finite_differences() {
+        let (n, v) = setup();
+        let w = Sg::new(V3::ZERO, 0.01, V3::new(0.6, -0.3, 0.9));
+        let loss = |l: Sg<f64>| l.sharpness * w.sharpness + l.amplitude.dot(w.amplitude);
+        for ndf in [NdfAmplitude::Code, NdfAmplitude::Textbook] {
+            for r in [0.09, 0.3, 0.7, 0.99] {
+                let s = V3::new(0.4, 0.5, 0.6);
+                let (dr, ds) = specular_lobe_backward(n, v, r, s, ndf, &w);
+                let mut x = vec![r];
+                x.extend(s.to_array());
+                let numeric = central_diff(&x, |p| {
+                    loss(specular_lobe(n, v, p[0], V3::new(p[1], p[2], p[3]), ndf))
+                });
+                let analytic = [dr, ds.x, ds.y, ds.z];
+                assert_grad_close(&analytic, &numeric, 1e-6, "specular_lobe");
+            }
+        }
+    }
+
+    #[test]
+    fn warped_axis_is_the_mirror_direction() {
+        let (n, v) = setup();
+        let lobe = specular_lobe(n, v, 0.5, V3::splat(1.0), NdfAmplitude::Code);
+        let mirror = normalize(n * (2.0 * n.dot(v)) - v);
+        assert!((lobe.axis - mirror).length() < 1e-6);
+        assert!((lobe.sharpness - 2.0 / 0.0625 / (4.0 * n.dot(v) + 1e-6)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn code_amplitude_is_twice_the_textbook_one() {
+        let n = V3::new(0.0, 0.0, 1.0);
+        let code = ndf_lobe(n, 0.4, NdfAmplitude::Code).amplitude.x;
+        let textbook = ndf_lobe(n, 0.4, NdfAmplitude::Textbook).amplitude.x;
+        assert!((code / textbook - 2.0).abs() < 1e-12);
+        assert!((textbook - 1.0 / (std::f64::consts::PI * 0.4f64.powi(4))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn fresnel_goes_from_f0_to_one() {
+        assert!(
+            (fresnel_schlick_sg(1.0f64) - (FRESNEL_F0 + 0.98 * 2f64.powf(-12.38633))).abs() < 1e-12
+        );
+        assert!((fresnel_schlick_sg(0.0f64) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn ggx_ndf_is_normalised() {
+        // ∫ D(h)(n·h) dω_h = 1 for every roughness.
+        for r in [0.3, 0.6, 0.9] {
+            let steps = 200_000;
+            let integral: f64 = (0..steps)
+                .map(|i| {
+                    let c = (i as f64 + 0.5) / steps as f64;
+                    ggx_ndf(c, r) * c
+                })
+                .sum::<f64>()
+                * 2.0
+                * std::f64::consts::PI
+                / steps as f64;
+            assert!((integral - 1.0).abs() < 1e-4, "r {r}: {integral}");
+        }
+    }
+}

@@ -1,0 +1,160 @@
+//! Equirectangular ("lat-long") environment images and the one direction ↔ image mapping of the project.
+//!
+//! Mapping (METHOD.md §3.2, z-up, Blender convention): an image of W × H pixels, row 0 at the top. Normalised
+//! coordinates u = x/W ∈ [0, 1) left → right and v = y/H ∈ [0, 1] top → bottom, where pixel (col, row) covers
+//! [col, col + 1) × [row, row + 1), so its centre is ((col + 0.5)/W, (row + 0.5)/H). Then
+//! θ = π(1 − 2u) (π at the left edge, −π at the right edge), φ = πv (0 = +z at the top, π = −z at the bottom) and
+//! direction = (cos θ sin φ, sin θ sin φ, cos φ). The image centre looks along +x, u = 0.25 along +y, u = 0.75
+//! along −y and both side edges along −x.
+//!
+//! The reference code draws its preview with `linspace` end points instead of pixel centres; this half-pixel
+//! difference is deliberate so that the mapping is invertible and each pixel covers equal azimuth.
+//! Every exporter, importer and path tracer must use [`latlong_direction`] / [`latlong_uv`].
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+use super::SgError;
+use super::lobe::{Sg, eval_sum};
+use super::real::V3;
+
+use std::f32::consts::PI;
+
+/// Unit direction of normalised image coordinates (u, v) (see the module docs for the convention).
+#[inline]
+pub fn latlong_direction(u: f32, v: f32) -> Vec3 {
+    let (sin_theta, cos_theta) = (PI * (1.0 - 2.0 * u)).sin_cos();
+    let (sin_phi, cos_phi) = (PI * v).sin_cos();
+    Vec3::new(cos_theta * sin_phi, sin_theta * sin_phi, cos_phi)
+}
+
+/// Normalised image coordinates (u ∈ [0, 1), v ∈ [0, 1]) of a unit direction; inverse of [`latlong_direction`].
+#[inline]
+pub fn latlong_uv(dir: Vec3) -> (f32, f32) {
+    let theta = dir.y.atan2(dir.x);
+    let u = (0.5 - theta / (2.0 * PI)).rem_euclid(1.0);
+    let v = dir.z.clamp(-1.0, 1.0).acos() / PI;
+    (u, v)
+}
+
+/// Direction through the centre of pixel (col, row) of a `width` × `height` lat-long image.
+#[inline]
+pub fn pixel_direction(col: usize, row: usize, width: usize, height: usize) -> Vec3 {
+    latlong_direction(
+        (col as f32 + 0.5) / width as f32,
+        (row as f32 + 0.5) / height as f32,
+    )
+}
+
+/// Exact solid angle of one pixel of row `row`: (2π/W)·(cos φ_top − cos φ_bottom).
+#[inline]
+pub fn pixel_solid_angle(row: usize, width: usize, height: usize) -> f64 {
+    let step = std::f64::consts::PI / height as f64;
+    2.0 * std::f64::consts::PI / width as f64
+        * ((row as f64 * step).cos() - ((row + 1) as f64 * step).cos())
+}
+
+/// A linear-RGB lat-long image, row-major from the top row, 3 floats per pixel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LatLongImage {
+    /// Width W (pixels per row, the azimuth).
+    pub width: usize,
+    /// Height H (rows, the polar angle).
+    pub height: usize,
+    /// W·H·3 linear RGB values.
+    pub rgb: Vec<f32>,
+}
+
+impl LatLongImage {
+    /// Wraps pixel data, checking that it holds width·height RGB pixels and that both sizes are non-zero.
+    pub fn new(width: usize, height: usize, rgb: Vec<f32>) -> Result<Self, SgError> {
+        if width == 0 || height == 0 || rgb.len() != width * height * 3 {
+            return Err(SgError::ImageSize {
+                width,
+                height,
+                values: rgb.len(),
+            });
+        }
+        Ok(Self { width, height, rgb })
+    }
+
+    /// Renders Σ_k G_k(ω) of a lobe set at every pixel centre (the env-map export and its preview).
+    pub fn from_lobes(lobes: &[Sg<f32>], width: usize, height: usize) -> Result<Self, SgError> {
+        let mut rgb = vec![0.0; width * height * 3];
+        rgb.par_chunks_mut((width * 3).max(1))
+            .enumerate()
+            .for_each(|(row, line)| {
+                for (col, px) in line.chunks_exact_mut(3).enumerate() {
+                    let radiance =
+                        eval_sum(lobes, V3::from(pixel_direction(col, row, width, height)));
+                    px.copy_from_slice(&radiance.to_array());
+                }
+            });
+        Self::new(width, height, rgb)
+    }
+
+    /// RGB of pixel (col, row).
+    #[inline]
+    pub fn pixel(&self, col: usize, row: usize) -> [f32; 3] {
+        let i = (row * self.width + col) * 3;
+        [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mapping_matches_the_documented_landmarks() {
+        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-6;
+        assert!(close(latlong_direction(0.5, 0.5), Vec3::X));
+        assert!(close(
+            latlong_direction(0.25, 0.5),
+            Vec3::new(0.0, 1.0, 0.0)
+        ));
+        assert!(close(latlong_direction(0.75, 0.5), -Vec3::Y));
+        assert!(close(latlong_direction(0.0, 0.5), -Vec3::X));
+        assert!(close(latlong_direction(0.3, 0.0), Vec3::Z));
+        assert!(close(latlong_direction(0.3, 1.0), -Vec3::Z));
+    }
+
+    #[test]
+    fn uv_inverts_direction_over_the_image() {
+        for row in 0..16 {
+            for col in 0..32 {
+                let (u0, v0) = ((col as f32 + 0.5) / 32.0, (row as f32 + 0.5) / 16.0);
+                let (u, v) = latlong_uv(pixel_direction(col, row, 32, 16));
+                assert!(
+                    (u - u0).abs() < 1e-5 && (v - v0).abs() < 1e-5,
+                    "({col},{row}): {u},{v}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn pixel_solid_angles_sum_to_the_sphere() {
+        let total: f64 = (0..37).map(|r| 53.0 * pixel_solid_angle(r, 53, 37)).sum();
+        assert!((total - 4.0 * std::f64::consts::PI).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rendered_lobe_peaks_at_its_axis_pixel() {
+        let axis = pixel_direction(5, 3, 16, 8);
+        let lobe = Sg::new(V3::from(axis), 50.0, V3::new(2.0, 1.0, 0.5));
+        let img = LatLongImage::from_lobes(&[lobe], 16, 8).expect("valid size");
+        let brightest = (0..16 * 8)
+            .max_by(|&a, &b| img.rgb[a * 3].total_cmp(&img.rgb[b * 3]))
+            .expect("pixels");
+        assert_eq!(brightest, 3 * 16 + 5);
+        assert!((img.pixel(5, 3)[1] - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn new_rejects_wrong_sizes() {
+        let err = LatLongImage::new(4, 2, vec![0.0; 10]).expect_err("short buffer");
+        assert!(err.to_string().contains("4×2"), "{err}");
+        assert!(LatLongImage::new(0, 2, vec![]).is_err());
+    }
+}

@@ -1,0 +1,306 @@
+//! Closed-form SG shading of one surface point under a set of light lobes (METHOD.md §3.5 without the networks):
+//! direct diffuse and specular terms, each an [`integrate_rgb`](super::hemisphere::integrate_rgb) over the lights.
+
+use super::ggx::{NdfAmplitude, specular_lobe, specular_lobe_backward};
+use super::hemisphere::{HorizonCosine, cosine_lobe_integral, cosine_lobe_integral_backward};
+use super::lobe::Sg;
+use super::product::{product, product_backward};
+use super::real::{Real, V3};
+
+const INV_PI: f64 = std::f64::consts::FRAC_1_PI;
+
+/// The material and geometry of one surface point.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoint<T> {
+    /// Unit surface normal n.
+    pub normal: V3<T>,
+    /// Unit view direction v = −d (point → camera).
+    pub view: V3<T>,
+    /// Diffuse albedo a (RGB).
+    pub albedo: V3<T>,
+    /// Roughness r ∈ [0.09, 0.99].
+    pub roughness: T,
+    /// Specular albedo s (the network's single channel replicated to RGB).
+    pub specular_albedo: V3<T>,
+}
+
+/// Switches of the shading model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ShadeOptions {
+    /// Multiply the specular lobe by s. The direct term sets this from the config key `sai_on_direct` (default
+    /// true, the code's behaviour; the ICLR text applies s only to the indirect term, METHOD.md §5 item 1); the
+    /// indirect term always sets it.
+    pub apply_specular_albedo: bool,
+    /// NDF amplitude convention (METHOD.md §5 item 4).
+    pub ndf: NdfAmplitude,
+    /// Cosine handling at the horizon in the hemispherical integrals (default: the code's clamp).
+    pub horizon: HorizonCosine,
+}
+
+impl Default for ShadeOptions {
+    fn default() -> Self {
+        Self {
+            apply_specular_albedo: true,
+            ndf: NdfAmplitude::Code,
+            horizon: HorizonCosine::Clamped,
+        }
+    }
+}
+
+/// Shaded radiance of one point (linear RGB).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Shading<T> {
+    /// Diffuse term, integrate_rgb of the lights × a/π, clamped to [0, 1].
+    pub diffuse: V3<T>,
+    /// Specular term, integrate_rgb of the lights × the BRDF lobe, clamped to [0, 1].
+    pub specular: V3<T>,
+    /// clamp(diffuse + specular, 0, 1).
+    pub total: V3<T>,
+}
+
+/// Adjoint of the material of one point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MaterialGrad<T> {
+    /// ∂L/∂a.
+    pub albedo: V3<T>,
+    /// ∂L/∂r.
+    pub roughness: T,
+    /// ∂L/∂s (all zero when s is not applied).
+    pub specular_albedo: V3<T>,
+}
+
+/// The s actually multiplied into the lobe.
+#[inline]
+fn applied_specular_albedo<T: Real>(p: &SurfacePoint<T>, opts: &ShadeOptions) -> V3<T> {
+    if opts.apply_specular_albedo {
+        p.specular_albedo
+    } else {
+        V3::splat(T::ONE)
+    }
+}
+
+/// Shades `p` under `lights` (decoded lobes), each lobe's amplitude multiplied by its visibility `visibility[k]`
+/// ∈ [0, 1] (pass 1 for unshadowed light such as the indirect SGs).
+#[inline]
+pub fn shade<T: Real>(
+    p: &SurfacePoint<T>,
+    lights: &[Sg<T>],
+    visibility: &[T],
+    opts: &ShadeOptions,
+) -> Shading<T> {
+    debug_assert_eq!(lights.len(), visibility.len());
+    let brdf = specular_lobe(
+        p.normal,
+        p.view,
+        p.roughness,
+        applied_specular_albedo(p, opts),
+        opts.ndf,
+    );
+    let diffuse_scale = p.albedo * T::from_f64(INV_PI);
+    let (mut diffuse, mut specular) = (V3::ZERO, V3::ZERO);
+    for (light, &vis) in lights.iter().zip(visibility) {
+        let lit = Sg::new(light.axis, light.sharpness, light.amplitude * vis);
+        let diffuse_lobe = Sg::new(
+            lit.axis,
+            lit.sharpness,
+            lit.amplitude.mul_elem(diffuse_scale),
+        );
+        diffuse += cosine_lobe_integral(p.normal, &diffuse_lobe, opts.horizon);
+        specular += cosine_lobe_integral(p.normal, &product(&lit, &brdf), opts.horizon);
+    }
+    let (diffuse, specular) = (diffuse.clamp_unit(), specular.clamp_unit());
+    Shading {
+        diffuse,
+        specular,
+        total: (diffuse + specular).clamp_unit(),
+    }
+}
+
+/// Backward of [`shade`] given its output `out` and `d_total` = ∂L/∂total. Adds each light's adjoint (w.r.t. the
+/// decoded lobe: axis, sharpness, amplitude) into `light_grads[k]` so a batch of points accumulates into one buffer;
+/// visibility gets no gradient (it is evaluated under stop-gradient, METHOD.md §3.5).
+#[inline]
+pub fn shade_backward<T: Real>(
+    p: &SurfacePoint<T>,
+    lights: &[Sg<T>],
+    visibility: &[T],
+    opts: &ShadeOptions,
+    out: &Shading<T>,
+    d_total: V3<T>,
+    light_grads: &mut [Sg<T>],
+) -> MaterialGrad<T> {
+    debug_assert_eq!(lights.len(), visibility.len());
+    debug_assert_eq!(lights.len(), light_grads.len());
+    let s = applied_specular_albedo(p, opts);
+    let brdf = specular_lobe(p.normal, p.view, p.roughness, s, opts.ndf);
+    let diffuse_scale = p.albedo * T::from_f64(INV_PI);
+    let d_sum = out.total.clamp_unit_backward(d_total);
+    let d_diffuse = out.diffuse.clamp_unit_backward(d_sum);
+    let d_specular = out.specular.clamp_unit_backward(d_sum);
+
+    let mut d_albedo = V3::ZERO;
+    let mut d_brdf = Sg::ZERO;
+    for ((light, &vis), grad) in lights.iter().zip(visibility).zip(light_grads.iter_mut()) {
+        let lit = Sg::new(light.axis, light.sharpness, light.amplitude * vis);
+
+        let diffuse_lobe = Sg::new(
+            lit.axis,
+            lit.sharpness,
+            lit.amplitude.mul_elem(diffuse_scale),
+        );
+        let d_diffuse_lobe =
+            cosine_lobe_integral_backward(p.normal, &diffuse_lobe, opts.horizon, d_diffuse);
+        d_albedo += d_diffuse_lobe.amplitude.mul_elem(lit.amplitude) * T::from_f64(INV_PI);
+        let mut d_lit = Sg::new(
+            d_diffuse_lobe.axis,
+            d_diffuse_lobe.sharpness,
+            d_diffuse_lobe.amplitude.mul_elem(diffuse_scale),
+        );
+
+        let d_product = cosine_lobe_integral_backward(
+            p.normal,
+            &product(&lit, &brdf),
+            opts.horizon,
+            d_specular,
+        );
+        let (d_lit_spec, d_brdf_k) = product_backward(&lit, &brdf, &d_product);
+        d_lit.accumulate(&d_lit_spec);
+        d_brdf.accumulate(&d_brdf_k);
+
+        grad.accumulate(&Sg::new(d_lit.axis, d_lit.sharpness, d_lit.amplitude * vis));
+    }
+    let (d_roughness, d_s) =
+        specular_lobe_backward(p.normal, p.view, p.roughness, s, opts.ndf, &d_brdf);
+    MaterialGrad {
+        albedo: d_albedo,
+        roughness: d_roughness,
+        specular_albedo: if opts.apply_specular_albedo {
+            d_s
+        } else {
+            V3::ZERO
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sg::real::normalize;
+    use crate::sg::testing::{assert_grad_close, central_diff};
+
+    fn lights() -> Vec<Sg<f64>> {
+        vec![
+            Sg::new(
+                normalize(V3::new(0.3, 0.1, 0.9)),
+                12.0,
+                V3::new(0.9, 0.7, 0.5),
+            ),
+            Sg::new(
+                normalize(V3::new(-0.5, -0.3, 0.6)),
+                25.0,
+                V3::new(1.6, 0.6, 1.2),
+            ),
+            Sg::new(
+                normalize(V3::new(0.0, 0.9, 0.2)),
+                4.0,
+                V3::new(0.2, 0.3, 0.4),
+            ),
+            Sg::new(
+                normalize(V3::new(0.1, 0.0, -1.0)),
+                8.0,
+                V3::new(0.5, 0.5, 0.5),
+            ),
+        ]
+    }
+
+    fn point(x: &[f64]) -> SurfacePoint<f64> {
+        SurfacePoint {
+            normal: normalize(V3::new(0.1, -0.2, 0.95)),
+            view: normalize(V3::new(-0.3, 0.2, 0.9)),
+            albedo: V3::new(x[0], x[1], x[2]),
+            roughness: x[3],
+            specular_albedo: V3::new(x[4], x[5], x[6]),
+        }
+    }
+
+    #[test]
+    fn shade_backward_matches_finite_differences() {
+        let material = [0.3, 0.5, 0.2, 0.35, 0.7, 0.7, 0.7];
+        let visibility = [1.0, 0.6, 0.3, 0.0];
+        let w = V3::new(0.9, -0.4, 0.6);
+        let modes = [
+            (true, HorizonCosine::Clamped),
+            (false, HorizonCosine::Clamped),
+            (true, HorizonCosine::Signed),
+        ];
+        for (apply, horizon) in modes {
+            let opts = ShadeOptions {
+                apply_specular_albedo: apply,
+                ndf: NdfAmplitude::Code,
+                horizon,
+            };
+            let ls = lights();
+            let p = point(&material);
+            let out = shade(&p, &ls, &visibility, &opts);
+            for c in [out.diffuse, out.specular, out.total] {
+                assert!(
+                    c.to_array().iter().all(|&x| x > 0.0 && x < 1.0),
+                    "unclamped test point wanted: {out:?}"
+                );
+            }
+            let mut light_grads = vec![Sg::ZERO; ls.len()];
+            let g = shade_backward(&p, &ls, &visibility, &opts, &out, w, &mut light_grads);
+
+            let numeric = central_diff(&material, |m| {
+                shade(&point(m), &ls, &visibility, &opts).total.dot(w)
+            });
+            let analytic = [
+                g.albedo.x,
+                g.albedo.y,
+                g.albedo.z,
+                g.roughness,
+                g.specular_albedo.x,
+                g.specular_albedo.y,
+                g.specular_albedo.z,
+            ];
+            assert_grad_close(&analytic, &numeric, 1e-6, "shade d/material");
+
+            let flat: Vec<f64> = ls.iter().flat_map(|l| l.to_array()).collect();
+            let numeric = central_diff(&flat, |q| {
+                let ls: Vec<Sg<f64>> = q
+                    .chunks_exact(7)
+                    .map(|c| Sg::from_array(c.try_into().expect("7")))
+                    .collect();
+                shade(&p, &ls, &visibility, &opts).total.dot(w)
+            });
+            let analytic: Vec<f64> = light_grads.iter().flat_map(|g| g.to_array()).collect();
+            assert_grad_close(&analytic, &numeric, 1e-6, "shade d/lights");
+        }
+    }
+
+    #[test]
+    fn specular_albedo_flag_scales_only_the_specular_term() {
+        let material = [0.3, 0.5, 0.2, 0.35, 0.5, 0.5, 0.5];
+        let visibility = [1.0; 4];
+        let p = point(&material);
+        let on = shade(&p, &lights(), &visibility, &ShadeOptions::default());
+        let off = shade(
+            &p,
+            &lights(),
+            &visibility,
+            &ShadeOptions {
+                apply_specular_albedo: false,
+                ..Default::default()
+            },
+        );
+        assert_eq!(on.diffuse, off.diffuse);
+        assert!((on.specular.x / off.specular.x - 0.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn zero_visibility_gives_darkness() {
+        let p = point(&[0.3, 0.5, 0.2, 0.35, 0.5, 0.5, 0.5]);
+        let out = shade(&p, &lights(), &[0.0; 4], &ShadeOptions::default());
+        assert_eq!(out.total, V3::ZERO);
+    }
+}
