@@ -17,20 +17,32 @@ struct ProductParts<T> {
     root: T,
     tau: T,
     tau_is_root: bool,
+    gap: T,
+    excess: T,
     scale: T,
 }
 
+/// The forward pass. τ − ρ − 1 is evaluated as gap/(√q + ρ + 1) with gap = q − (ρ + 1)² = 2ρ(ξ₁·ξ₂ − 1) + ε, which
+/// is the same number without the cancellation: when λ₁ ≪ λ₂ (the clamped cosine against a sharp BRDF lobe) the
+/// direct difference loses all f32 digits and λ₂·(τ − ρ − 1) is then off by ~λ₂·1e-7.
 #[inline]
 fn parts<T: Real>(a: &Sg<T>, b: &Sg<T>) -> ProductParts<T> {
     let xi1 = normalize(a.axis);
     let xi2 = normalize(b.axis);
+    let two = T::from_f64(2.0);
     let rho = a.sharpness / (b.sharpness + T::from_f64(RATIO_EPS));
     let cos = xi1.dot(xi2);
-    let root = (rho * rho + T::ONE + T::from_f64(2.0) * rho * cos + T::from_f64(TAU_EPS)).sqrt();
+    let root = (rho * rho + T::ONE + two * rho * cos + T::from_f64(TAU_EPS)).sqrt();
     let cap = rho + T::ONE;
-    let tau_is_root = root < cap;
-    let tau = if tau_is_root { root } else { cap };
-    let scale = (b.sharpness * (tau - rho - T::ONE)).exp();
+    let gap = two * rho * (cos - T::ONE) + T::from_f64(TAU_EPS);
+    // √q < ρ + 1 ⇔ gap < 0; on the cap branch τ − ρ − 1 = 0.
+    let tau_is_root = gap < T::ZERO;
+    let (tau, excess) = if tau_is_root {
+        (root, gap / (root + cap))
+    } else {
+        (cap, T::ZERO)
+    };
+    let scale = (b.sharpness * excess).exp();
     ProductParts {
         xi1,
         xi2,
@@ -39,6 +51,8 @@ fn parts<T: Real>(a: &Sg<T>, b: &Sg<T>) -> ProductParts<T> {
         root,
         tau,
         tau_is_root,
+        gap,
+        excess,
         scale,
     }
 }
@@ -66,17 +80,16 @@ pub fn product_backward<T: Real>(a: &Sg<T>, b: &Sg<T>, d_out: &Sg<T>) -> (Sg<T>,
     let (lambda2, tau, rho) = (b.sharpness, p.tau, p.rho);
     let mu12 = a.amplitude.mul_elem(b.amplitude);
 
-    // μ₃ = μ₁⊙μ₂·scale, scale = exp(λ₂(τ − ρ − 1))
+    // μ₃ = μ₁⊙μ₂·scale, scale = exp(λ₂·excess), excess = τ − ρ − 1
     let d_mu1 = d_out.amplitude.mul_elem(b.amplitude) * p.scale;
     let d_mu2 = d_out.amplitude.mul_elem(a.amplitude) * p.scale;
     let d_exponent = d_out.amplitude.dot(mu12) * p.scale;
-    let mut d_lambda2 = d_exponent * (tau - rho - T::ONE);
-    let mut d_tau = d_exponent * lambda2;
-    let mut d_rho = -d_exponent * lambda2;
+    let mut d_lambda2 = d_exponent * p.excess;
+    let d_excess = d_exponent * lambda2;
 
     // λ₃ = λ₂τ
     d_lambda2 += d_out.sharpness * tau;
-    d_tau += d_out.sharpness * lambda2;
+    let mut d_tau = d_out.sharpness * lambda2;
 
     // ξ₃ = (ρ ξ₁ + ξ₂)/τ
     let inv_tau = T::ONE / tau;
@@ -84,19 +97,26 @@ pub fn product_backward<T: Real>(a: &Sg<T>, b: &Sg<T>, d_out: &Sg<T>) -> (Sg<T>,
     let g_xi2 = d_out.axis.dot(p.xi2);
     let mut d_xi1 = d_out.axis * (rho * inv_tau);
     let mut d_xi2 = d_out.axis * inv_tau;
-    d_rho += g_xi1 * inv_tau;
+    let mut d_rho = g_xi1 * inv_tau;
     d_tau -= (rho * g_xi1 + g_xi2) * inv_tau * inv_tau;
 
-    // τ = min(√q, ρ + 1), q = ρ² + 1 + 2ρc + ε
+    // Root branch: τ = √q, excess = gap/(√q + ρ + 1), q = ρ² + 1 + 2ρc + ε, gap = 2ρ(c − 1) + ε.
+    // Cap branch: τ = ρ + 1 and excess = 0.
+    let mut d_cos = T::ZERO;
     if p.tau_is_root {
-        let d_q = d_tau / (two * p.root);
+        let sum = p.root + rho + T::ONE;
+        let d_gap = d_excess / sum;
+        let d_sum = -d_excess * p.gap / (sum * sum);
+        d_rho += d_gap * two * (p.cos - T::ONE) + d_sum;
+        d_cos += d_gap * two * rho;
+        let d_q = (d_tau + d_sum) / (two * p.root);
         d_rho += d_q * (two * rho + two * p.cos);
-        let d_cos = d_q * two * rho;
-        d_xi1 += p.xi2 * d_cos;
-        d_xi2 += p.xi1 * d_cos;
+        d_cos += d_q * two * rho;
     } else {
         d_rho += d_tau;
     }
+    d_xi1 += p.xi2 * d_cos;
+    d_xi2 += p.xi1 * d_cos;
 
     // ρ = λ₁/(λ₂ + ε)
     let inv_denom = T::ONE / (lambda2 + T::from_f64(RATIO_EPS));

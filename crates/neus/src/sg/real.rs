@@ -4,7 +4,7 @@
 //! code in `f64` (central finite differences need the extra precision). Monomorphisation makes the abstraction free.
 
 use std::fmt::Debug;
-use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
 /// A floating-point scalar: `f32` for rendering and training, `f64` for gradient checks.
 pub trait Real:
@@ -22,7 +22,6 @@ pub trait Real:
     + Neg<Output = Self>
     + AddAssign
     + SubAssign
-    + MulAssign
 {
     /// 0.
     const ZERO: Self;
@@ -30,14 +29,10 @@ pub trait Real:
     const ONE: Self;
     /// Converts a constant; for `f32` this rounds.
     fn from_f64(x: f64) -> Self;
-    /// Widens to `f64`.
-    fn to_f64(self) -> f64;
     /// e^x.
     fn exp(self) -> Self;
     /// 2^x.
     fn exp2(self) -> Self;
-    /// Natural logarithm.
-    fn ln(self) -> Self;
     /// Square root.
     fn sqrt(self) -> Self;
     /// |x|.
@@ -46,12 +41,6 @@ pub trait Real:
     fn max(self, other: Self) -> Self;
     /// Smaller of the two.
     fn min(self, other: Self) -> Self;
-    /// sin and cos.
-    fn sin_cos(self) -> (Self, Self);
-    /// arccos.
-    fn acos(self) -> Self;
-    /// Four-quadrant arctangent of self/x.
-    fn atan2(self, x: Self) -> Self;
     /// d|x|/dx with the value 0 at 0 (the convention of autograd frameworks).
     #[inline]
     fn abs_derivative(self) -> Self {
@@ -75,20 +64,12 @@ macro_rules! impl_real {
                 x as $t
             }
             #[inline]
-            fn to_f64(self) -> f64 {
-                self as f64
-            }
-            #[inline]
             fn exp(self) -> Self {
                 <$t>::exp(self)
             }
             #[inline]
             fn exp2(self) -> Self {
                 <$t>::exp2(self)
-            }
-            #[inline]
-            fn ln(self) -> Self {
-                <$t>::ln(self)
             }
             #[inline]
             fn sqrt(self) -> Self {
@@ -105,18 +86,6 @@ macro_rules! impl_real {
             #[inline]
             fn min(self, other: Self) -> Self {
                 <$t>::min(self, other)
-            }
-            #[inline]
-            fn sin_cos(self) -> (Self, Self) {
-                <$t>::sin_cos(self)
-            }
-            #[inline]
-            fn acos(self) -> Self {
-                <$t>::acos(self)
-            }
-            #[inline]
-            fn atan2(self, x: Self) -> Self {
-                <$t>::atan2(self, x)
             }
         }
     };
@@ -155,18 +124,6 @@ impl<T: Real> V3<T> {
         Self { x: v, y: v, z: v }
     }
 
-    /// Converts an `f64` vector (constants, test inputs).
-    #[inline]
-    pub fn from_f64(v: [f64; 3]) -> Self {
-        Self::new(T::from_f64(v[0]), T::from_f64(v[1]), T::from_f64(v[2]))
-    }
-
-    /// Widens to `f64` components.
-    #[inline]
-    pub fn to_f64(self) -> [f64; 3] {
-        [self.x.to_f64(), self.y.to_f64(), self.z.to_f64()]
-    }
-
     /// Dot product.
     #[inline]
     pub fn dot(self, o: Self) -> T {
@@ -177,12 +134,6 @@ impl<T: Real> V3<T> {
     #[inline]
     pub fn mul_elem(self, o: Self) -> Self {
         Self::new(self.x * o.x, self.y * o.y, self.z * o.z)
-    }
-
-    /// Sum of the components.
-    #[inline]
-    pub fn sum(self) -> T {
-        self.x + self.y + self.z
     }
 
     /// Euclidean length.

@@ -303,4 +303,45 @@ mod tests {
         let out = shade(&p, &lights(), &[0.0; 4], &ShadeOptions::default());
         assert_eq!(out.total, V3::ZERO);
     }
+
+    #[test]
+    fn f32_shading_matches_f64_down_to_the_lowest_roughness() {
+        let l32 = crate::sg::light::decode_lobes(
+            &crate::sg::light::init_light_raw(128, 3).expect("valid count"),
+        );
+        let l64: Vec<Sg<f64>> = l32
+            .iter()
+            .map(|l| Sg::from_array(l.to_array().map(f64::from)))
+            .collect();
+        let (v32, v64) = (vec![1.0f32; 128], vec![1.0f64; 128]);
+        for r in [0.09f64, 0.12, 0.2, 0.5, 0.99] {
+            for cos_view in [1.0f64, 0.8, 0.5, 0.2] {
+                let view = V3::new((1.0 - cos_view * cos_view).sqrt(), 0.0, cos_view);
+                let p64 = SurfacePoint {
+                    normal: V3::new(0.0, 0.0, 1.0),
+                    view,
+                    albedo: V3::splat(0.5),
+                    roughness: r,
+                    specular_albedo: V3::splat(1.0),
+                };
+                let p32 = SurfacePoint {
+                    normal: V3::new(0.0f32, 0.0, 1.0),
+                    view: V3::new(view.x as f32, view.y as f32, view.z as f32),
+                    albedo: V3::splat(0.5),
+                    roughness: r as f32,
+                    specular_albedo: V3::splat(1.0),
+                };
+                let (a, b) = (
+                    shade(&p64, &l64, &v64, &ShadeOptions::default()),
+                    shade(&p32, &l32, &v32, &ShadeOptions::default()),
+                );
+                for (x, y) in [(a.specular.x, b.specular.x), (a.diffuse.x, b.diffuse.x)] {
+                    assert!(
+                        (x - f64::from(y)).abs() <= 1e-4 * x,
+                        "r {r}, cos {cos_view}: f64 {x} vs f32 {y}"
+                    );
+                }
+            }
+        }
+    }
 }
