@@ -7,6 +7,8 @@ use super::lobe::Sg;
 use super::product::{product, product_backward};
 use super::real::{Real, V3};
 
+use rayon::prelude::*;
+
 const INV_PI: f64 = std::f64::consts::FRAC_1_PI;
 
 /// The material and geometry of one surface point.
@@ -182,6 +184,99 @@ pub fn shade_backward<T: Real>(
     }
 }
 
+/// Points per rayon task in the batch functions: large enough to amortise scheduling and the per-task light-gradient
+/// buffer, small enough to balance a few thousand points over the cores.
+const POINTS_PER_TASK: usize = 64;
+
+/// A batch of points shaded under one light, in parallel over chunks of points.
+#[derive(Clone, Copy, Debug)]
+pub struct ShadeBatch<'a> {
+    /// The surface points.
+    pub points: &'a [SurfacePoint<f32>],
+    /// Decoded light lobes shared by all points.
+    pub lights: &'a [Sg<f32>],
+    /// Per-point, per-lobe visibility, row-major `[point][lobe]` (points.len() × lights.len()).
+    pub visibility: &'a [f32],
+    /// Shading switches.
+    pub opts: ShadeOptions,
+}
+
+impl ShadeBatch<'_> {
+    #[inline]
+    fn visibility_of(&self, k: usize) -> &[f32] {
+        let m = self.lights.len();
+        &self.visibility[k * m..(k + 1) * m]
+    }
+
+    /// [`shade`] of every point into `out` (one entry per point).
+    pub fn shade(&self, out: &mut [Shading<f32>]) {
+        debug_assert_eq!(self.visibility.len(), self.points.len() * self.lights.len());
+        debug_assert_eq!(out.len(), self.points.len());
+        out.par_chunks_mut(POINTS_PER_TASK)
+            .enumerate()
+            .for_each(|(chunk, outs)| {
+                for (i, o) in outs.iter_mut().enumerate() {
+                    let k = chunk * POINTS_PER_TASK + i;
+                    *o = shade(
+                        &self.points[k],
+                        self.lights,
+                        self.visibility_of(k),
+                        &self.opts,
+                    );
+                }
+            });
+    }
+
+    /// Backward of [`ShadeBatch::shade`] given its outputs and ∂L/∂total per point: writes each point's material
+    /// adjoint into `material_grads` and adds the light adjoints of all points into `light_grads` (decoded-lobe
+    /// space; chain through [`decode_lobes_backward`](super::light::decode_lobes_backward) once per batch).
+    pub fn backward(
+        &self,
+        outs: &[Shading<f32>],
+        d_totals: &[V3<f32>],
+        material_grads: &mut [MaterialGrad<f32>],
+        light_grads: &mut [Sg<f32>],
+    ) {
+        let m = self.lights.len();
+        debug_assert_eq!(self.visibility.len(), self.points.len() * m);
+        debug_assert_eq!(outs.len(), self.points.len());
+        debug_assert_eq!(d_totals.len(), self.points.len());
+        debug_assert_eq!(material_grads.len(), self.points.len());
+        debug_assert_eq!(light_grads.len(), m);
+        let summed = material_grads
+            .par_chunks_mut(POINTS_PER_TASK)
+            .enumerate()
+            .map(|(chunk, grads)| {
+                let mut local = vec![Sg::ZERO; m];
+                for (i, g) in grads.iter_mut().enumerate() {
+                    let k = chunk * POINTS_PER_TASK + i;
+                    let vis = self.visibility_of(k);
+                    *g = shade_backward(
+                        &self.points[k],
+                        self.lights,
+                        vis,
+                        &self.opts,
+                        &outs[k],
+                        d_totals[k],
+                        &mut local,
+                    );
+                }
+                local
+            })
+            .reduce(
+                || vec![Sg::ZERO; m],
+                |mut a, b| {
+                    a.iter_mut().zip(&b).for_each(|(x, y)| x.accumulate(y));
+                    a
+                },
+            );
+        light_grads
+            .iter_mut()
+            .zip(&summed)
+            .for_each(|(x, y)| x.accumulate(y));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -341,6 +436,66 @@ mod tests {
                         "r {r}, cos {cos_view}: f64 {x} vs f32 {y}"
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn batch_matches_the_per_point_functions() {
+        let l32 = crate::sg::light::decode_lobes(
+            &crate::sg::light::init_light_raw(16, 9).expect("valid count"),
+        );
+        let points: Vec<SurfacePoint<f32>> = (0..150)
+            .map(|i| {
+                let a = i as f32 / 150.0;
+                SurfacePoint {
+                    normal: normalize(V3::new(a - 0.5, 0.2, 0.9)),
+                    view: normalize(V3::new(0.1, a - 0.3, 0.8)),
+                    albedo: V3::new(0.2 + a * 0.5, 0.3, 0.4),
+                    roughness: 0.1 + 0.8 * a,
+                    specular_albedo: V3::splat(0.6),
+                }
+            })
+            .collect();
+        let visibility: Vec<f32> = (0..points.len() * l32.len())
+            .map(|i| (i % 7) as f32 / 6.0)
+            .collect();
+        let opts = ShadeOptions::default();
+        let batch = ShadeBatch {
+            points: &points,
+            lights: &l32,
+            visibility: &visibility,
+            opts,
+        };
+        let mut outs = vec![Shading::default(); points.len()];
+        batch.shade(&mut outs);
+        let d_totals: Vec<V3<f32>> = (0..points.len())
+            .map(|i| V3::new(1.0, -0.5, (i % 3) as f32))
+            .collect();
+        let mut material = vec![MaterialGrad::default(); points.len()];
+        let mut lights_grad = vec![Sg::ZERO; l32.len()];
+        batch.backward(&outs, &d_totals, &mut material, &mut lights_grad);
+
+        let mut expected_lights = vec![Sg::<f64>::ZERO; l32.len()];
+        for (k, p) in points.iter().enumerate() {
+            let vis = &visibility[k * l32.len()..(k + 1) * l32.len()];
+            let out = shade(p, &l32, vis, &opts);
+            assert_eq!(out, outs[k]);
+            let mut local = vec![Sg::ZERO; l32.len()];
+            assert_eq!(
+                shade_backward(p, &l32, vis, &opts, &out, d_totals[k], &mut local),
+                material[k]
+            );
+            for (e, l) in expected_lights.iter_mut().zip(&local) {
+                e.accumulate(&Sg::from_array(l.to_array().map(f64::from)));
+            }
+        }
+        for (e, g) in expected_lights.iter().zip(&lights_grad) {
+            for (x, y) in e.to_array().iter().zip(g.to_array()) {
+                assert!(
+                    (x - f64::from(y)).abs() <= 1e-4 * (1.0 + x.abs()),
+                    "{x} vs {y}"
+                );
             }
         }
     }
