@@ -60,7 +60,8 @@ fn parts<T: Real>(a: &Sg<T>, b: &Sg<T>) -> ProductParts<T> {
 /// G(ω; a)·G(ω; b) as one lobe: with ρ = λ₁/(λ₂ + 1e-6) and τ = min(√(ρ² + 1 + 2ρ ξ₁·ξ₂ + 1e-6), ρ + 1),
 /// λ₃ = λ₂τ, ξ₃ = (ρ/τ)ξ₁ + (1/τ)ξ₂ and μ₃ = μ₁μ₂·exp(λ₂(τ − ρ − 1)). Both input axes are renormalised first.
 ///
-/// The form is stable when λ₁ ≪ λ₂ (put the broader lobe first, as the renderer does); ξ₃ is unit up to the guards.
+/// Written in ratios so that no difference of quantities of the size of λ is formed (λ₃ − λ₁ − λ₂ cancels
+/// catastrophically for the sharp BRDF lobes of low roughness); ξ₃ is unit up to the guards.
 #[inline]
 pub fn product<T: Real>(a: &Sg<T>, b: &Sg<T>) -> Sg<T> {
     let p = parts(a, b);

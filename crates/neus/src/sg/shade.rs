@@ -9,6 +9,7 @@ use super::real::{Real, V3};
 
 use rayon::prelude::*;
 
+/// 1/π of the Lambertian BRDF a/π.
 const INV_PI: f64 = std::f64::consts::FRAC_1_PI;
 
 /// The material and geometry of one surface point.
