@@ -5,5 +5,6 @@ pub mod error;
 pub mod field;
 pub mod occupancy;
 pub mod render;
+pub mod sg;
 pub mod stage1;
 pub mod stencil;
