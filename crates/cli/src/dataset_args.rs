@@ -66,7 +66,9 @@ impl DatasetArgs {
     /// Resolves the options over `base` (a run's recorded spec), or from scratch when there is none.
     pub fn resolve(&self, base: Option<&DatasetSpec>) -> Result<DatasetSpec> {
         let data = match (&self.data, base) {
-            (Some(d), _) => std::path::absolute(d).with_context(|| format!("cannot resolve {}", d.display()))?,
+            (Some(d), _) => {
+                std::path::absolute(d).with_context(|| format!("cannot resolve {}", d.display()))?
+            }
             (None, Some(b)) => b.data.clone(),
             (None, None) => bail!("--data DATASET_FOLDER is required"),
         };
@@ -77,10 +79,20 @@ impl DatasetArgs {
         };
         Ok(DatasetSpec {
             data,
-            format: self.format.clone().or_else(|| base.and_then(|b| b.format.clone())),
+            format: self
+                .format
+                .clone()
+                .or_else(|| base.and_then(|b| b.format.clone())),
             downscale: self.downscale.or(base.map(|b| b.downscale)).unwrap_or(1),
-            holdout: self.holdout.clone().or_else(|| base.map(|b| b.holdout.clone())).unwrap_or_default(),
-            masks: self.masks.or(base.map(|b| b.masks)).unwrap_or(MaskMode::Auto),
+            holdout: self
+                .holdout
+                .clone()
+                .or_else(|| base.map(|b| b.holdout.clone()))
+                .unwrap_or_default(),
+            masks: self
+                .masks
+                .or(base.map(|b| b.masks))
+                .unwrap_or(MaskMode::Auto),
             roi,
         })
     }
@@ -90,11 +102,14 @@ impl DatasetSpec {
     /// Loads the dataset.
     pub fn load(&self) -> Result<Dataset> {
         let format = match &self.format {
-            Some(name) => Some(name.parse::<DatasetFormat>().map_err(|e| anyhow::anyhow!("--format: {e}"))?),
+            Some(name) => Some(
+                name.parse::<DatasetFormat>()
+                    .map_err(|e| anyhow::anyhow!("--format: {e}"))?,
+            ),
             None => None,
         };
         if let Some([_, _, _, r]) = self.roi
-            && !(r > 0.0)
+            && (r.is_nan() || r <= 0.0)
         {
             bail!("--roi radius must be positive, got {r}");
         }
@@ -102,7 +117,10 @@ impl DatasetSpec {
             format,
             downscale: self.downscale,
             holdout: self.holdout.clone(),
-            roi: self.roi.map(|[x, y, z, r]| Sphere { center: DVec3::new(x, y, z), radius: r }),
+            roi: self.roi.map(|[x, y, z, r]| Sphere {
+                center: DVec3::new(x, y, z),
+                radius: r,
+            }),
             masks: self.masks != MaskMode::Off,
             ..LoadOptions::default()
         };
@@ -111,7 +129,10 @@ impl DatasetSpec {
             tracing::warn!("{warning}");
         }
         if self.masks == MaskMode::On && !dataset.has_masks() {
-            bail!("--masks on, but {} has frames without a mask", self.data.display());
+            bail!(
+                "--masks on, but {} has frames without a mask",
+                self.data.display()
+            );
         }
         Ok(dataset)
     }

@@ -46,32 +46,80 @@ pub fn linear_colour(view: &RenderedImage, dataset: &Dataset) -> RgbImage {
     let data = view
         .colour
         .iter()
-        .flat_map(|c| c.map(|v| if decode { srgb_to_linear(v.clamp(0.0, 1.0)) } else { v }))
+        .flat_map(|c| {
+            c.map(|v| {
+                if decode {
+                    srgb_to_linear(v.clamp(0.0, 1.0))
+                } else {
+                    v
+                }
+            })
+        })
         .collect();
-    RgbImage { width: view.width, height: view.height, data }
+    RgbImage {
+        width: view.width,
+        height: view.height,
+        data,
+    }
 }
 
 /// An image that [`write_png`] (which sRGB-encodes) writes with exactly these display values.
 pub fn display_image(width: u32, height: u32, display: impl Iterator<Item = [f32; 3]>) -> RgbImage {
-    let data = display.flat_map(|c| c.map(|v| srgb_to_linear(v.clamp(0.0, 1.0)))).collect();
-    RgbImage { width, height, data }
+    let data = display
+        .flat_map(|c| c.map(|v| srgb_to_linear(v.clamp(0.0, 1.0))))
+        .collect();
+    RgbImage {
+        width,
+        height,
+        data,
+    }
 }
 
 /// Writes the colour image to `relative` in the run folder.
-pub fn write_colour(run: &RunFolder, relative: &str, view: &RenderedImage, dataset: &Dataset) -> Result<()> {
+pub fn write_colour(
+    run: &RunFolder,
+    relative: &str,
+    view: &RenderedImage,
+    dataset: &Dataset,
+) -> Result<()> {
     write_png(&run.path(relative), &linear_colour(view, dataset), None)?;
     Ok(())
 }
 
 /// Writes `<stem>.png` and its `_normal`, `_diffuse`, `_specular` and `_opacity` companions into `dir`.
-pub fn write_view_set(dir: &std::path::Path, stem: &str, view: &RenderedImage, dataset: &Dataset) -> Result<()> {
+pub fn write_view_set(
+    dir: &std::path::Path,
+    stem: &str,
+    view: &RenderedImage,
+    dataset: &Dataset,
+) -> Result<()> {
     let (w, h) = (view.width, view.height);
-    write_png(&dir.join(format!("{stem}.png")), &linear_colour(view, dataset), None)?;
+    write_png(
+        &dir.join(format!("{stem}.png")),
+        &linear_colour(view, dataset),
+        None,
+    )?;
     let normal = view.normal.iter().map(|n| n.map(|c| 0.5 * (c + 1.0)));
-    write_png(&dir.join(format!("{stem}_normal.png")), &display_image(w, h, normal), None)?;
-    write_png(&dir.join(format!("{stem}_diffuse.png")), &display_image(w, h, view.diffuse.iter().copied()), None)?;
-    write_png(&dir.join(format!("{stem}_specular.png")), &display_image(w, h, view.specular.iter().copied()), None)?;
+    write_png(
+        &dir.join(format!("{stem}_normal.png")),
+        &display_image(w, h, normal),
+        None,
+    )?;
+    write_png(
+        &dir.join(format!("{stem}_diffuse.png")),
+        &display_image(w, h, view.diffuse.iter().copied()),
+        None,
+    )?;
+    write_png(
+        &dir.join(format!("{stem}_specular.png")),
+        &display_image(w, h, view.specular.iter().copied()),
+        None,
+    )?;
     let opacity = view.opacity.iter().map(|&o| [o; 3]);
-    write_png(&dir.join(format!("{stem}_opacity.png")), &display_image(w, h, opacity), None)?;
+    write_png(
+        &dir.join(format!("{stem}_opacity.png")),
+        &display_image(w, h, opacity),
+        None,
+    )?;
     Ok(())
 }

@@ -28,8 +28,10 @@ pub fn extract_mesh(model: &Stage1Model, dataset: &Dataset, resolution: usize) -
 /// Writes `mesh.ply` (binary) and `mesh.obj` into `dir`.
 pub fn write_mesh(dir: &std::path::Path, mesh: &TriMesh) -> Result<()> {
     let ply = dir.join("mesh.ply");
-    mesh.write_ply(&ply, PlyEncoding::BinaryLittleEndian).with_context(|| format!("writing {}", ply.display()))?;
+    mesh.write_ply(&ply, PlyEncoding::BinaryLittleEndian)
+        .with_context(|| format!("writing {}", ply.display()))?;
     let obj = dir.join("mesh.obj");
-    mesh.write_obj(&obj).with_context(|| format!("writing {}", obj.display()))?;
+    mesh.write_obj(&obj)
+        .with_context(|| format!("writing {}", obj.display()))?;
     Ok(())
 }

@@ -44,8 +44,10 @@ impl RunMeta {
     /// Reads `run.json` of `run`.
     pub fn read(run: &RunFolder) -> Result<Self> {
         let path = run.path("run.json");
-        let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
-        serde_json::from_str(&text).with_context(|| format!("{} is not a factored-neus run description", path.display()))
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("cannot read {}", path.display()))?;
+        serde_json::from_str(&text)
+            .with_context(|| format!("{} is not a factored-neus run description", path.display()))
     }
 
     /// As JSON, for [`RunFolder::create`].
@@ -57,6 +59,10 @@ impl RunMeta {
 /// Reads the run's resolved configuration.
 pub fn read_config(run: &RunFolder, meta: &RunMeta) -> Result<Config> {
     let path = run.path(CONFIG);
-    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
-    Ok(Config::from_toml(&meta.preset, Some((&path.display().to_string(), &text)))?)
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("cannot read {}", path.display()))?;
+    Ok(Config::from_toml(
+        &meta.preset,
+        Some((&path.display().to_string(), &text)),
+    )?)
 }

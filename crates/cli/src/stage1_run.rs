@@ -43,7 +43,12 @@ pub struct Stage1Outcome {
 }
 
 /// Trains stage 1 on `dataset` into `run`.
-pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stage1Run) -> Result<Stage1Outcome> {
+pub fn train(
+    run: &RunFolder,
+    dataset: &Dataset,
+    config: &Config,
+    options: &Stage1Run,
+) -> Result<Stage1Outcome> {
     let stage = &config.stage1;
     let mut trainer = Trainer::new(stage, dataset, options.train.clone())?;
     let checkpoint = run.path(CHECKPOINT);
@@ -51,7 +56,9 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
     if options.resume && checkpoint.exists() {
-        trainer.load(&checkpoint).with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
+        trainer
+            .load(&checkpoint)
+            .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
         tracing::info!("resuming stage 1 from step {}", trainer.step_count());
     }
     let mut log = run.log(LOG)?;
@@ -59,7 +66,11 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
     let start_step = trainer.step_count();
     let bar = progress_bar(total, start_step, options.quiet);
     let started = Instant::now();
-    let validation = dataset.indices(Split::Test).first().copied().or_else(|| dataset.indices(Split::Train).first().copied());
+    let validation = dataset
+        .indices(Split::Test)
+        .first()
+        .copied()
+        .or_else(|| dataset.indices(Split::Train).first().copied());
     while trainer.step_count() < total {
         let record = trainer.step(dataset)?;
         let done = record.step - start_step;
@@ -67,18 +78,26 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
             && done == BUDGET_PROBE_STEPS
         {
             let per_step = started.elapsed().as_secs_f64() / done as f64;
-            let affordable = start_step + done + ((budget - started.elapsed().as_secs_f64()).max(0.0) / per_step) as u64;
+            let affordable = start_step
+                + done
+                + ((budget - started.elapsed().as_secs_f64()).max(0.0) / per_step) as u64;
             if affordable < total {
                 total = affordable;
                 trainer.set_total_steps(total);
                 bar.set_length(total);
-                tracing::info!("time budget {budget:.0} s: {total} steps at {:.1} ms per step", per_step * 1e3);
+                tracing::info!(
+                    "time budget {budget:.0} s: {total} steps at {:.1} ms per step",
+                    per_step * 1e3
+                );
             }
         }
         let elapsed = started.elapsed().as_secs_f64();
         let rays_per_s = (done * stage.batch_rays as u64) as f64 / elapsed.max(1e-9);
         bar.set_position(record.step);
-        bar.set_message(format!("loss {:.4}  psnr {:.2}  {:.0} rays/s  inv_s {:.0}", record.loss, record.psnr, rays_per_s, record.inv_s));
+        bar.set_message(format!(
+            "loss {:.4}  psnr {:.2}  {:.0} rays/s  inv_s {:.0}",
+            record.loss, record.psnr, rays_per_s, record.inv_s
+        ));
         if record.step % stage.log_every == 0 || record.step == total {
             log.append(&log_record(&record, elapsed, rays_per_s))?;
         }
@@ -89,8 +108,20 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
             && record.step % stage.validate_every == 0
             && let Some(index) = validation
         {
-            let view = render_view(&trainer.model, trainer.grid.as_ref(), dataset, index, options.train.surface_branch, images::VALIDATION_WIDTH);
-            images::write_colour(run, &format!("validation/step_{:06}.png", record.step), &view, dataset)?;
+            let view = render_view(
+                &trainer.model,
+                trainer.grid.as_ref(),
+                dataset,
+                index,
+                options.train.surface_branch,
+                images::VALIDATION_WIDTH,
+            );
+            images::write_colour(
+                run,
+                &format!("validation/step_{:06}.png", record.step),
+                &view,
+                dataset,
+            )?;
         }
     }
     trainer.save(&checkpoint)?;
@@ -100,7 +131,11 @@ pub fn train(run: &RunFolder, dataset: &Dataset, config: &Config, options: &Stag
     if !options.quiet {
         tracing::info!("stage 1: {steps} steps in {seconds:.0} s");
     }
-    Ok(Stage1Outcome { trainer, seconds, steps })
+    Ok(Stage1Outcome {
+        trainer,
+        seconds,
+        steps,
+    })
 }
 
 fn progress_bar(total: u64, position: u64, quiet: bool) -> ProgressBar {
@@ -109,8 +144,10 @@ fn progress_bar(total: u64, position: u64, quiet: bool) -> ProgressBar {
     }
     let bar = ProgressBar::new(total).with_position(position);
     bar.set_style(
-        ProgressStyle::with_template("stage 1 {bar:30} {pos}/{len} {msg} [{elapsed_precise} < {eta_precise}]")
-            .expect("the template is valid"),
+        ProgressStyle::with_template(
+            "stage 1 {bar:30} {pos}/{len} {msg} [{elapsed_precise} < {eta_precise}]",
+        )
+        .expect("the template is valid"),
     );
     bar
 }

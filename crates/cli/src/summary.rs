@@ -26,7 +26,14 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         &[
             vec!["dataset".into(), meta.dataset.data.display().to_string()],
             vec!["format".into(), dataset.format.name().into()],
-            vec!["frames (train / test)".into(), format!("{} / {}", dataset.indices(Split::Train).len(), dataset.indices(Split::Test).len())],
+            vec![
+                "frames (train / test)".into(),
+                format!(
+                    "{} / {}",
+                    dataset.indices(Split::Train).len(),
+                    dataset.indices(Split::Test).len()
+                ),
+            ],
             vec!["downscale".into(), meta.dataset.downscale.to_string()],
             vec!["preset".into(), meta.preset.clone()],
             vec!["surface branch".into(), meta.surface_branch.to_string()],
@@ -38,7 +45,12 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         .indices(Split::Train)
         .iter()
         .take(6)
-        .filter_map(|&i| relative(run.root(), &dataset.frames[i].image_path).map(|src| Figure { src, caption: dataset.frames[i].name.clone() }))
+        .filter_map(|&i| {
+            relative(run.root(), &dataset.frames[i].image_path).map(|src| Figure {
+                src,
+                caption: dataset.frames[i].name.clone(),
+            })
+        })
         .collect();
     if !inputs.is_empty() {
         report.heading("Input views");
@@ -59,10 +71,19 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
     let mut test_figures = Vec::new();
     for &i in &dataset.indices(Split::Test) {
         let name = &dataset.frames[i].name;
-        for (suffix, caption) in [("_gt", "ground truth"), ("", "render"), ("_normal", "normal"), ("_diffuse", "diffuse"), ("_specular", "specular")] {
+        for (suffix, caption) in [
+            ("_gt", "ground truth"),
+            ("", "render"),
+            ("_normal", "normal"),
+            ("_diffuse", "diffuse"),
+            ("_specular", "specular"),
+        ] {
             let file = format!("{name}{suffix}.png");
             if renders.join(&file).is_file() {
-                test_figures.push(Figure { src: format!("renders/test/{file}"), caption: format!("{name}: {caption}") });
+                test_figures.push(Figure {
+                    src: format!("renders/test/{file}"),
+                    caption: format!("{name}: {caption}"),
+                });
             }
         }
     }
@@ -80,27 +101,44 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         report.heading("Validation renders during training");
         report.figures(&validation, 6);
     }
-    report.paragraph("Mesh: mesh.ply and mesh.obj in the run folder, in the dataset's world units.");
+    report
+        .paragraph("Mesh: mesh.ply and mesh.obj in the run folder, in the dataset's world units.");
     run.write_bytes("report.html", report.finish().as_bytes())
 }
 
 /// PNG figures in a sub-folder, sorted by name.
 fn listed(run: &RunFolder, folder: &str) -> Vec<Figure> {
-    let Ok(entries) = std::fs::read_dir(run.path(folder)) else { return Vec::new() };
+    let Ok(entries) = std::fs::read_dir(run.path(folder)) else {
+        return Vec::new();
+    };
     let mut names: Vec<String> = entries
         .filter_map(|e| e.ok()?.file_name().into_string().ok())
         .filter(|n| n.ends_with(".png"))
         .collect();
     names.sort();
-    names.into_iter().map(|n| Figure { src: format!("{folder}/{n}"), caption: n.trim_end_matches(".png").to_owned() }).collect()
+    names
+        .into_iter()
+        .map(|n| Figure {
+            src: format!("{folder}/{n}"),
+            caption: n.trim_end_matches(".png").to_owned(),
+        })
+        .collect()
 }
 
 /// Loss and PSNR curves from `log.jsonl`, as PNG files in `plots/`.
 fn write_curves(run: &RunFolder) -> Result<Option<Vec<Figure>>> {
-    let Ok(text) = std::fs::read_to_string(run.path(LOG)) else { return Ok(None) };
-    let records: Vec<serde_json::Value> = text.lines().filter_map(|l| serde_json::from_str(l).ok()).collect();
+    let Ok(text) = std::fs::read_to_string(run.path(LOG)) else {
+        return Ok(None);
+    };
+    let records: Vec<serde_json::Value> = text
+        .lines()
+        .filter_map(|l| serde_json::from_str(l).ok())
+        .collect();
     let series = |key: &str| -> Vec<(f64, f64)> {
-        records.iter().filter_map(|r| Some((r["step"].as_f64()?, r[key].as_f64()?))).collect()
+        records
+            .iter()
+            .filter_map(|r| Some((r["step"].as_f64()?, r[key].as_f64()?)))
+            .collect()
     };
     let (loss, psnr) = (series("loss"), series("psnr"));
     if loss.is_empty() {
@@ -109,14 +147,32 @@ fn write_curves(run: &RunFolder) -> Result<Option<Vec<Figure>>> {
     let (w, h) = PLOT_SIZE;
     let mut figures = Vec::new();
     for (name, points, colour, scale, caption) in [
-        ("loss", &loss, LOSS_COLOUR, YScale::Log, "total loss per step (log scale)"),
-        ("psnr", &psnr, PSNR_COLOUR, YScale::Linear, "batch PSNR of the volume colour, dB"),
+        (
+            "loss",
+            &loss,
+            LOSS_COLOUR,
+            YScale::Log,
+            "total loss per step (log scale)",
+        ),
+        (
+            "psnr",
+            &psnr,
+            PSNR_COLOUR,
+            YScale::Linear,
+            "batch PSNR of the volume colour, dB",
+        ),
     ] {
         let image = line_plot(&[Series { points, colour }], w, h, scale);
         let mut bytes = Vec::new();
-        image::DynamicImage::ImageRgb8(image).write_to(&mut std::io::Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+        image::DynamicImage::ImageRgb8(image).write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )?;
         run.write_bytes(&format!("plots/{name}.png"), &bytes)?;
-        figures.push(Figure { src: format!("plots/{name}.png"), caption: caption.into() });
+        figures.push(Figure {
+            src: format!("plots/{name}.png"),
+            caption: caption.into(),
+        });
     }
     Ok(Some(figures))
 }
@@ -129,12 +185,27 @@ fn metric_rows(metrics: &serde_json::Value) -> Vec<Vec<String>> {
         }
     };
     push("mean test PSNR (sRGB), dB", &metrics["mean_psnr"]);
-    push("mean masked test PSNR (sRGB), dB", &metrics["mean_masked_psnr"]);
+    push(
+        "mean masked test PSNR (sRGB), dB",
+        &metrics["mean_masked_psnr"],
+    );
     push("mean test SSIM", &metrics["mean_ssim"]);
-    push("Chamfer, world units", &metrics["chamfer"]["world"]["chamfer"]);
-    push("Chamfer / GT radius", &metrics["chamfer"]["fraction_of_gt_radius"]["chamfer"]);
-    push("F-score at 1% of GT radius", &metrics["chamfer"]["world"]["f_score"]);
-    push("silhouette IoU, min over views", &metrics["silhouette_iou"]["min"]);
+    push(
+        "Chamfer, world units",
+        &metrics["chamfer"]["world"]["chamfer"],
+    );
+    push(
+        "Chamfer / GT radius",
+        &metrics["chamfer"]["fraction_of_gt_radius"]["chamfer"],
+    );
+    push(
+        "F-score at 1% of GT radius",
+        &metrics["chamfer"]["world"]["f_score"],
+    );
+    push(
+        "silhouette IoU, min over views",
+        &metrics["silhouette_iou"]["min"],
+    );
     push("silhouette IoU, mean", &metrics["silhouette_iou"]["mean"]);
     rows
 }

@@ -34,13 +34,26 @@ impl Trained {
         let config = read_config(&run, &meta)?;
         let checkpoint = run.path(CHECKPOINT);
         if !checkpoint.is_file() {
-            bail!("{} has no stage-1 checkpoint ({}); train it first", root.display(), checkpoint.display());
+            bail!(
+                "{} has no stage-1 checkpoint ({}); train it first",
+                root.display(),
+                checkpoint.display()
+            );
         }
         let (model, _) = Stage1Model::load(&config.stage1, &checkpoint)
             .with_context(|| format!("cannot load the stage-1 model of {}", root.display()))?;
         let spec = overrides.resolve(Some(&meta.dataset))?;
         let dataset = spec.load()?;
         let grid = model.occupancy_grid();
-        Ok(Self { run, meta: RunMeta { dataset: spec, ..meta }, dataset, model, grid })
+        Ok(Self {
+            run,
+            meta: RunMeta {
+                dataset: spec,
+                ..meta
+            },
+            dataset,
+            model,
+            grid,
+        })
     }
 }

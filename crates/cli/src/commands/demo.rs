@@ -50,39 +50,72 @@ pub struct Args {
 pub fn run(args: Args, quiet: bool) -> Result<()> {
     let out = free_folder(&args.out);
     let data = out.join("data");
-    let spec = DatasetSpec { data: std::path::absolute(&data)?, format: Some("blender".into()), downscale: 1, holdout: Vec::new(), masks: MaskMode::Auto, roi: None };
+    let spec = DatasetSpec {
+        data: std::path::absolute(&data)?,
+        format: Some("blender".into()),
+        downscale: 1,
+        holdout: Vec::new(),
+        masks: MaskMode::Auto,
+        roi: None,
+    };
     let meta = RunMeta::new("fast", args.seed, true, spec.clone());
     let run = RunFolder::create(&out, &meta.to_json(), false)?;
-    println!("demo: rendering the `{}` scene ({} + {} views at {}², {} spp) into {}", args.scene, args.views, args.test_views, args.resolution, args.spp, data.display());
+    println!(
+        "demo: rendering the `{}` scene ({} + {} views at {}², {} spp) into {}",
+        args.scene,
+        args.views,
+        args.test_views,
+        args.resolution,
+        args.spp,
+        data.display()
+    );
     let mut desc = SceneDesc::preset(&args.scene, None)?;
     desc.cameras.views = args.views;
     desc.cameras.test_views = args.test_views;
     desc.cameras.resolution = args.resolution;
     desc.render.spp = args.spp;
     desc.seed = args.seed;
-    let synth = synth::synthesize(&desc, &data, &|line| tracing::info!("{line}")).context("rendering the demo scene")?;
+    let synth = synth::synthesize(&desc, &data, &|line| tracing::info!("{line}"))
+        .context("rendering the demo scene")?;
     println!("demo: scene rendered in {:.0} s", synth.seconds);
 
     let config = Config::preset("fast")?;
     run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
     let dataset = spec.load()?;
     let options = Stage1Run {
-        train: TrainOptions { seed: args.seed, surface_branch: true, use_masks: spec.use_masks(&dataset) },
+        train: TrainOptions {
+            seed: args.seed,
+            surface_branch: true,
+            use_masks: spec.use_masks(&dataset),
+        },
         time_budget: Some(args.time_budget),
         resume: false,
         quiet,
     };
-    println!("demo: stage 1 (surface reconstruction) for {:.0} s", args.time_budget);
+    println!(
+        "demo: stage 1 (surface reconstruction) for {:.0} s",
+        args.time_budget
+    );
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
     let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256)?;
     write_mesh(run.root(), &mesh)?;
-    println!("demo: {} steps in {:.0} s; mesh with {} triangles", outcome.steps, outcome.seconds, mesh.triangles.len());
+    println!(
+        "demo: {} steps in {:.0} s; mesh with {} triangles",
+        outcome.steps,
+        outcome.seconds,
+        mesh.triangles.len()
+    );
 
     let trained = Trained::open(run.root(), &crate::dataset_args::DatasetArgs::default())?;
     let metrics = evaluate(&trained, None)?;
     run.write_json("metrics.json", &metrics)?;
     summary::write_report(&run, &dataset)?;
-    let get = |path: &[&str]| path.iter().fold(&metrics, |v, k| &v[*k]).as_f64().unwrap_or(f64::NAN);
+    let get = |path: &[&str]| {
+        path.iter()
+            .fold(&metrics, |v, k| &v[*k])
+            .as_f64()
+            .unwrap_or(f64::NAN)
+    };
     println!(
         "demo: test PSNR {:.2} dB (masked {:.2} dB), Chamfer {:.4} of the object's radius, silhouette IoU ≥ {:.3}",
         get(&["mean_psnr"]),
@@ -90,7 +123,9 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         get(&["chamfer", "fraction_of_gt_radius", "chamfer"]),
         get(&["silhouette_iou", "min"])
     );
-    println!("demo: stages 2 and 3 (lighting and materials) are not built yet; the report covers stage 1");
+    println!(
+        "demo: stages 2 and 3 (lighting and materials) are not built yet; the report covers stage 1"
+    );
     println!("report: {}", run.path("report.html").display());
     Ok(())
 }
@@ -100,5 +135,8 @@ fn free_folder(out: &Path) -> PathBuf {
     if !out.exists() {
         return out.to_path_buf();
     }
-    (2..).map(|n| PathBuf::from(format!("{}-{n}", out.display()))).find(|p| !p.exists()).expect("some name is free")
+    (2..)
+        .map(|n| PathBuf::from(format!("{}-{n}", out.display())))
+        .find(|p| !p.exists())
+        .expect("some name is free")
 }

@@ -12,7 +12,9 @@ use anyhow::{Context, Result};
 use asset::raster::rasterise_silhouette;
 use asset::sampling::sample_surface;
 use eval::chamfer::mesh_chamfer;
-use eval::image_metrics::{ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou};
+use eval::image_metrics::{
+    ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou,
+};
 use glam::{DMat4, DVec3};
 use scene::camera::look_at_pose;
 use scene::colour::linear_to_srgb;
@@ -62,24 +64,50 @@ pub fn run(args: Args) -> Result<()> {
 pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_json::Value> {
     let dataset = &trained.dataset;
     let renders = trained.run.path("renders/test");
-    std::fs::create_dir_all(&renders).with_context(|| format!("cannot create {}", renders.display()))?;
+    std::fs::create_dir_all(&renders)
+        .with_context(|| format!("cannot create {}", renders.display()))?;
     let mut views = Vec::new();
     let (mut psnr_sum, mut masked_sum, mut ssim_sum, mut masked_count) = (0.0, 0.0, 0.0, 0usize);
     for index in dataset.indices(Split::Test) {
         let frame = &dataset.frames[index];
-        let view = render_view(&trained.model, trained.grid.as_ref(), dataset, index, trained.meta.surface_branch, u32::MAX);
+        let view = render_view(
+            &trained.model,
+            trained.grid.as_ref(),
+            dataset,
+            index,
+            trained.meta.surface_branch,
+            u32::MAX,
+        );
         write_view_set(&renders, &frame.name, &view, dataset)?;
         let image = frame.image.as_ref().context("test frame without pixels")?;
         write_png(&renders.join(format!("{}_gt.png", frame.name)), image, None)?;
         let predicted: Vec<[f32; 3]> = view
             .colour
             .iter()
-            .map(|c| if dataset.colour_space == ColourSpace::Srgb { c.map(|v| v.clamp(0.0, 1.0)) } else { c.map(encode) })
+            .map(|c| {
+                if dataset.colour_space == ColourSpace::Srgb {
+                    c.map(|v| v.clamp(0.0, 1.0))
+                } else {
+                    c.map(encode)
+                }
+            })
             .collect();
-        let truth: Vec<[f32; 3]> = image.data.chunks_exact(3).map(|c| [encode(c[0]), encode(c[1]), encode(c[2])]).collect();
-        let mask: Option<Vec<bool>> = frame.mask.as_ref().map(|m| m.data.iter().map(|&v| v > 0.5).collect());
+        let truth: Vec<[f32; 3]> = image
+            .data
+            .chunks_exact(3)
+            .map(|c| [encode(c[0]), encode(c[1]), encode(c[2])])
+            .collect();
+        let mask: Option<Vec<bool>> = frame
+            .mask
+            .as_ref()
+            .map(|m| m.data.iter().map(|&v| v > 0.5).collect());
         let (w, h) = (view.width as usize, view.height as usize);
-        let m = image_metrics(MetricImage::new(w, h, &predicted)?, MetricImage::new(w, h, &truth)?, mask.as_deref(), MetricSpace::Srgb)?;
+        let m = image_metrics(
+            MetricImage::new(w, h, &predicted)?,
+            MetricImage::new(w, h, &truth)?,
+            mask.as_deref(),
+            MetricSpace::Srgb,
+        )?;
         psnr_sum += m.psnr;
         ssim_sum += m.ssim;
         if let Some(p) = m.masked_psnr {
@@ -100,7 +128,8 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
     if mesh_path.is_file() {
         let mesh = TriMesh::load(&mesh_path)?;
         metrics["silhouette_iou"] = silhouette_iou(&mesh, dataset)?;
-        let gt_path = gt_mesh.or_else(|| Some(dataset.root.join("gt/mesh.ply")).filter(|p| p.is_file()));
+        let gt_path =
+            gt_mesh.or_else(|| Some(dataset.root.join("gt/mesh.ply")).filter(|p| p.is_file()));
         if let Some(gt_path) = gt_path {
             let gt = TriMesh::load(&gt_path)?;
             let predicted = sample_surface(&mesh, CHAMFER_SAMPLES, 1)?;
@@ -126,7 +155,14 @@ fn encode(v: f32) -> f32 {
 fn silhouette_iou(mesh: &TriMesh, dataset: &Dataset) -> Result<serde_json::Value> {
     let mut per_view = Vec::new();
     for frame in dataset.frames.iter().filter(|f| f.mask.is_some()) {
-        let mask: Vec<bool> = frame.mask.as_ref().unwrap().data.iter().map(|&v| v > 0.5).collect();
+        let mask: Vec<bool> = frame
+            .mask
+            .as_ref()
+            .unwrap()
+            .data
+            .iter()
+            .map(|&v| v > 0.5)
+            .collect();
         let silhouette = rasterise_silhouette(mesh, &frame.camera);
         per_view.push((frame.name.clone(), mask_iou(&silhouette, &mask)?));
     }
@@ -135,14 +171,16 @@ fn silhouette_iou(mesh: &TriMesh, dataset: &Dataset) -> Result<serde_json::Value
     }
     let min = per_view.iter().map(|v| v.1).fold(f64::INFINITY, f64::min);
     let mean = per_view.iter().map(|v| v.1).sum::<f64>() / per_view.len() as f64;
-    let views: serde_json::Map<String, serde_json::Value> = per_view.into_iter().map(|(k, v)| (k, v.into())).collect();
+    let views: serde_json::Map<String, serde_json::Value> =
+        per_view.into_iter().map(|(k, v)| (k, v.into())).collect();
     Ok(json!({ "min": min, "mean": mean, "views": views }))
 }
 
 /// Normal renders from a ring of cameras around the ROI (the report's turntable).
 fn write_turntable(trained: &Trained) -> Result<()> {
     let dataset = &trained.dataset;
-    let reference = dataset.normalized_camera(dataset.indices(Split::Train).first().copied().unwrap_or(0));
+    let reference =
+        dataset.normalized_camera(dataset.indices(Split::Train).first().copied().unwrap_or(0));
     let distance = reference.centre().length().max(1.5);
     let k = reference.intrinsics.width.div_ceil(TURNTABLE_WIDTH).max(1);
     let dir = trained.run.path("turntable");
@@ -152,17 +190,25 @@ fn write_turntable(trained: &Trained) -> Result<()> {
         let angle = i as f64 / TURNTABLE_VIEWS as f64 * std::f64::consts::TAU;
         let eye = distance * DVec3::new(angle.cos() * 0.9, angle.sin() * 0.9, 0.43);
         let pose: DMat4 = look_at_pose(eye, DVec3::ZERO, up);
-        let camera = scene::camera::Camera { camera_to_world: pose, distortion: None, ..reference }.downscaled(k);
+        let camera = scene::camera::Camera {
+            camera_to_world: pose,
+            distortion: None,
+            ..reference
+        }
+        .downscaled(k);
         let options = neus::stage1::trace::TraceOptions {
             anneal: 1.0,
             surface: false,
             curve: neus::render::srgb::SurfaceCurve::Linear,
         };
-        let view = neus::stage1::render_image(&trained.model, trained.grid.as_ref(), &camera, options);
+        let view =
+            neus::stage1::render_image(&trained.model, trained.grid.as_ref(), &camera, options);
         // Shade by the normal's facing ratio so the shape reads like a matte render.
         let view_dir = (DVec3::ZERO - eye).normalize();
         let shaded = view.normal.iter().zip(&view.opacity).map(|(n, &o)| {
-            let facing = -(view_dir.x * n[0] as f64 + view_dir.y * n[1] as f64 + view_dir.z * n[2] as f64) as f32;
+            let facing = -(view_dir.x * n[0] as f64
+                + view_dir.y * n[1] as f64
+                + view_dir.z * n[2] as f64) as f32;
             let v = o * (0.15 + 0.85 * facing.max(0.0)) + (1.0 - o);
             [v; 3]
         });

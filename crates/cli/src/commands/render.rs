@@ -40,12 +40,24 @@ pub fn run(args: Args) -> Result<()> {
     let trained = Trained::open(&args.run, &args.dataset)?;
     let indices = trained.dataset.indices(split);
     if indices.is_empty() {
-        bail!("{} has no {} frames", trained.dataset.root.display(), split.name());
+        bail!(
+            "{} has no {} frames",
+            trained.dataset.root.display(),
+            split.name()
+        );
     }
-    std::fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
     for &index in &indices {
         let frame = &trained.dataset.frames[index];
-        let view = render_view(&trained.model, trained.grid.as_ref(), &trained.dataset, index, trained.meta.surface_branch, u32::MAX);
+        let view = render_view(
+            &trained.model,
+            trained.grid.as_ref(),
+            &trained.dataset,
+            index,
+            trained.meta.surface_branch,
+            u32::MAX,
+        );
         write_view_set(&args.out, &frame.name, &view, &trained.dataset)?;
         tracing::info!("rendered {}", frame.name);
     }

@@ -53,7 +53,10 @@ pub struct Args {
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
     if args.stage != 1 {
-        bail!("--stage {}: only stage 1 (surface reconstruction) is implemented so far", args.stage);
+        bail!(
+            "--stage {}: only stage 1 (surface reconstruction) is implemented so far",
+            args.stage
+        );
     }
     let (run, meta, config) = if args.resume {
         let run = RunFolder::open(&args.out)?;
@@ -68,15 +71,24 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         let overrides = match &args.config {
             Some(path) => Some((
                 path.display().to_string(),
-                std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?,
+                std::fs::read_to_string(path)
+                    .with_context(|| format!("cannot read {}", path.display()))?,
             )),
             None => None,
         };
-        let mut config = Config::from_toml(&args.preset, overrides.as_ref().map(|(p, t)| (p.as_str(), t.as_str())))?;
+        let mut config = Config::from_toml(
+            &args.preset,
+            overrides.as_ref().map(|(p, t)| (p.as_str(), t.as_str())),
+        )?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
         }
-        let meta = RunMeta::new(&args.preset, args.seed, !args.no_surface_branch, args.dataset.resolve(None)?);
+        let meta = RunMeta::new(
+            &args.preset,
+            args.seed,
+            !args.no_surface_branch,
+            args.dataset.resolve(None)?,
+        );
         let run = RunFolder::create(&args.out, &meta.to_json(), false)?;
         run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
         (run, meta, config)
@@ -84,10 +96,16 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let dataset = meta.dataset.load()?;
     let use_masks = meta.dataset.use_masks(&dataset);
     if !use_masks {
-        tracing::warn!("training without masks: there is no background model yet, so the background must be uniform");
+        tracing::warn!(
+            "training without masks: there is no background model yet, so the background must be uniform"
+        );
     }
     let options = Stage1Run {
-        train: TrainOptions { seed: meta.seed, surface_branch: meta.surface_branch, use_masks },
+        train: TrainOptions {
+            seed: meta.seed,
+            surface_branch: meta.surface_branch,
+            use_masks,
+        },
         time_budget: args.time_budget,
         resume: args.resume,
         quiet,

@@ -70,10 +70,16 @@ impl Stage1Model {
     /// number of steps it was trained for (its progressive levels set accordingly).
     pub fn load(config: &Stage1Config, path: &std::path::Path) -> Result<(Self, u64)> {
         let mut model = Self::new(config, 0)?;
-        let mut adam = nn::Adam::new(nn::AdamConfig::default(), nn::LrSchedule::constant(), &model.params);
-        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| crate::error::NeusError::Checkpoint {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        let mut adam = nn::Adam::new(
+            nn::AdamConfig::default(),
+            nn::LrSchedule::constant(),
+            &model.params,
+        );
+        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| {
+            crate::error::NeusError::Checkpoint {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
         })?;
         model.set_step(adam.step);
         Ok((model, adam.step))
