@@ -18,7 +18,7 @@ use clap::{Parser, Subcommand};
 
 /// Reconstruct a relightable asset (mesh, albedo, roughness, specular albedo, HDR lighting) from posed photos.
 #[derive(Parser)]
-#[command(name = "factored-neus", version, about, propagate_version = true)]
+#[command(name = "factored-neus", version, propagate_version = true)]
 struct Cli {
     /// Print only errors and the final result.
     #[arg(long, global = true)]
