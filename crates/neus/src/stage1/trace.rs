@@ -112,6 +112,8 @@ pub struct Tracer {
     bracket_specular: Vec<f32>,
     bracket_colour: Vec<[f32; 3]>,
     trans_inside: Vec<f32>,
+    grads_flat: Vec<f32>,
+    scratch: BackwardScratch,
     /// Samples per ray of the last forward.
     n: usize,
     rays: usize,
@@ -120,6 +122,32 @@ pub struct Tracer {
     options: Option<TraceOptions>,
     /// Results of the last forward.
     pub out: RayOutputs,
+}
+
+/// Gradient buffers of [`Tracer::backward`], kept between steps so the hot loop does not allocate.
+#[derive(Default)]
+struct BackwardScratch {
+    d_alpha: Vec<f32>,
+    d_sample_colour: Vec<[f32; 3]>,
+    d_diffuse: Vec<f32>,
+    d_specular: Vec<f32>,
+    d_bracket: Vec<[f32; 3]>,
+    d_bracket_diffuse: Vec<[f32; 3]>,
+    d_bracket_specular: Vec<f32>,
+    d_alpha_active: Vec<f32>,
+    d_value: Vec<f32>,
+    d_true_cos: Vec<f32>,
+    d_grad: Vec<[f32; 3]>,
+    d_volume: Vec<f32>,
+    d_g_flat: Vec<f32>,
+    d_z: Vec<f32>,
+    d_out: Vec<f32>,
+}
+
+/// Clears `v` and refills it with `len` copies of `value`, keeping its allocation.
+fn refill<T: Copy>(v: &mut Vec<T>, len: usize, value: T) {
+    v.clear();
+    v.resize(len, value);
 }
 
 /// SDF evaluation that answers from the occupancy grid in empty space and asks the network elsewhere.
@@ -374,12 +402,13 @@ impl Tracer {
         for (i, &s) in self.active.iter().enumerate() {
             self.alpha[s as usize] = self.alpha_active[i];
         }
-        let grads_flat: Vec<f32> = self.grad[..m].iter().flatten().copied().collect();
+        self.grads_flat.clear();
+        self.grads_flat.extend(self.grad[..m].iter().flatten());
         model.heads.forward(
             &model.params,
             &self.x[..3 * m],
             &self.d,
-            &grads_flat,
+            &self.grads_flat,
             &self.z[..m * f],
             options.surface,
             &mut self.heads,
@@ -534,8 +563,9 @@ impl Tracer {
         let (rays, n, m) = (self.rays, self.n, self.active.len());
         let total = m + self.extra;
         let f = model.sdf.feature_dim();
-        let mut d_alpha = vec![0.0f32; rays * n];
-        let mut d_sample_colour = vec![[0.0f32; 3]; rays * n];
+        let g = &mut self.scratch;
+        refill(&mut g.d_alpha, rays * n, 0.0);
+        refill(&mut g.d_sample_colour, rays * n, [0.0; 3]);
         composite_backward(
             n,
             &self.alpha,
@@ -543,13 +573,13 @@ impl Tracer {
             &self.trans,
             d_colour,
             d_opacity,
-            &mut d_alpha,
-            &mut d_sample_colour,
+            &mut g.d_alpha,
+            &mut g.d_sample_colour,
         );
-        let mut d_diffuse = vec![0.0f32; 3 * m];
-        let mut d_specular = vec![0.0f32; m];
+        refill(&mut g.d_diffuse, 3 * m, 0.0);
+        refill(&mut g.d_specular, m, 0.0);
         if options.surface {
-            let mut d_bracket = vec![[0.0f32; 3]; 2 * rays];
+            refill(&mut g.d_bracket, 2 * rays, [0.0; 3]);
             surface_blend_backward(
                 n,
                 &self.brackets,
@@ -558,18 +588,18 @@ impl Tracer {
                 &self.trans_inside,
                 &self.bracket_colour,
                 d_surface,
-                &mut d_bracket,
-                &mut d_alpha,
+                &mut g.d_bracket,
+                &mut g.d_alpha,
             );
-            let mut d_bd = vec![[0.0f32; 3]; 2 * rays];
-            let mut d_bs = vec![0.0f32; 2 * rays];
+            refill(&mut g.d_bracket_diffuse, 2 * rays, [0.0; 3]);
+            refill(&mut g.d_bracket_specular, 2 * rays, 0.0);
             surface_colour_backward(
                 options.curve,
                 &self.bracket_diffuse,
                 &self.bracket_specular,
-                &d_bracket,
-                &mut d_bd,
-                &mut d_bs,
+                &g.d_bracket,
+                &mut g.d_bracket_diffuse,
+                &mut g.d_bracket_specular,
             );
             for (ray, bracket) in self.brackets.iter().enumerate() {
                 let Some(k) = bracket else { continue };
@@ -579,68 +609,75 @@ impl Tracer {
                 {
                     let i = self.active_of[s] as usize;
                     for a in 0..3 {
-                        d_diffuse[3 * i + a] += d_bd[2 * ray + j][a];
+                        g.d_diffuse[3 * i + a] += g.d_bracket_diffuse[2 * ray + j][a];
                     }
-                    d_specular[i] += d_bs[2 * ray + j];
+                    g.d_specular[i] += g.d_bracket_specular[2 * ray + j];
                 }
             }
         }
-        let d_alpha_active: Vec<f32> = self.active.iter().map(|&s| d_alpha[s as usize]).collect();
-        let mut d_value = vec![0.0f32; total];
-        let mut d_true_cos = vec![0.0f32; m];
+        g.d_alpha_active.clear();
+        g.d_alpha_active
+            .extend(self.active.iter().map(|&s| g.d_alpha[s as usize]));
+        refill(&mut g.d_value, total, 0.0);
+        refill(&mut g.d_true_cos, m, 0.0);
         let d_v = neus_alpha_backward(
             &self.value[..m],
             &self.true_cos,
             &self.delta_active,
             model.inv_s(),
             options.anneal,
-            &d_alpha_active,
-            &mut d_value[..m],
-            &mut d_true_cos,
+            &g.d_alpha_active,
+            &mut g.d_value[..m],
+            &mut g.d_true_cos,
         );
         model.add_variance_grad(d_v);
-        let mut d_grad = vec![[0.0f32; 3]; total];
-        true_cos_backward(1, bytemuck_triples(&self.d), &d_true_cos, &mut d_grad[..m]);
-        let d_volume: Vec<f32> = self
-            .active
-            .iter()
-            .flat_map(|&s| d_sample_colour[s as usize])
-            .collect();
-        let mut d_g_flat = vec![0.0f32; 3 * m];
-        let mut d_z = vec![0.0f32; total * f];
-        let grads_flat: Vec<f32> = self.grad[..m].iter().flatten().copied().collect();
+        refill(&mut g.d_grad, total, [0.0; 3]);
+        true_cos_backward(
+            1,
+            bytemuck_triples(&self.d),
+            &g.d_true_cos,
+            &mut g.d_grad[..m],
+        );
+        g.d_volume.clear();
+        g.d_volume.extend(
+            self.active
+                .iter()
+                .flat_map(|&s| g.d_sample_colour[s as usize]),
+        );
+        refill(&mut g.d_g_flat, 3 * m, 0.0);
+        refill(&mut g.d_z, total * f, 0.0);
         model.heads.backward(
             &mut model.params,
             &self.d,
-            &grads_flat,
-            &d_volume,
-            &d_diffuse,
-            &d_specular,
-            &mut d_g_flat,
-            &mut d_z[..m * f],
+            &self.grads_flat,
+            &g.d_volume,
+            &g.d_diffuse,
+            &g.d_specular,
+            &mut g.d_g_flat,
+            &mut g.d_z[..m * f],
             &mut self.head_ws,
         );
         for i in 0..m {
             for a in 0..3 {
-                d_grad[i][a] += d_g_flat[3 * i + a];
+                g.d_grad[i][a] += g.d_g_flat[3 * i + a];
             }
         }
-        eikonal_backward(&self.grad, &self.relax, eikonal_scale, &mut d_grad);
+        eikonal_backward(&self.grad, &self.relax, eikonal_scale, &mut g.d_grad);
         let width = model.sdf.output_dim();
-        let mut d_out = vec![0.0f32; 4 * total * width];
+        refill(&mut g.d_out, 4 * total * width, 0.0);
         for i in 0..total {
-            let d_stencil = stencil_backward(d_value[i], d_grad[i], self.eps);
+            let d_stencil = stencil_backward(g.d_value[i], g.d_grad[i], self.eps);
             for (j, &ds) in d_stencil.iter().enumerate() {
-                let row = &mut d_out[(4 * i + j) * width..(4 * i + j + 1) * width];
+                let row = &mut g.d_out[(4 * i + j) * width..(4 * i + j + 1) * width];
                 row[0] = ds;
                 for c in 0..f {
-                    row[1 + c] = 0.25 * d_z[i * f + c];
+                    row[1 + c] = 0.25 * g.d_z[i * f + c];
                 }
             }
         }
         model
             .sdf
-            .backward(&mut model.params, &self.stencil, &d_out, &mut self.sdf_ws);
+            .backward(&mut model.params, &self.stencil, &g.d_out, &mut self.sdf_ws);
     }
 }
 
