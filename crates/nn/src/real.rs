@@ -54,6 +54,21 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
     /// Absolute value.
     fn abs(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// 2^self.
+    fn exp2(self) -> Self;
+    /// d|x|/dx with the value 0 at 0 (the subgradient autograd frameworks use for |x| at 0).
+    #[inline(always)]
+    fn abs_derivative(self) -> Self {
+        if self > Self::ZERO {
+            Self::ONE
+        } else if self < Self::ZERO {
+            -Self::ONE
+        } else {
+            Self::ZERO
+        }
+    }
 }
 
 /// Largest argument of the f32 exponential before it would overflow.
@@ -150,6 +165,14 @@ impl Real for f32 {
     fn abs(self) -> Self {
         f32::abs(self)
     }
+    #[inline(always)]
+    fn ln(self) -> Self {
+        f32::ln(self)
+    }
+    #[inline(always)]
+    fn exp2(self) -> Self {
+        f32::exp2(self)
+    }
 }
 
 impl Real for f64 {
@@ -193,6 +216,12 @@ impl Real for f64 {
     }
     fn abs(self) -> Self {
         f64::abs(self)
+    }
+    fn ln(self) -> Self {
+        f64::ln(self)
+    }
+    fn exp2(self) -> Self {
+        f64::exp2(self)
     }
 }
 

@@ -7,7 +7,8 @@
 //!
 //! θ = π − 2πu, φ = πv; conversely u = (π − atan2(y, x)) / 2π, v = acos(z) / π.
 //!
-//! [`direction_to_uv`] and [`uv_to_direction`] are that pair; everything else uses them.
+//! [`direction_to_uv`] and [`uv_to_direction`] are that pair and [`pixel_direction`] the direction through a pixel
+//! centre; everything else (path tracer, SG light export and fit) uses them.
 
 use std::f32::consts::PI;
 use std::path::{Path, PathBuf};
@@ -46,6 +47,15 @@ pub fn uv_to_direction(uv: Vec2) -> Vec3 {
     Vec3::new(ct * sp, st * sp, cp)
 }
 
+/// Direction through the centre of pixel (col, row) of a `width` × `height` lat-long image.
+#[inline]
+pub fn pixel_direction(col: usize, row: usize, width: usize, height: usize) -> Vec3 {
+    uv_to_direction(Vec2::new(
+        (col as f32 + 0.5) / width as f32,
+        (row as f32 + 0.5) / height as f32,
+    ))
+}
+
 /// A linear-radiance RGB lat-long environment map, row-major from the top row.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EnvMap {
@@ -63,11 +73,12 @@ impl EnvMap {
         let mut pixels = Vec::with_capacity((width * height) as usize);
         for row in 0..height {
             for col in 0..width {
-                let uv = Vec2::new(
-                    (col as f32 + 0.5) / width as f32,
-                    (row as f32 + 0.5) / height as f32,
-                );
-                pixels.push(radiance(uv_to_direction(uv)));
+                pixels.push(radiance(pixel_direction(
+                    col as usize,
+                    row as usize,
+                    width as usize,
+                    height as usize,
+                )));
             }
         }
         EnvMap {
@@ -207,6 +218,33 @@ mod tests {
             );
             let back = direction_to_uv(uv_to_direction(uv));
             assert!(back.distance(uv) < 1e-4, "{uv} -> {back}");
+        }
+    }
+
+    #[test]
+    fn mapping_matches_the_documented_landmarks() {
+        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-6;
+        let direction = |u: f32, v: f32| uv_to_direction(Vec2::new(u, v));
+        assert!(close(direction(0.5, 0.5), Vec3::X));
+        assert!(close(direction(0.25, 0.5), Vec3::new(0.0, 1.0, 0.0)));
+        assert!(close(direction(0.75, 0.5), -Vec3::Y));
+        assert!(close(direction(0.0, 0.5), -Vec3::X));
+        assert!(close(direction(0.3, 0.0), Vec3::Z));
+        assert!(close(direction(0.3, 1.0), -Vec3::Z));
+    }
+
+    #[test]
+    fn uv_inverts_direction_over_the_image() {
+        for row in 0..16 {
+            for col in 0..32 {
+                let (u0, v0) = ((col as f32 + 0.5) / 32.0, (row as f32 + 0.5) / 16.0);
+                let uv = direction_to_uv(pixel_direction(col, row, 32, 16));
+                let (u, v) = (uv.x, uv.y);
+                assert!(
+                    (u - u0).abs() < 1e-5 && (v - v0).abs() < 1e-5,
+                    "({col},{row}): {u},{v}"
+                );
+            }
         }
     }
 

@@ -3,7 +3,9 @@
 //! Per sample: ĉ = −[ReLU(−cos/2 + 1/2)(1 − r) + ReLU(−cos)·r], f_prev/next = f ∓ ĉδ/2,
 //! α = clip((Φ_s(f_prev) − Φ_s(f_next) + 1e-5)/(Φ_s(f_prev) + 1e-5), 0, 1), Φ_s(x) = sigmoid(inv_s·x).
 
-use super::real::{Real, dot3, sigmoid};
+use nn::Real;
+
+use super::math::{dot3, sigmoid};
 
 /// Added to numerator and denominator of the alpha ratio (METHOD.md §1.6, §1.7).
 pub const ALPHA_EPS: f64 = 1e-5;
@@ -26,13 +28,13 @@ pub struct InvS<R> {
 impl<R: Real> InvS<R> {
     /// inv_s of the learned variance parameter v (METHOD.md §1.2; initial v = 0.3).
     pub fn from_variance(v: R) -> Self {
-        let raw = (R::lit(VARIANCE_SCALE) * v).exp();
-        let (lo, hi) = (R::lit(INV_S_MIN), R::lit(INV_S_MAX));
+        let raw = (R::from_f64(VARIANCE_SCALE) * v).exp();
+        let (lo, hi) = (R::from_f64(INV_S_MIN), R::from_f64(INV_S_MAX));
         let inside = raw >= lo && raw <= hi;
         Self {
             value: raw.max(lo).min(hi),
             d_dv: if inside {
-                R::lit(VARIANCE_SCALE) * raw
+                R::from_f64(VARIANCE_SCALE) * raw
             } else {
                 R::ZERO
             },
@@ -105,7 +107,7 @@ struct AlphaTerms<R> {
 
 #[inline(always)]
 fn alpha_terms<R: Real>(sdf: R, true_cos: R, delta: R, inv_s: R, anneal: R) -> AlphaTerms<R> {
-    let half = R::lit(0.5);
+    let half = R::from_f64(0.5);
     let keep = R::ONE - anneal;
     let soft = half - half * true_cos;
     let hard = -true_cos;
@@ -116,7 +118,7 @@ fn alpha_terms<R: Real>(sdf: R, true_cos: R, delta: R, inv_s: R, anneal: R) -> A
     let (sdf_prev, sdf_next) = (sdf - half_step, sdf + half_step);
     let cdf_prev = sigmoid(sdf_prev * inv_s);
     let cdf_next = sigmoid(sdf_next * inv_s);
-    let eps = R::lit(ALPHA_EPS);
+    let eps = R::from_f64(ALPHA_EPS);
     let raw = (cdf_prev - cdf_next + eps) / (cdf_prev + eps);
     AlphaTerms {
         raw,
@@ -158,7 +160,7 @@ pub fn neus_alpha_backward<R: Real>(
     d_sdf: &mut [R],
     d_true_cos: &mut [R],
 ) -> f64 {
-    let eps = R::lit(ALPHA_EPS);
+    let eps = R::from_f64(ALPHA_EPS);
     let s = inv_s.value;
     let mut d_inv_s = 0.0f64;
     for i in 0..sdf.len() {
@@ -172,7 +174,7 @@ pub fn neus_alpha_backward<R: Real>(
         let slope_next = d_cdf_next * t.cdf_next * (R::ONE - t.cdf_next);
         // f_prev = f − ĉδ/2 and f_next = f + ĉδ/2.
         d_sdf[i] += g * s * (slope_prev + slope_next);
-        let d_iter_cos = g * s * (slope_next - slope_prev) * delta[i] * R::lit(0.5);
+        let d_iter_cos = g * s * (slope_next - slope_prev) * delta[i] * R::from_f64(0.5);
         // ĉ = −[…], so dĉ/d(true_cos) = +d_cos_d_true_cos.
         d_true_cos[i] += d_iter_cos * t.d_cos_d_true_cos;
         d_inv_s += (g * (slope_prev * t.sdf_prev + slope_next * t.sdf_next)).to_f64();
@@ -183,7 +185,7 @@ pub fn neus_alpha_backward<R: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::real::testing::{Uniform, assert_close, central_difference};
+    use crate::render::math::testing::{Uniform, assert_close, central_difference};
 
     const N: usize = 40;
 

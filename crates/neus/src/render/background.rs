@@ -7,12 +7,14 @@
 //! samples. Inside the sphere the SDF values are used, outside the background values, then all samples are composited
 //! with [`super::composite`].
 
-use super::real::{Real, sigmoid, softplus};
+use nn::Real;
+
+use super::math::sigmoid;
 
 /// Background alpha α = 1 − exp(−softplus(σ)·δ) of every sample (METHOD.md §1.5).
 pub fn background_alpha_forward<R: Real>(sigma: &[R], delta: &[R], alpha: &mut [R]) {
     for ((a, &s), &d) in alpha.iter_mut().zip(sigma).zip(delta) {
-        *a = R::ONE - (-softplus(s) * d).exp();
+        *a = R::ONE - (-s.softplus() * d).exp();
     }
 }
 
@@ -24,7 +26,7 @@ pub fn background_alpha_backward<R: Real>(
     d_sigma: &mut [R],
 ) {
     for (((ds, &s), &d), &g) in d_sigma.iter_mut().zip(sigma).zip(delta).zip(d_alpha) {
-        *ds += g * (-softplus(s) * d).exp() * d * sigmoid(s);
+        *ds += g * (-s.softplus() * d).exp() * d * sigmoid(s);
     }
 }
 
@@ -103,7 +105,7 @@ pub fn merge_background_backward<R: Real>(
 mod tests {
     use super::*;
     use crate::render::composite::{composite_backward, composite_forward};
-    use crate::render::real::testing::{Uniform, assert_close, central_difference};
+    use crate::render::math::testing::{Uniform, assert_close, central_difference};
 
     const N_IN: usize = 5;
     const N_OUT: usize = 3;

@@ -3,14 +3,14 @@
 //!
 //! All backward functions in `render` accumulate (`+=`) into their gradient outputs; the caller zeroes them.
 
-use super::real::Real;
+use nn::Real;
 
 /// Added to every transmittance factor, 1 − α + 1e-7, as the reference does (METHOD.md §1.6, §1.7).
 pub const TRANSMITTANCE_EPS: f64 = 1e-7;
 
 /// Transmittance T_k (written to `transmittance`, which backward needs) and weights w_k = α_k·T_k of every sample.
 pub fn weights_forward<R: Real>(n: usize, alpha: &[R], transmittance: &mut [R], weights: &mut [R]) {
-    let eps = R::lit(TRANSMITTANCE_EPS);
+    let eps = R::from_f64(TRANSMITTANCE_EPS);
     for ((a_ray, t_ray), w_ray) in alpha
         .chunks_exact(n)
         .zip(transmittance.chunks_exact_mut(n))
@@ -38,7 +38,7 @@ pub(crate) fn weights_backward_ray<R: Real>(
     d_weight: impl Fn(usize) -> R,
     mut emit: impl FnMut(usize, R),
 ) {
-    let eps = R::lit(TRANSMITTANCE_EPS);
+    let eps = R::from_f64(TRANSMITTANCE_EPS);
     let mut rest = R::ZERO;
     for k in (0..len).rev() {
         let (g, a) = (d_weight(k), alpha(k));
@@ -145,7 +145,7 @@ pub fn composite_backward<R: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::real::testing::{Uniform, assert_close, central_difference};
+    use crate::render::math::testing::{Uniform, assert_close, central_difference};
 
     const N: usize = 7;
     const RAYS: usize = 2;

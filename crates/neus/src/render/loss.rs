@@ -3,7 +3,9 @@
 //! L = L_vol + L_surf + 0.1·L_eik + λ_mask·L_mask. Each `*_backward` takes `scale`, the factor this loss has in the
 //! total (its weight times the upstream gradient), so the caller can pass the weights below.
 
-use super::real::{Real, dot3, sign};
+use nn::Real;
+
+use super::math::dot3;
 
 /// Added to the mask sums that normalise the colour losses, ΣM + 1e-5 (METHOD.md §1.9).
 pub const MASK_SUM_EPS: f64 = 1e-5;
@@ -45,7 +47,7 @@ fn masked_l1_backward<R: Real>(
     d_pred: &mut [[R; 3]],
 ) {
     let (_, norm) = masked_l1(pred, target, mask, &include);
-    let k = R::lit(scale * norm);
+    let k = R::from_f64(scale * norm);
     for (ray, (((p, t), &m), d)) in pred
         .iter()
         .zip(target)
@@ -55,7 +57,7 @@ fn masked_l1_backward<R: Real>(
     {
         if include(ray) {
             for ch in 0..3 {
-                d[ch] += k * m * sign(p[ch] - t[ch]);
+                d[ch] += k * m * (p[ch] - t[ch]).abs_derivative();
             }
         }
     }
@@ -135,7 +137,7 @@ pub fn eikonal_backward<R: Real>(
     scale: f64,
     d_gradients: &mut [[R; 3]],
 ) {
-    let k = R::lit(2.0 * scale * eikonal_norm(relax));
+    let k = R::from_f64(2.0 * scale * eikonal_norm(relax));
     for ((&g, &m), d) in gradients.iter().zip(relax).zip(d_gradients.iter_mut()) {
         let len = dot3(g, g).sqrt();
         if len > R::ZERO {
@@ -169,7 +171,7 @@ pub fn mask_bce_backward<R: Real>(opacity: &[R], mask: &[R], scale: f64, d_opaci
     for ((&o, &m), d) in opacity.iter().zip(mask).zip(d_opacity.iter_mut()) {
         let (p, m) = (o.to_f64(), m.to_f64());
         if (OPACITY_CLIP..=1.0 - OPACITY_CLIP).contains(&p) {
-            *d += R::lit(k * (-m / p + (1.0 - m) / (1.0 - p)));
+            *d += R::from_f64(k * (-m / p + (1.0 - m) / (1.0 - p)));
         }
     }
 }
@@ -177,7 +179,7 @@ pub fn mask_bce_backward<R: Real>(opacity: &[R], mask: &[R], scale: f64, d_opaci
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::real::testing::{Uniform, assert_close, central_difference};
+    use crate::render::math::testing::{Uniform, assert_close, central_difference};
 
     const RAYS: usize = 6;
 

@@ -74,7 +74,7 @@ pub fn surface_colour_backward(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::real::testing::{assert_close, central_difference};
+    use crate::render::math::testing::{assert_close, central_difference};
 
     #[test]
     fn surface_colour_backward_matches_finite_differences_away_from_the_kinks() {

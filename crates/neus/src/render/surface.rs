@@ -5,8 +5,9 @@
 //! The caller evaluates the surface colour heads at the two bracket samples of each valid ray; their colours are
 //! stored two per ray (slot 2·ray for sample k* − 1, slot 2·ray + 1 for k*); slots of invalid rays are ignored.
 
+use nn::Real;
+
 use super::composite::{TRANSMITTANCE_EPS, weights_backward_ray};
-use super::real::Real;
 
 /// Added to both blend weights w_a and w_b (METHOD.md §1.8 step 3).
 pub const BLEND_WEIGHT_EPS: f64 = 1e-5;
@@ -41,7 +42,7 @@ fn bracket_weights<R: Real>(
     inside: &[R],
     transmittance: &mut [R],
 ) -> (R, R) {
-    let eps = R::lit(TRANSMITTANCE_EPS);
+    let eps = R::from_f64(TRANSMITTANCE_EPS);
     let mut trans = R::ONE;
     for k in 0..=k_star {
         transmittance[k] = trans;
@@ -54,7 +55,7 @@ fn bracket_weights<R: Real>(
 /// w_in + 1e-5 of sample k, with w_in = α_k·inside_k·T_in,k.
 #[inline]
 fn blend_weight<R: Real>(alpha: &[R], inside: &[R], transmittance: &[R], k: usize) -> R {
-    alpha[k] * inside[k] * transmittance[k] + R::lit(BLEND_WEIGHT_EPS)
+    alpha[k] * inside[k] * transmittance[k] + R::from_f64(BLEND_WEIGHT_EPS)
 }
 
 /// C_surf = (w_a c_a + w_b c_b)/(w_a + w_b) of each valid ray (METHOD.md §1.8 step 3), [`NO_SURFACE_COLOUR`] elsewhere.
@@ -72,7 +73,7 @@ pub fn surface_blend_forward<R: Real>(
 ) {
     for (ray, bracket) in brackets.iter().enumerate() {
         let Some(k) = *bracket else {
-            out[ray] = [R::lit(NO_SURFACE_COLOUR); 3];
+            out[ray] = [R::from_f64(NO_SURFACE_COLOUR); 3];
             continue;
         };
         let span = ray * n..(ray + 1) * n;
@@ -166,7 +167,7 @@ pub fn interpolated_crossing(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::render::real::testing::{Uniform, assert_close, central_difference};
+    use crate::render::math::testing::{Uniform, assert_close, central_difference};
 
     const N: usize = 8;
 

@@ -5,7 +5,7 @@
 //! merge the new samples in and carry values (the SDF) along; [`HierarchicalSampler`] runs the whole 4-step loop.
 
 use super::composite::TRANSMITTANCE_EPS;
-use super::real::sigmoid;
+use super::math::sigmoid;
 use super::sphere::{ROI_RADIUS, sample_points};
 
 /// inv_s of up-sampling step 0; step i uses 64·2^i (METHOD.md §1.6 step 3).

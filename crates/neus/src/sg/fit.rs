@@ -7,13 +7,14 @@
 //! converges for a positive-definite Gram matrix.
 
 use rayon::prelude::*;
+use scene::envmap::pixel_direction;
 
 use super::SgError;
 use super::integral::inner_product;
-use super::latlong::{LatLongImage, pixel_direction, pixel_solid_angle};
+use super::latlong::{LatLongImage, pixel_solid_angle};
 use super::light::fibonacci_sphere;
 use super::lobe::Sg;
-use super::real::V3;
+use super::vec3::V3;
 
 /// Upper bound on Gauss–Seidel sweeps; the tolerance usually stops the solver after a few hundred.
 const MAX_SWEEPS: usize = 5000;

@@ -4,8 +4,10 @@
 //! The view direction is detached (as in the code) and the normal comes from the frozen SDF, so the lobe's axis and
 //! the Fresnel term are constants: only roughness r and specular albedo s receive gradients.
 
+use nn::Real;
+
 use super::lobe::Sg;
-use super::real::{Real, V3, normalize};
+use super::vec3::{V3, normalize};
 
 /// Fresnel reflectance at normal incidence, fixed and white (METHOD.md §3.3).
 pub const FRESNEL_F0: f64 = 0.02;

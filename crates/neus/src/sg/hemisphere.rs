@@ -1,9 +1,11 @@
 //! Hemispherical integrals: the fitted SG hemisphere integral H(λ, cos β), the clamped cosine as an SG and the
 //! "integrate_rgb" of SG × clamped cosine (METHOD.md §3.1 items 3–5).
 
+use nn::Real;
+
 use super::lobe::Sg;
 use super::product::{product, product_backward};
-use super::real::{Real, V3};
+use super::vec3::V3;
 
 /// Amplitude μ_c of the clamped-cosine SG fit max(n·ω, 0) ≈ μ_c·exp(λ_c(n·ω − 1)) − α_c (METHOD.md §3.1 item 3).
 pub const COSINE_AMPLITUDE: f64 = 32.7080;
@@ -210,8 +212,8 @@ pub fn integrate_rgb_backward<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::real::normalize;
     use crate::sg::testing::{assert_grad_close, central_diff};
+    use crate::sg::vec3::normalize;
 
     /// Midpoint quadrature of f over the hemisphere about +z.
     fn hemisphere_quadrature(f: impl Fn(V3<f64>) -> f64) -> f64 {

@@ -1,8 +1,10 @@
 //! Full-sphere integral ("energy") of a spherical Gaussian and the SG inner product (METHOD.md §3.1 item 2).
 
+use nn::Real;
+
 use super::lobe::Sg;
 use super::product::{product, product_backward};
-use super::real::{Real, V3};
+use super::vec3::V3;
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
 
@@ -46,8 +48,8 @@ pub fn inner_product_backward<T: Real>(a: &Sg<T>, b: &Sg<T>, d_out: V3<T>) -> (S
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::real::normalize;
     use crate::sg::testing::{assert_grad_close, central_diff};
+    use crate::sg::vec3::normalize;
 
     fn lobe(p: &[f64]) -> Sg<f64> {
         Sg::from_array(p.try_into().expect("seven parameters"))

@@ -1,50 +1,16 @@
-//! Equirectangular ("lat-long") environment images and the one direction ↔ image mapping of the project.
+//! Equirectangular ("lat-long") images of an SG light: their pixel solid angles and the rendering of a lobe set.
 //!
-//! Mapping (METHOD.md §3.2, z-up, Blender convention): an image of W × H pixels, row 0 at the top. Normalised
-//! coordinates u = x/W ∈ [0, 1) left → right and v = y/H ∈ [0, 1] top → bottom, where pixel (col, row) covers
-//! [col, col + 1) × [row, row + 1), so its centre is ((col + 0.5)/W, (row + 0.5)/H). Then
-//! θ = π(1 − 2u) (π at the left edge, −π at the right edge), φ = πv (0 = +z at the top, π = −z at the bottom) and
-//! direction = (cos θ sin φ, sin θ sin φ, cos φ). The image centre looks along +x, u = 0.25 along +y, u = 0.75
-//! along −y and both side edges along −x.
-//!
-//! The reference code draws its preview with `linspace` end points instead of pixel centres; this half-pixel
-//! difference is deliberate so that the mapping is invertible and each pixel covers equal azimuth.
-//! Every exporter, importer and path tracer must use [`latlong_direction`] / [`latlong_uv`].
+//! The direction ↔ pixel mapping is the project's one, [`scene::envmap`] (METHOD.md §3.2, z-up, Blender convention,
+//! pixel (col, row) centred at ((col + 0.5)/W, (row + 0.5)/H)): [`pixel_direction`] gives the direction through a
+//! pixel centre. The reference code draws its preview with `linspace` end points instead of pixel centres; this
+//! half-pixel difference is deliberate so that the mapping is invertible and each pixel covers equal azimuth.
 
-use glam::Vec3;
 use rayon::prelude::*;
+use scene::envmap::pixel_direction;
 
 use super::SgError;
 use super::lobe::{Sg, eval_sum};
-use super::real::V3;
-
-use std::f32::consts::PI;
-
-/// Unit direction of normalised image coordinates (u, v) (see the module docs for the convention).
-#[inline]
-pub fn latlong_direction(u: f32, v: f32) -> Vec3 {
-    let (sin_theta, cos_theta) = (PI * (1.0 - 2.0 * u)).sin_cos();
-    let (sin_phi, cos_phi) = (PI * v).sin_cos();
-    Vec3::new(cos_theta * sin_phi, sin_theta * sin_phi, cos_phi)
-}
-
-/// Normalised image coordinates (u ∈ [0, 1), v ∈ [0, 1]) of a unit direction; inverse of [`latlong_direction`].
-#[inline]
-pub fn latlong_uv(dir: Vec3) -> (f32, f32) {
-    let theta = dir.y.atan2(dir.x);
-    let u = (0.5 - theta / (2.0 * PI)).rem_euclid(1.0);
-    let v = dir.z.clamp(-1.0, 1.0).acos() / PI;
-    (u, v)
-}
-
-/// Direction through the centre of pixel (col, row) of a `width` × `height` lat-long image.
-#[inline]
-pub fn pixel_direction(col: usize, row: usize, width: usize, height: usize) -> Vec3 {
-    latlong_direction(
-        (col as f32 + 0.5) / width as f32,
-        (row as f32 + 0.5) / height as f32,
-    )
-}
+use super::vec3::V3;
 
 /// Exact solid angle of one pixel of row `row`: (2π/W)·(cos φ_top − cos φ_bottom).
 #[inline]
@@ -104,34 +70,6 @@ impl LatLongImage {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn mapping_matches_the_documented_landmarks() {
-        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-6;
-        assert!(close(latlong_direction(0.5, 0.5), Vec3::X));
-        assert!(close(
-            latlong_direction(0.25, 0.5),
-            Vec3::new(0.0, 1.0, 0.0)
-        ));
-        assert!(close(latlong_direction(0.75, 0.5), -Vec3::Y));
-        assert!(close(latlong_direction(0.0, 0.5), -Vec3::X));
-        assert!(close(latlong_direction(0.3, 0.0), Vec3::Z));
-        assert!(close(latlong_direction(0.3, 1.0), -Vec3::Z));
-    }
-
-    #[test]
-    fn uv_inverts_direction_over_the_image() {
-        for row in 0..16 {
-            for col in 0..32 {
-                let (u0, v0) = ((col as f32 + 0.5) / 32.0, (row as f32 + 0.5) / 16.0);
-                let (u, v) = latlong_uv(pixel_direction(col, row, 32, 16));
-                assert!(
-                    (u - u0).abs() < 1e-5 && (v - v0).abs() < 1e-5,
-                    "({col},{row}): {u},{v}"
-                );
-            }
-        }
-    }
 
     #[test]
     fn pixel_solid_angles_sum_to_the_sphere() {

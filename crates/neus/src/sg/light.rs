@@ -1,13 +1,14 @@
 //! The environment light of stage 3: M SG lobes stored as 7 raw parameters each, their decoding and the seeded
 //! initialisation of METHOD.md §3.2.
 
+use nn::Real;
 use rand::{Rng, RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
 use super::SgError;
 use super::integral::sphere_integral;
 use super::lobe::{LOBE_LEN, Sg};
-use super::real::{Real, V3, normalize, normalize_backward};
+use super::vec3::{V3, normalize, normalize_backward};
 
 /// Number of light lobes (METHOD.md §3.2).
 pub const NUM_LIGHT_LOBES: usize = 128;

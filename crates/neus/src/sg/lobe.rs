@@ -1,6 +1,8 @@
 //! The spherical Gaussian G(ω; ξ, λ, μ) = μ·exp(λ(ω·ξ − 1)) (METHOD.md §3.1) and its evaluation.
 
-use super::real::{Real, V3};
+use nn::Real;
+
+use super::vec3::V3;
 
 /// One RGB spherical Gaussian: unit axis ξ, sharpness λ > 0 and RGB amplitude μ.
 ///

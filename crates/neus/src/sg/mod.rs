@@ -1,6 +1,6 @@
 //! Spherical-Gaussian algebra and the closed-form SG shading of stage 3 (METHOD.md §3.1–§3.5).
 //!
-//! Every kernel is generic over [`Real`] (f32 on the hot path, f64 in the gradient tests) and has its backward
+//! Every kernel is generic over [`nn::Real`] (f32 on the hot path, f64 in the gradient tests) and has its backward
 //! pass next to it. Lobes are small `Copy` structs ([`Sg`]); a lobe set is a slice of them.
 
 pub mod fit;
@@ -13,13 +13,13 @@ pub mod lobe;
 #[cfg(test)]
 mod monte_carlo;
 pub mod product;
-pub mod real;
 pub mod shade;
 #[cfg(test)]
 mod testing;
+pub mod vec3;
 
 pub use lobe::Sg;
-pub use real::{Real, V3};
+pub use vec3::V3;
 
 /// Errors of the SG module's user-facing entry points.
 #[derive(Debug, thiserror::Error, PartialEq)]

@@ -9,8 +9,8 @@ use super::ggx::{NdfAmplitude, ggx_ndf, microfacet_specular, specular_lobe};
 use super::hemisphere::HorizonCosine;
 use super::light::{NUM_LIGHT_LOBES, decode_lobes, init_light_raw};
 use super::lobe::{Sg, eval_sum};
-use super::real::{V3, normalize};
 use super::shade::{ShadeOptions, SurfacePoint, shade};
+use super::vec3::{V3, normalize};
 
 use std::f64::consts::PI;
 

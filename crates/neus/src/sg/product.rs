@@ -1,7 +1,9 @@
 //! The product of two spherical Gaussians in the numerically stable "λ-trick" form of METHOD.md §3.1 item 1.
 
+use nn::Real;
+
 use super::lobe::Sg;
-use super::real::{Real, V3, normalize, normalize_backward};
+use super::vec3::{V3, normalize, normalize_backward};
 
 /// Guard on the sharpness ratio ρ = λ₁/(λ₂ + ε) (METHOD.md §3.1 item 1).
 const RATIO_EPS: f64 = 1e-6;

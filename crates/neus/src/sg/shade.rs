@@ -5,8 +5,9 @@ use super::ggx::{NdfAmplitude, specular_lobe, specular_lobe_backward};
 use super::hemisphere::{HorizonCosine, cosine_lobe_integral, cosine_lobe_integral_backward};
 use super::lobe::Sg;
 use super::product::{product, product_backward};
-use super::real::{Real, V3};
+use super::vec3::V3;
 
+use nn::Real;
 use rayon::prelude::*;
 
 /// 1/π of the Lambertian BRDF a/π.
@@ -281,8 +282,8 @@ impl ShadeBatch<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::real::normalize;
     use crate::sg::testing::{assert_grad_close, central_diff};
+    use crate::sg::vec3::normalize;
 
     fn lights() -> Vec<Sg<f64>> {
         vec![

@@ -1,97 +1,12 @@
-//! The scalar and 3-vector types the SG kernels are written in.
+//! The 3-vector type the SG kernels are written in, generic over the scalar [`nn::Real`].
 //!
-//! Every kernel is generic over [`Real`] so that the hot path runs in `f32` while the gradient tests run the very same
-//! code in `f64` (central finite differences need the extra precision). Monomorphisation makes the abstraction free.
+//! Every kernel is generic over the scalar so that the hot path runs in `f32` while the gradient tests run the very
+//! same code in `f64` (central finite differences need the extra precision). Monomorphisation makes the abstraction
+//! free.
 
-use std::fmt::Debug;
-use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
-/// A floating-point scalar: `f32` for rendering and training, `f64` for gradient checks.
-pub trait Real:
-    Copy
-    + Debug
-    + Default
-    + PartialOrd
-    + Send
-    + Sync
-    + 'static
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-    + AddAssign
-    + SubAssign
-{
-    /// 0.
-    const ZERO: Self;
-    /// 1.
-    const ONE: Self;
-    /// Converts a constant; for `f32` this rounds.
-    fn from_f64(x: f64) -> Self;
-    /// e^x.
-    fn exp(self) -> Self;
-    /// 2^x.
-    fn exp2(self) -> Self;
-    /// Square root.
-    fn sqrt(self) -> Self;
-    /// |x|.
-    fn abs(self) -> Self;
-    /// Larger of the two.
-    fn max(self, other: Self) -> Self;
-    /// Smaller of the two.
-    fn min(self, other: Self) -> Self;
-    /// d|x|/dx with the value 0 at 0 (the convention of autograd frameworks).
-    #[inline]
-    fn abs_derivative(self) -> Self {
-        if self > Self::ZERO {
-            Self::ONE
-        } else if self < Self::ZERO {
-            -Self::ONE
-        } else {
-            Self::ZERO
-        }
-    }
-}
-
-macro_rules! impl_real {
-    ($t:ty) => {
-        impl Real for $t {
-            const ZERO: Self = 0.0;
-            const ONE: Self = 1.0;
-            #[inline]
-            fn from_f64(x: f64) -> Self {
-                x as $t
-            }
-            #[inline]
-            fn exp(self) -> Self {
-                <$t>::exp(self)
-            }
-            #[inline]
-            fn exp2(self) -> Self {
-                <$t>::exp2(self)
-            }
-            #[inline]
-            fn sqrt(self) -> Self {
-                <$t>::sqrt(self)
-            }
-            #[inline]
-            fn abs(self) -> Self {
-                <$t>::abs(self)
-            }
-            #[inline]
-            fn max(self, other: Self) -> Self {
-                <$t>::max(self, other)
-            }
-            #[inline]
-            fn min(self, other: Self) -> Self {
-                <$t>::min(self, other)
-            }
-        }
-    };
-}
-impl_real!(f32);
-impl_real!(f64);
+use nn::Real;
 
 /// A 3-vector: a direction, or an RGB triple (then `x, y, z` = R, G, B).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
