@@ -20,7 +20,7 @@ pub fn weights_forward<R: Real>(n: usize, alpha: &[R], transmittance: &mut [R], 
         for k in 0..n {
             t_ray[k] = trans;
             w_ray[k] = a_ray[k] * trans;
-            trans = trans * (R::ONE - a_ray[k] + eps);
+            trans *= R::ONE - a_ray[k] + eps;
         }
     }
 }

@@ -46,7 +46,7 @@ fn bracket_weights<R: Real>(
     let mut trans = R::ONE;
     for k in 0..=k_star {
         transmittance[k] = trans;
-        trans = trans * (R::ONE - alpha[k] * inside[k] + eps);
+        trans *= R::ONE - alpha[k] * inside[k] + eps;
     }
     let w = |k| blend_weight(alpha, inside, transmittance, k);
     (w(k_star - 1), w(k_star))
