@@ -24,6 +24,7 @@ use crate::render::alpha::{
 };
 use crate::render::composite::{composite_backward, composite_forward, weights_forward};
 use crate::render::loss::{eikonal_backward, eikonal_loss};
+use crate::render::math::sigmoid;
 use crate::render::sphere::{
     EIKONAL_RADIUS, ROI_RADIUS, last_section_length, near_far_unit_sphere, sample_points, sections,
     uniform_samples,
@@ -679,11 +680,6 @@ impl Tracer {
             .sdf
             .backward(&mut model.params, &self.stencil, &g.d_out, &mut self.sdf_ws);
     }
-}
-
-#[inline]
-fn sigmoid(x: f32) -> f32 {
-    1.0 / (1.0 + (-x).exp())
 }
 
 /// Views a flat `3n` slice as `n` triples.
