@@ -463,20 +463,13 @@ impl Tracer {
         }
         self.bracket_diffuse.resize(2 * rays, [0.0; 3]);
         self.bracket_specular.resize(2 * rays, 0.0);
-        for (ray, bracket) in self.brackets.iter().enumerate() {
-            let Some(k) = bracket else { continue };
-            for (j, s) in [ray * n + *k as usize - 1, ray * n + *k as usize]
-                .into_iter()
-                .enumerate()
-            {
-                let i = self.active_of[s] as usize;
-                self.bracket_diffuse[2 * ray + j] = [
-                    self.heads.diffuse[3 * i],
-                    self.heads.diffuse[3 * i + 1],
-                    self.heads.diffuse[3 * i + 2],
-                ];
-                self.bracket_specular[2 * ray + j] = self.heads.specular[i];
-            }
+        for (slot, i) in bracket_slots(&self.brackets, &self.active_of, n) {
+            self.bracket_diffuse[slot] = [
+                self.heads.diffuse[3 * i],
+                self.heads.diffuse[3 * i + 1],
+                self.heads.diffuse[3 * i + 2],
+            ];
+            self.bracket_specular[slot] = self.heads.specular[i];
         }
         self.bracket_colour.resize(2 * rays, [0.0; 3]);
         surface_colour_forward(
@@ -602,18 +595,11 @@ impl Tracer {
                 &mut g.d_bracket_diffuse,
                 &mut g.d_bracket_specular,
             );
-            for (ray, bracket) in self.brackets.iter().enumerate() {
-                let Some(k) = bracket else { continue };
-                for (j, s) in [ray * n + *k as usize - 1, ray * n + *k as usize]
-                    .into_iter()
-                    .enumerate()
-                {
-                    let i = self.active_of[s] as usize;
-                    for a in 0..3 {
-                        g.d_diffuse[3 * i + a] += g.d_bracket_diffuse[2 * ray + j][a];
-                    }
-                    g.d_specular[i] += g.d_bracket_specular[2 * ray + j];
+            for (slot, i) in bracket_slots(&self.brackets, &self.active_of, n) {
+                for a in 0..3 {
+                    g.d_diffuse[3 * i + a] += g.d_bracket_diffuse[slot][a];
                 }
+                g.d_specular[i] += g.d_bracket_specular[slot];
             }
         }
         g.d_alpha_active.clear();
@@ -680,6 +666,23 @@ impl Tracer {
             .sdf
             .backward(&mut model.params, &self.stencil, &g.d_out, &mut self.sdf_ws);
     }
+}
+
+/// For each ray with a surface bracket k, its two blend slots (2·ray, 2·ray + 1) with the active-sample indices of
+/// samples k − 1 and k (both are active by the selection rule).
+fn bracket_slots<'a>(
+    brackets: &'a [Option<u32>],
+    active_of: &'a [u32],
+    n: usize,
+) -> impl Iterator<Item = (usize, usize)> + 'a {
+    brackets
+        .iter()
+        .enumerate()
+        .filter_map(|(ray, b)| b.map(|k| (ray, k as usize)))
+        .flat_map(move |(ray, k)| {
+            [(2 * ray, ray * n + k - 1), (2 * ray + 1, ray * n + k)]
+                .map(|(slot, s)| (slot, active_of[s] as usize))
+        })
 }
 
 /// Views a flat `3n` slice as `n` triples.
