@@ -195,6 +195,7 @@ fn write_dataset(
         "test_relight",
         "image",
         "mask",
+        "images",
         "sparse/0",
         "gt/test",
     ] {
@@ -278,6 +279,11 @@ fn write_dataset(
             &dir.join("mask").join(name),
         )?;
     }
+    // COLMAP readers look for the photos in `images/` beside `sparse/`.
+    for name in &neus_names {
+        let (from, to) = (dir.join("image").join(name), dir.join("images").join(name));
+        std::fs::copy(&from, &to).map_err(|error| SynthError::Io { path: to, error })?;
+    }
     let roi_radius = desc.geometry.radius * ROI_MARGIN;
     output::write_neus_npz(&dir.join("cameras_sphere.npz"), &all_cameras, roi_radius)?;
     let vertex_colours: Vec<[f32; 3]> = match vertex_diffuse {
@@ -325,7 +331,7 @@ fn write_dataset(
             "test_indices": [n_train, n_train + n_test],
             "note": "image/ and mask/ hold the training views then the test views; images are composited on black",
         },
-        "colmap": { "images": "image/", "pixel_centres": "+0.5 (cx = cx_opencv + 0.5)" },
+        "colmap": { "images": "images/ (copies of image/)", "pixel_centres": "+0.5 (cx = cx_opencv + 0.5)" },
         "ground_truth": {
             "maps": ["diffuse_albedo", "specular_albedo", "roughness", "normal", "depth", "mask"],
             "pattern": "gt/test/{index:03}_{map}.{exr,png}",
