@@ -1,6 +1,6 @@
 //! A binned-SAH bounding volume hierarchy over triangles, flattened depth-first, with f32 Möller–Trumbore tests.
 
-use glam::Vec3;
+use glam::{Vec3, Vec3A};
 
 /// Number of SAH bins per split axis.
 const SAH_BINS: usize = 12;
@@ -19,7 +19,9 @@ pub struct Ray {
     pub origin: Vec3,
     /// Unit direction.
     pub direction: Vec3,
-    inverse_direction: Vec3,
+    /// The origin and reciprocal direction as SIMD vectors, for the slab test.
+    origin_simd: Vec3A,
+    inverse_direction: Vec3A,
 }
 
 impl Ray {
@@ -29,7 +31,8 @@ impl Ray {
         Ray {
             origin,
             direction,
-            inverse_direction: direction.recip(),
+            origin_simd: origin.into(),
+            inverse_direction: Vec3A::from(direction).recip(),
         }
     }
 }
@@ -49,8 +52,9 @@ pub struct Hit {
 
 #[derive(Clone, Copy, Debug)]
 struct Node {
-    min: Vec3,
-    max: Vec3,
+    // SIMD vectors: the slab test is the innermost loop of every ray.
+    min: Vec3A,
+    max: Vec3A,
     /// Interior: index of the right child (the left child follows the node). Leaf: first triangle.
     offset: u32,
     /// Triangles in a leaf; 0 for an interior node.
@@ -154,7 +158,8 @@ impl Bvh {
     }
 
     /// Walks the tree nearest child first; `on_hit` gets every hit closer than `closest` (which shrinks) and
-    /// returns whether to stop. The stack keeps each node's entry distance so nodes behind a hit are skipped.
+    /// returns whether to stop. The stack keeps each farther child's entry distance so nodes behind a hit are
+    /// skipped.
     #[inline]
     fn traverse(
         &self,
@@ -166,19 +171,15 @@ impl Bvh {
         let Some(root) = self.nodes.first() else {
             return;
         };
-        let Some(entry) = slab(ray, root.min, root.max, t_min, *closest) else {
+        if slab(ray, root.min, root.max, t_min, *closest).is_none() {
             return;
-        };
+        }
         let mut stack = [(0u32, 0.0f32); STACK_DEPTH];
-        stack[0] = (0, entry);
-        let mut top = 1usize;
-        while top > 0 {
-            top -= 1;
-            let (index, entry) = stack[top];
-            if entry > *closest {
-                continue;
-            }
-            let node = &self.nodes[index as usize];
+        let mut top = 0usize;
+        // The node being visited; its box is known to be entered before `closest`.
+        let mut current = 0u32;
+        loop {
+            let node = &self.nodes[current as usize];
             if node.count > 0 {
                 let first = node.offset as usize;
                 for k in first..first + node.count as usize {
@@ -191,25 +192,48 @@ impl Bvh {
                         }
                     }
                 }
-                continue;
+            } else {
+                let (left, right) = (current + 1, node.offset);
+                let l = &self.nodes[left as usize];
+                let r = &self.nodes[right as usize];
+                let hit_left = slab(ray, l.min, l.max, t_min, *closest);
+                let hit_right = slab(ray, r.min, r.max, t_min, *closest);
+                // Descend into the nearer child at once and keep the farther one for later.
+                match (hit_left, hit_right) {
+                    (Some(dl), Some(dr)) => {
+                        let (near, far) = if dl <= dr {
+                            (left, (right, dr))
+                        } else {
+                            (right, (left, dl))
+                        };
+                        if top < STACK_DEPTH {
+                            stack[top] = far;
+                            top += 1;
+                        }
+                        current = near;
+                        continue;
+                    }
+                    (Some(_), None) => {
+                        current = left;
+                        continue;
+                    }
+                    (None, Some(_)) => {
+                        current = right;
+                        continue;
+                    }
+                    (None, None) => {}
+                }
             }
-            let (left, right) = (index + 1, node.offset);
-            let l = &self.nodes[left as usize];
-            let r = &self.nodes[right as usize];
-            let hit_left = slab(ray, l.min, l.max, t_min, *closest);
-            let hit_right = slab(ray, r.min, r.max, t_min, *closest);
-            // Push the farther child first so the nearer one is popped next.
-            let ordered = match (hit_left, hit_right) {
-                (Some(dl), Some(dr)) if dl <= dr => [Some((right, dr)), Some((left, dl))],
-                (Some(dl), Some(dr)) => [Some((left, dl)), Some((right, dr))],
-                (Some(dl), None) => [None, Some((left, dl))],
-                (None, Some(dr)) => [None, Some((right, dr))],
-                (None, None) => [None, None],
-            };
-            for item in ordered.into_iter().flatten() {
-                if top < STACK_DEPTH {
-                    stack[top] = item;
-                    top += 1;
+            // Resume with the nearest pending node that still lies before the closest hit.
+            loop {
+                if top == 0 {
+                    return;
+                }
+                top -= 1;
+                let (index, entry) = stack[top];
+                if entry <= *closest {
+                    current = index;
+                    break;
                 }
             }
         }
@@ -218,9 +242,9 @@ impl Bvh {
 
 /// Entry distance of the ray into the box, or `None` when it misses within (t_min, t_max).
 #[inline]
-fn slab(ray: &Ray, min: Vec3, max: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
-    let t0 = (min - ray.origin) * ray.inverse_direction;
-    let t1 = (max - ray.origin) * ray.inverse_direction;
+fn slab(ray: &Ray, min: Vec3A, max: Vec3A, t_min: f32, t_max: f32) -> Option<f32> {
+    let t0 = (min - ray.origin_simd) * ray.inverse_direction;
+    let t1 = (max - ray.origin_simd) * ray.inverse_direction;
     let near = t0.min(t1).max_element().max(t_min);
     let far = t0.max(t1).min_element().min(t_max);
     (near <= far).then_some(near)
@@ -271,8 +295,8 @@ fn build_node(
     }
     let index = nodes.len();
     nodes.push(Node {
-        min: bounds.min,
-        max: bounds.max,
+        min: bounds.min.into(),
+        max: bounds.max.into(),
         offset: start as u32,
         count: order.len() as u32,
     });
