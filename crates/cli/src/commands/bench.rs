@@ -35,6 +35,8 @@ pub struct Args {
 enum Target {
     /// The compute engine: MLP, hash grid, full step, paper SDF network, machine ceiling.
     Nn(NnArgs),
+    /// Whole stage-1 training steps on a small rendered scene (rays/s, samples/s).
+    Stage1(super::bench_stage1::Args),
 }
 
 #[derive(clap::Args)]
@@ -76,7 +78,10 @@ struct Report {
 
 /// Runs the benchmark.
 pub fn run(args: Args) -> Result<()> {
-    let Target::Nn(args) = args.target;
+    let args = match args.target {
+        Target::Nn(args) => args,
+        Target::Stage1(args) => return super::bench_stage1::run(args),
+    };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.threads)
         .build()
@@ -385,7 +390,7 @@ fn copy_bandwidth(repeats: usize) -> f64 {
     (COPY_BYTES * threads) as f64 / s / 1e9
 }
 
-fn cpu_name() -> String {
+pub(crate) fn cpu_name() -> String {
     std::fs::read_to_string("/proc/cpuinfo")
         .ok()
         .and_then(|s| {
