@@ -9,6 +9,7 @@
 use rayon::prelude::*;
 
 use crate::error::{NnError, Result};
+use crate::isa::{ChunkKernel, dispatch, with_feature_count};
 use crate::param::Parameter;
 
 /// Values per parallel task of the dense update.
@@ -178,28 +179,18 @@ impl Adam {
                                 .zip(state.exp_avg_sq.par_chunks_mut(SPARSE_BLOCK * f)),
                         )
                         .for_each(|(((flags, steps), (data, grad)), (m, v))| {
-                            for (r, flag) in flags.iter_mut().enumerate() {
-                                if *flag == 0 {
-                                    continue;
-                                }
-                                *flag = 0;
-                                steps[r] += 1;
-                                let t = steps[r] as usize;
-                                let (size, bc2) = table
-                                    .get(t - 1)
-                                    .copied()
-                                    .unwrap_or_else(|| corrections(cfg, lr, t as u64));
-                                let span = r * f..(r + 1) * f;
-                                update(
-                                    cfg,
-                                    size,
-                                    bc2,
-                                    &mut data[span.clone()],
-                                    &mut grad[span.clone()],
-                                    &mut m[span.clone()],
-                                    &mut v[span],
-                                );
-                            }
+                            dispatch(&mut SparseBlock {
+                                cfg,
+                                lr,
+                                table,
+                                row_width: f,
+                                flags,
+                                steps,
+                                data,
+                                grad,
+                                m,
+                                v,
+                            })
                         });
                 }
                 (None, None) => {
@@ -237,6 +228,23 @@ fn corrections(cfg: AdamConfig, lr: f64, t: u64) -> (f32, f32) {
     ((lr / bc1) as f32, bc2.sqrt() as f32)
 }
 
+/// Adam's update of one value: the new (parameter, first moment, second moment).
+#[inline(always)]
+fn update_value(
+    cfg: AdamConfig,
+    step_size: f32,
+    bc2_sqrt: f32,
+    p: f32,
+    g: f32,
+    m: f32,
+    v: f32,
+) -> (f32, f32, f32) {
+    let (b1, b2) = (cfg.beta1, cfg.beta2);
+    let m = b1 * m + (1.0 - b1) * g;
+    let v = b2 * v + (1.0 - b2) * g * g;
+    (p - step_size * m / (v.sqrt() / bc2_sqrt + cfg.eps), m, v)
+}
+
 /// The Adam update of one run of values; clears their gradient.
 #[inline]
 fn update(
@@ -248,17 +256,122 @@ fn update(
     m: &mut [f32],
     v: &mut [f32],
 ) {
-    let (b1, b2) = (cfg.beta1, cfg.beta2);
     for (((p, g), m), v) in data
         .iter_mut()
         .zip(grad.iter_mut())
         .zip(m.iter_mut())
         .zip(v.iter_mut())
     {
-        let gv = *g;
+        (*p, *m, *v) = update_value(cfg, step_size, bc2_sqrt, *p, *g, *m, *v);
         *g = 0.0;
-        *m = b1 * *m + (1.0 - b1) * gv;
-        *v = b2 * *v + (1.0 - b2) * gv * gv;
-        *p -= step_size * *m / (v.sqrt() / bc2_sqrt + cfg.eps);
+    }
+}
+
+/// Values per lane group of the sparse update: the rows' corrections are looked up into arrays of this length
+/// first, so the update itself runs branch-free over whole vectors (a touched row is a coin flip to the branch
+/// predictor when a batch touches about half the rows of a level).
+const LANE_VALUES: usize = 256;
+
+/// The lazy sparse update of one block of rows; clears their gradient and flags.
+struct SparseBlock<'a> {
+    cfg: AdamConfig,
+    lr: f64,
+    /// Corrections for row step counts 1, 2, …
+    table: &'a [(f32, f32)],
+    row_width: usize,
+    flags: &'a mut [u8],
+    steps: &'a mut [u32],
+    data: &'a mut [f32],
+    grad: &'a mut [f32],
+    m: &'a mut [f32],
+    v: &'a mut [f32],
+}
+
+impl SparseBlock<'_> {
+    /// Step size and √(1 − β2^t) of a row stepped for the t-th time (t ≥ 1).
+    #[inline(always)]
+    fn row_corrections(&self, t: u32) -> (f32, f32) {
+        match self.table.get(t as usize - 1) {
+            Some(&c) => c,
+            None => corrections(self.cfg, self.lr, t as u64),
+        }
+    }
+}
+
+impl ChunkKernel for SparseBlock<'_> {
+    #[inline(always)]
+    fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        with_feature_count!(self.row_width, F => self.sweep::<F>())
+    }
+}
+
+impl SparseBlock<'_> {
+    /// The update with rows of `F` values (`F` = 0: `row_width`, read at run time).
+    #[inline(always)]
+    fn sweep<const F: usize>(&mut self) {
+        let f = if F == 0 { self.row_width } else { F };
+        if f > LANE_VALUES {
+            // Rows wider than a lane group are vectors by themselves.
+            for r in 0..self.flags.len() {
+                if self.flags[r] == 0 {
+                    continue;
+                }
+                self.flags[r] = 0;
+                self.steps[r] += 1;
+                let (size, bc2) = self.row_corrections(self.steps[r]);
+                let span = r * f..(r + 1) * f;
+                update(
+                    self.cfg,
+                    size,
+                    bc2,
+                    &mut self.data[span.clone()],
+                    &mut self.grad[span.clone()],
+                    &mut self.m[span.clone()],
+                    &mut self.v[span],
+                );
+            }
+            return;
+        }
+        let rows_per_group = LANE_VALUES / f;
+        let mut size = [0.0f32; LANE_VALUES];
+        let mut bc2 = [1.0f32; LANE_VALUES];
+        let mut on = [false; LANE_VALUES];
+        for r0 in (0..self.flags.len()).step_by(rows_per_group) {
+            let r1 = (r0 + rows_per_group).min(self.flags.len());
+            if self.flags[r0..r1].iter().all(|&x| x == 0) {
+                continue;
+            }
+            for r in r0..r1 {
+                let hit = self.flags[r] != 0;
+                self.flags[r] = 0;
+                self.steps[r] += hit as u32;
+                let (s, b) = if hit {
+                    self.row_corrections(self.steps[r])
+                } else {
+                    (0.0, 1.0)
+                };
+                let j = (r - r0) * f;
+                size[j..j + f].fill(s);
+                bc2[j..j + f].fill(b);
+                on[j..j + f].fill(hit);
+            }
+            let span = r0 * f..r1 * f;
+            let n = span.len();
+            let (data, grad) = (&mut self.data[span.clone()], &mut self.grad[span.clone()]);
+            let (m, v) = (&mut self.m[span.clone()], &mut self.v[span]);
+            for ((((p, g), (m, v)), (&s, &b)), &hit) in data
+                .iter_mut()
+                .zip(grad.iter_mut())
+                .zip(m.iter_mut().zip(v.iter_mut()))
+                .zip(size[..n].iter().zip(&bc2[..n]))
+                .zip(&on[..n])
+            {
+                let (pn, mn, vn) = update_value(self.cfg, s, b, *p, *g, *m, *v);
+                *p = if hit { pn } else { *p };
+                *m = if hit { mn } else { *m };
+                *v = if hit { vn } else { *v };
+                *g = if hit { 0.0 } else { *g };
+            }
+        }
     }
 }

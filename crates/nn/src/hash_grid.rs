@@ -14,7 +14,7 @@ use rand::{Rng, RngExt};
 use rayon::prelude::*;
 
 use crate::error::{NnError, Result};
-use crate::isa::{ChunkKernel, dispatch};
+use crate::isa::{ChunkKernel, dispatch, with_feature_count};
 use crate::mlp::ensure_len;
 use crate::param::TensorView;
 use crate::real::Real;
@@ -176,6 +176,17 @@ impl HashGrid {
         self.config.levels * self.config.features_per_level
     }
 
+    /// Features per level: the constant `F` of a kernel specialised by `with_feature_count!`, or the
+    /// configured count when `F` is 0.
+    #[inline(always)]
+    fn features<const F: usize>(&self) -> usize {
+        if F == 0 {
+            self.config.features_per_level
+        } else {
+            F
+        }
+    }
+
     /// Rows of the table (over all levels); each row holds F values.
     pub fn rows(&self) -> usize {
         self.rows
@@ -224,14 +235,15 @@ impl HashGrid {
     }
 
     /// Cells of up to `GATHER_BATCH` consecutive points `xs` at `level`, computed lane by lane (structure of
-    /// arrays, so the index and weight arithmetic vectorises), prefetching the rows of `rows_of` (table or gradient).
+    /// arrays, so the index and weight arithmetic vectorises), prefetching the rows at `rows_of` (a level's first
+    /// row of the table or of the gradient; prefetches never fault, so a raw pointer suffices).
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // lane loops over parallel arrays vectorise best as index loops
-    fn batch_cells<T: Real, U>(
+    fn batch_cells<T: Real, U, const F: usize>(
         &self,
         level: &Level,
         xs: &[T],
-        rows_of: &[U],
+        rows_of: *const U,
         b: &mut CellBatch<T>,
     ) {
         let n = xs.len() / 3;
@@ -283,10 +295,10 @@ impl HashGrid {
                 }
             }
             // Corners c and c+1 differ only in x, whose hash prime is 1: usually the same cache line.
-            let f = self.config.features_per_level;
+            let f = self.features::<F>();
             for c in (0..8).step_by(2) {
                 for &row in &b.rows[c][..n] {
-                    prefetch(rows_of[row as usize * f..].as_ptr());
+                    prefetch(rows_of.wrapping_add(row as usize * f));
                 }
             }
         }
@@ -456,7 +468,12 @@ impl HashGrid {
 
     /// `points × L·F` from `L × points × F`, block by block so both sides stay in cache.
     fn level_major_to_points<T: Real>(&self, level_major: &[T], output: &mut [T]) {
-        let (f, width) = (self.config.features_per_level, self.output_dim());
+        with_feature_count!(self.config.features_per_level, F => self.gather_points::<T, F>(level_major, output))
+    }
+
+    #[inline(always)]
+    fn gather_points<T: Real, const F: usize>(&self, level_major: &[T], output: &mut [T]) {
+        let (f, width) = (self.features::<F>(), self.output_dim());
         let n = output.len() / width;
         output
             .par_chunks_mut(CHUNK_POINTS * width)
@@ -465,8 +482,8 @@ impl HashGrid {
                 let p0 = b * CHUNK_POINTS;
                 for l in 0..self.config.levels {
                     let src = &level_major[(l * n + p0) * f..];
-                    for (i, o) in out.chunks_exact_mut(width).enumerate() {
-                        o[l * f..(l + 1) * f].copy_from_slice(&src[i * f..(i + 1) * f]);
+                    for (o, s) in out.chunks_exact_mut(width).zip(src.chunks_exact(f)) {
+                        o[l * f..(l + 1) * f].copy_from_slice(s);
                     }
                 }
             });
@@ -474,7 +491,12 @@ impl HashGrid {
 
     /// `L × points × F` from `points × L·F` (the inverse of `level_major_to_points`).
     fn points_to_level_major<T: Real>(&self, per_point: &[T], level_major: &mut [T]) {
-        let (f, width) = (self.config.features_per_level, self.output_dim());
+        with_feature_count!(self.config.features_per_level, F => self.scatter_levels::<T, F>(per_point, level_major))
+    }
+
+    #[inline(always)]
+    fn scatter_levels<T: Real, const F: usize>(&self, per_point: &[T], level_major: &mut [T]) {
+        let (f, width) = (self.features::<F>(), self.output_dim());
         let n = per_point.len() / width;
         let dst = SharedMut(level_major.as_mut_ptr());
         per_point
@@ -488,8 +510,8 @@ impl HashGrid {
                     let out = unsafe {
                         std::slice::from_raw_parts_mut(dst.get().add((l * n + p0) * f), count * f)
                     };
-                    for (i, r) in rows.chunks_exact(width).enumerate() {
-                        out[i * f..(i + 1) * f].copy_from_slice(&r[l * f..(l + 1) * f]);
+                    for (o, r) in out.chunks_exact_mut(f).zip(rows.chunks_exact(width)) {
+                        o.copy_from_slice(&r[l * f..(l + 1) * f]);
                     }
                 }
             });
@@ -524,8 +546,15 @@ struct ForwardLevel<'a, T> {
 impl<T: Real> ChunkKernel for ForwardLevel<'_, T> {
     #[inline(always)]
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        with_feature_count!(self.grid.config.features_per_level, F => self.sweep::<FMA, F>())
+    }
+}
+
+impl<T: Real> ForwardLevel<'_, T> {
+    #[inline(always)]
+    fn sweep<const FMA: bool, const F: usize>(&mut self) {
         let grid = self.grid;
-        let f = grid.config.features_per_level;
+        let f = grid.features::<F>();
         let level = &grid.levels[self.l];
         let level_table = &self.table[level.first_row * f..(level.first_row + level.rows) * f];
         let mut cells = CellBatch::new();
@@ -534,7 +563,7 @@ impl<T: Real> ChunkKernel for ForwardLevel<'_, T> {
             .chunks_mut(GATHER_BATCH * f)
             .zip(self.positions.chunks(GATHER_BATCH * 3))
         {
-            grid.batch_cells(level, xs, level_table, &mut cells);
+            grid.batch_cells::<T, T, F>(level, xs, level_table.as_ptr(), &mut cells);
             for (i, o) in outs.chunks_exact_mut(f).enumerate() {
                 o.iter_mut().for_each(|v| *v = T::ZERO);
                 for c in 0..8 {
@@ -562,8 +591,15 @@ struct TableGradLevel<'a, T> {
 impl<T: Real> ChunkKernel for TableGradLevel<'_, T> {
     #[inline(always)]
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        with_feature_count!(self.grid.config.features_per_level, F => self.sweep::<FMA, F>())
+    }
+}
+
+impl<T: Real> TableGradLevel<'_, T> {
+    #[inline(always)]
+    fn sweep<const FMA: bool, const F: usize>(&mut self) {
         let grid = self.grid;
-        let f = grid.config.features_per_level;
+        let f = grid.features::<F>();
         let level = &grid.levels[self.l];
         let mut cells = CellBatch::new();
         for (xs, gs) in self
@@ -571,7 +607,7 @@ impl<T: Real> ChunkKernel for TableGradLevel<'_, T> {
             .chunks(GATHER_BATCH * 3)
             .zip(self.d_level.chunks(GATHER_BATCH * f))
         {
-            grid.batch_cells(level, xs, self.grad, &mut cells);
+            grid.batch_cells::<T, T, F>(level, xs, self.grad.as_ptr(), &mut cells);
             for (i, g) in gs.chunks_exact(f).enumerate() {
                 for c in 0..8 {
                     let (row, w) = (cells.rows[c][i] as usize, cells.weights[c][i]);
@@ -599,8 +635,15 @@ struct PositionGradChunk<'a, T> {
 impl<T: Real> ChunkKernel for PositionGradChunk<'_, T> {
     #[inline(always)]
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        with_feature_count!(self.grid.config.features_per_level, F => self.sweep::<F>())
+    }
+}
+
+impl<T: Real> PositionGradChunk<'_, T> {
+    #[inline(always)]
+    fn sweep<const F: usize>(&mut self) {
         let grid = self.grid;
-        let (f, width) = (grid.config.features_per_level, grid.output_dim());
+        let (f, width) = (grid.features::<F>(), grid.output_dim());
         self.dx.iter_mut().for_each(|v| *v = T::ZERO);
         let mut cells = CellBatch::new();
         for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
@@ -611,7 +654,7 @@ impl<T: Real> ChunkKernel for PositionGradChunk<'_, T> {
                 .zip(self.xs.chunks(GATHER_BATCH * 3))
                 .zip(self.gs.chunks(GATHER_BATCH * width))
             {
-                grid.batch_cells(level, xs, level_table, &mut cells);
+                grid.batch_cells::<T, T, F>(level, xs, level_table.as_ptr(), &mut cells);
                 for (i, (d, g)) in ds
                     .chunks_exact_mut(3)
                     .zip(gs.chunks_exact(width))

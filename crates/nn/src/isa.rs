@@ -87,6 +87,37 @@ pub fn dispatch_as<K: ChunkKernel>(isa: Isa, kernel: &mut K) {
     }
 }
 
+/// Evaluates `$body` with the constant `$F` equal to the row width `$f` (features per hash-grid level, values per
+/// table row) when it is 1, 2, 4 or 8, so that per-row loops have a constant trip count (they unroll, and short
+/// row copies stop being `memcpy` calls); any other width gets `$F` = 0, meaning "read it at run time".
+macro_rules! with_feature_count {
+    ($f:expr, $F:ident => $body:expr) => {
+        match $f {
+            1 => {
+                const $F: usize = 1;
+                $body
+            }
+            2 => {
+                const $F: usize = 2;
+                $body
+            }
+            4 => {
+                const $F: usize = 4;
+                $body
+            }
+            8 => {
+                const $F: usize = 8;
+                $body
+            }
+            _ => {
+                const $F: usize = 0;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_feature_count;
+
 /// Register-block width of the AVX-512 path; `gemm` recognises the instruction set by it.
 pub const AVX512_NR: usize = 32;
 /// Register-block width of the AVX2 path.
