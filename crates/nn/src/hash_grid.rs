@@ -294,9 +294,11 @@ impl HashGrid {
                         & mask;
                 }
             }
-            // Corners c and c+1 differ only in x, whose hash prime is 1: usually the same cache line.
+            // Corners c and c+1 differ only in x, whose hash prime is 1, so they usually share a cache line; but
+            // about one in eight (x at the end of a line) does not, and an unprefetched miss stalls a whole L3
+            // latency, so every corner is prefetched (a second prefetch of a line in flight costs next to nothing).
             let f = self.features::<F>();
-            for c in (0..8).step_by(2) {
+            for c in 0..8 {
                 for &row in &b.rows[c][..n] {
                     prefetch(rows_of.wrapping_add(row as usize * f));
                 }
