@@ -3,7 +3,7 @@
 //! Colours come out of the model in the loss's space (sRGB values for sRGB datasets, linear for EXR ones); normal,
 //! diffuse, specular and opacity images are display values. Both are written as 8-bit sRGB PNG files.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use neus::occupancy::OccupancyGrid;
 use neus::render::srgb::SurfaceCurve;
 use neus::stage1::trace::TraceOptions;
@@ -82,7 +82,11 @@ pub fn write_colour(
     view: &RenderedImage,
     dataset: &Dataset,
 ) -> Result<()> {
-    write_png(&run.path(relative), &linear_colour(view, dataset), None)?;
+    let path = run.path(relative);
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    write_png(&path, &linear_colour(view, dataset), None)?;
     Ok(())
 }
 

@@ -3,6 +3,7 @@
 mod commands;
 mod dataset_args;
 mod images;
+mod machine;
 mod mesh_export;
 mod plot;
 mod report;

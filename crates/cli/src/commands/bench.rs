@@ -301,7 +301,11 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         copy_gbps: copy_bandwidth(repeats),
     };
     let report = Report {
-        cpu: format!("{} [{}]", cpu_name(), nn::isa::current().name()),
+        cpu: format!(
+            "{} [{}]",
+            crate::machine::cpu_name(),
+            nn::isa::current().name()
+        ),
         threads: rayon::current_num_threads(),
         mlp: mlp_rate,
         grid: grid_rate,
@@ -388,16 +392,4 @@ fn copy_bandwidth(repeats: usize) -> f64 {
             .for_each(|(d, s)| d.copy_from_slice(s));
     });
     (COPY_BYTES * threads) as f64 / s / 1e9
-}
-
-pub(crate) fn cpu_name() -> String {
-    std::fs::read_to_string("/proc/cpuinfo")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("model name"))
-                .and_then(|l| l.split(':').nth(1))
-                .map(|s| s.trim().to_string())
-        })
-        .unwrap_or_else(|| std::env::consts::ARCH.to_string())
 }

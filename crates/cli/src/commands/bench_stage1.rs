@@ -107,7 +107,7 @@ fn run_in_pool(args: &Args) -> Result<()> {
         + stage.sampler.upsample_steps as usize * stage.sampler.samples_per_step;
     let evaluated_per_ray = evaluated / steps;
     let rates = Stage1Rates {
-        cpu: super::bench::cpu_name(),
+        cpu: crate::machine::cpu_name(),
         threads: rayon::current_num_threads(),
         preset: args.preset.clone(),
         batch_rays: stage.batch_rays,

@@ -34,8 +34,9 @@ pub enum DatasetFormat {
 }
 
 impl DatasetFormat {
-    /// Every format, in detection order.
-    pub const ALL: [Self; 4] = [Self::Neus, Self::Blender, Self::Ngp, Self::Colmap];
+    /// Every format, in detection order: NeRF-synthetic first because it is the one layout that carries an explicit
+    /// train/test split (a `synth` folder holds three layouts of the same views).
+    pub const ALL: [Self; 4] = [Self::Blender, Self::Neus, Self::Ngp, Self::Colmap];
 
     /// The name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
