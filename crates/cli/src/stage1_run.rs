@@ -72,7 +72,7 @@ pub fn train(
         .copied()
         .or_else(|| dataset.indices(Split::Train).first().copied());
     while trainer.step_count() < total {
-        let record = trainer.step(dataset)?;
+        let record = trainer.step()?;
         let done = record.step - start_step;
         if let Some(budget) = options.time_budget
             && done == BUDGET_PROBE_STEPS

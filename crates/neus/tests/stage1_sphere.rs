@@ -102,7 +102,7 @@ fn training_reduces_the_loss_and_finds_the_sphere() {
     let mut trainer = Trainer::new(&config.stage1, &dataset, options()).unwrap();
     let mut losses = Vec::new();
     for _ in 0..config.stage1.iterations {
-        losses.push(trainer.step(&dataset).unwrap().loss);
+        losses.push(trainer.step().unwrap().loss);
     }
     let early: f64 = losses[..20].iter().sum::<f64>() / 20.0;
     let late: f64 = losses[losses.len() - 20..].iter().sum::<f64>() / 20.0;
@@ -138,7 +138,7 @@ fn resuming_from_a_checkpoint_equals_the_uninterrupted_run() {
     let path = dir.path().join("stage1.safetensors");
     let mut straight = Trainer::new(&config.stage1, &dataset, options()).unwrap();
     for step in 0..40 {
-        straight.step(&dataset).unwrap();
+        straight.step().unwrap();
         if step == 19 {
             straight.save(&path).unwrap();
         }
@@ -147,7 +147,7 @@ fn resuming_from_a_checkpoint_equals_the_uninterrupted_run() {
     resumed.load(&path).unwrap();
     assert_eq!(resumed.step_count(), 20);
     for _ in 20..40 {
-        resumed.step(&dataset).unwrap();
+        resumed.step().unwrap();
     }
     for (a, b) in straight.model.params.iter().zip(&resumed.model.params) {
         assert!(
@@ -172,7 +172,7 @@ fn a_nan_in_the_targets_stops_training_naming_the_step() {
     }
     let config = small_config(10);
     let mut trainer = Trainer::new(&config.stage1, &dataset, options()).unwrap();
-    let err = trainer.step(&dataset).unwrap_err().to_string();
+    let err = trainer.step().unwrap_err().to_string();
     assert!(
         err.contains("step 0") && err.contains("not finite"),
         "{err}"

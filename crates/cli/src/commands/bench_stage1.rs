@@ -93,12 +93,12 @@ fn run_in_pool(args: &Args) -> Result<()> {
     };
     let mut trainer = Trainer::new(stage, &dataset, options)?;
     for _ in 0..args.warmup {
-        trainer.step(&dataset)?;
+        trainer.step()?;
     }
     let mut evaluated = 0.0;
     let started = Instant::now();
     for _ in 0..args.steps {
-        evaluated += trainer.step(&dataset)?.active_per_ray;
+        evaluated += trainer.step()?.active_per_ray;
     }
     let seconds = started.elapsed().as_secs_f64();
     let steps = args.steps.max(1) as f64;

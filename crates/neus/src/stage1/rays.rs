@@ -7,6 +7,7 @@ use rand::RngExt;
 use scene::colour::linear_to_srgb;
 use scene::dataset::{Dataset, Split};
 use scene::image::ColourSpace;
+use scene::rays::PixelRays;
 
 use crate::error::{NeusError, Result};
 
@@ -27,6 +28,8 @@ pub struct TrainingRays {
     pub colour_space: ColourSpace,
     /// Whether masks take part (coverage weights the colour losses and drives the mask loss).
     pub use_masks: bool,
+    /// Normalised rays per pixel, with undistortion precomputed once instead of solved for every drawn pixel.
+    pixel_rays: PixelRays,
 }
 
 /// A batch of rays in normalised space with their targets.
@@ -95,17 +98,12 @@ impl TrainingRays {
             offsets,
             colour_space: dataset.colour_space,
             use_masks,
+            pixel_rays: PixelRays::new(dataset),
         })
     }
 
     /// Draws `count` pixels uniformly over all training pixels into `batch`.
-    pub fn sample(
-        &self,
-        dataset: &Dataset,
-        count: usize,
-        rng: &mut impl rand::Rng,
-        batch: &mut RayBatch,
-    ) {
+    pub fn sample(&self, count: usize, rng: &mut impl rand::Rng, batch: &mut RayBatch) {
         batch.origins.clear();
         batch.dirs.clear();
         batch.targets.clear();
@@ -117,7 +115,7 @@ impl TrainingRays {
             let frame = &self.frames[f];
             let local = (k - self.offsets[f]) as u32;
             let (x, y) = (local % frame.width, local / frame.width);
-            let ray = dataset.normalized_ray(frame.index, glam::DVec2::new(x as f64, y as f64));
+            let ray = self.pixel_rays.ray(frame.index, x, y);
             batch.origins.push(ray.origin.as_vec3().to_array());
             batch.dirs.push(ray.direction.as_vec3().to_array());
             let p = (y * frame.width + x) as usize;

@@ -137,7 +137,7 @@ impl Trainer {
     }
 
     /// Runs one optimisation step on a fresh batch; fails (naming the step) if a loss is not finite.
-    pub fn step(&mut self, dataset: &Dataset) -> Result<StepRecord> {
+    pub fn step(&mut self) -> Result<StepRecord> {
         let step = self.adam.step;
         let config = self.model.config.clone();
         self.model.set_step(step);
@@ -153,7 +153,7 @@ impl Trainer {
             self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX),
         );
         self.rays
-            .sample(dataset, config.batch_rays, &mut rng, &mut self.batch);
+            .sample(config.batch_rays, &mut rng, &mut self.batch);
         let jitter: Vec<f32> = (0..config.batch_rays)
             .map(|_| rng.random::<f32>())
             .collect();
