@@ -1,6 +1,7 @@
 //! Asset export: marching cubes, mesh cleaning, texture baking and PLY/OBJ/glTF/env-map writers.
 #![warn(missing_docs)]
 
+pub mod cavities;
 pub mod clean;
 pub mod components;
 pub mod marching_cubes;

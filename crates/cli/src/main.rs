@@ -42,6 +42,8 @@ enum Command {
     Train(commands::train::Args),
     /// Render a run's views of a dataset split (colour, normal, diffuse, specular, opacity).
     Render(commands::render::Args),
+    /// Write a trained run's asset files (mesh.ply and mesh.obj in world units).
+    Export(commands::export::Args),
     /// Measure a run against ground truth (PSNR/SSIM, Chamfer, silhouette IoU) into metrics.json.
     Eval(commands::eval::Args),
 }
@@ -63,6 +65,7 @@ fn main() -> ExitCode {
         Command::Train(args) => commands::train::run(args, cli.quiet),
         Command::Render(args) => commands::render::run(args),
         Command::Eval(args) => commands::eval::run(args),
+        Command::Export(args) => commands::export::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
         Command::Inspect(args) => commands::inspect::run(args),

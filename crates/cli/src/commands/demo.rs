@@ -97,7 +97,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         args.time_budget
     );
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256)?;
+    let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256, true)?;
     write_mesh(run.root(), &mesh)?;
     println!(
         "demo: {} steps in {:.0} s; mesh with {} triangles",

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod bench_stage1;
 pub mod demo;
 pub mod eval;
+pub mod export;
 pub mod inspect;
 pub mod render;
 pub mod synth;

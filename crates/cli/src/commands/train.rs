@@ -48,6 +48,9 @@ pub struct Args {
     /// Marching-cubes resolution of the exported mesh.
     #[arg(long, default_value_t = 256)]
     pub mesh_resolution: usize,
+    /// Keep hidden inner surfaces and surface the training masks reject (cleaned by default).
+    #[arg(long)]
+    pub no_mesh_cleaning: bool,
 }
 
 /// Runs `train`.
@@ -111,7 +114,12 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         quiet,
     };
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let mesh = extract_mesh(&outcome.trainer.model, &dataset, args.mesh_resolution)?;
+    let mesh = extract_mesh(
+        &outcome.trainer.model,
+        &dataset,
+        args.mesh_resolution,
+        !args.no_mesh_cleaning,
+    )?;
     write_mesh(run.root(), &mesh)?;
     summary::write_report(&run, &dataset)?;
     println!(

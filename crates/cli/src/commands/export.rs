@@ -1,0 +1,53 @@
+//! `factored-neus export`: write a trained run's asset files (the stage-1 mesh, at any resolution).
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+
+use crate::dataset_args::DatasetArgs;
+use crate::mesh_export::{extract_mesh, write_mesh};
+use crate::trained::Trained;
+
+/// Options of `export`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The run folder.
+    pub run: PathBuf,
+    #[command(flatten)]
+    pub dataset: DatasetArgs,
+    /// Output folder for mesh.ply and mesh.obj (default: the run folder).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Marching-cubes resolution over the region of interest's bounding cube.
+    #[arg(long, default_value_t = 256)]
+    pub mesh_resolution: usize,
+    /// Keep hidden inner surfaces and surface the training masks reject (cleaned by default).
+    #[arg(long)]
+    pub no_mesh_cleaning: bool,
+}
+
+/// Runs `export`.
+pub fn run(args: Args) -> Result<()> {
+    let trained = Trained::open(&args.run, &args.dataset)?;
+    let out = args.out.unwrap_or_else(|| args.run.clone());
+    std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
+    let clean = !args.no_mesh_cleaning;
+    let mesh = extract_mesh(
+        &trained.model,
+        &trained.dataset,
+        args.mesh_resolution,
+        clean,
+    )?;
+    write_mesh(&out, &mesh)?;
+    println!(
+        "mesh with {} triangles ({}) in {}",
+        mesh.triangles.len(),
+        if clean {
+            "cleaned with the training views"
+        } else {
+            "not cleaned"
+        },
+        out.join("mesh.ply").display()
+    );
+    Ok(())
+}
