@@ -51,6 +51,11 @@ pub struct Stage1Config {
     pub variance_init: f32,
     /// Extra uniform points in the unit sphere per step that get the eikonal loss (keeps unseen space regular).
     pub eikonal_random_points: usize,
+    /// Weight of the boundary loss: the region of interest contains the object, so the SDF must be positive on
+    /// its boundary sphere (0: off).
+    pub boundary_weight: f64,
+    /// Uniform points on the unit sphere per step that get the boundary loss.
+    pub boundary_points: usize,
     /// Steps between checkpoints.
     pub checkpoint_every: u64,
     /// Steps between log records.
@@ -63,6 +68,8 @@ pub struct Stage1Config {
     pub colour: ColourConfig,
     /// Ray sampling.
     pub sampler: SamplerConfig,
+    /// The background field, used when training without masks.
+    pub background: BackgroundConfig,
 }
 
 /// Which encoding feeds the SDF MLP.
@@ -125,6 +132,35 @@ pub struct ColourConfig {
     pub hidden_layers: usize,
     /// Frequencies of the direction encodings γ(d), γ(∇f), γ(ω_r).
     pub direction_levels: usize,
+}
+
+/// The background field of scenes trained without masks (METHOD.md §1.5, with a hash grid in place of NeRF++'s
+/// MLP; see `field::background`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BackgroundConfig {
+    /// Samples per ray beyond the unit sphere (uniform in inverse distance).
+    pub samples: usize,
+    /// Hash-grid levels over the inverted points.
+    pub hash_levels: usize,
+    /// Features per level.
+    pub hash_features: usize,
+    /// log2 of the table size per level.
+    pub hash_log2_table: u32,
+    /// Resolution of the coarsest level.
+    pub hash_base_resolution: u32,
+    /// Resolution of the finest level.
+    pub hash_finest_resolution: u32,
+    /// Width of the hidden layers.
+    pub hidden_width: usize,
+    /// Number of hidden layers.
+    pub hidden_layers: usize,
+    /// Frequencies of the view-direction encoding.
+    pub direction_levels: usize,
+    /// Learning rate of the NeuS variance in runs with a background field (in place of
+    /// `stage1.variance_learning_rate`): without masks the density must not sharpen before the background field
+    /// has taken the background, or the object swells into an opaque shell.
+    pub variance_learning_rate: f32,
 }
 
 /// Ray sampling (METHOD.md §1.6 plus the occupancy grid).

@@ -13,8 +13,14 @@ use scene::roi::RoiSource;
 const RADIUS: f64 = 0.6;
 const SIZE: u32 = 32;
 
-/// Views of a sphere of radius 0.6 with a smooth colour that depends on the normal (so the image has texture).
+/// Views of a sphere of radius 0.6 with a smooth colour that depends on the normal (so the image has texture),
+/// over a black background.
 fn sphere_dataset(views: usize) -> Dataset {
+    sphere_dataset_over(views, |_| [0.0; 3])
+}
+
+/// The same views over a background whose colour depends on the ray direction (a distant environment).
+fn sphere_dataset_over(views: usize, background: impl Fn(DVec3) -> [f32; 3]) -> Dataset {
     let mut frames = Vec::new();
     for i in 0..views {
         let azimuth = i as f64 / views as f64 * std::f64::consts::TAU;
@@ -53,6 +59,8 @@ fn sphere_dataset(views: usize) -> Dataset {
                     let rgb = [0.5 + 0.4 * n.x, 0.5 + 0.4 * n.y, 0.5 + 0.4 * n.z].map(|v| v as f32);
                     image.set_pixel(x, y, rgb);
                     mask.data[(y * SIZE + x) as usize] = 1.0;
+                } else {
+                    image.set_pixel(x, y, background(ray.direction));
                 }
             }
         }
@@ -130,12 +138,65 @@ fn training_reduces_the_loss_and_finds_the_sphere() {
     }
 }
 
+/// A smooth sky: brighter and bluer upwards.
+fn sky(d: DVec3) -> [f32; 3] {
+    [0.45 + 0.2 * d.x, 0.5 + 0.15 * d.y, 0.55 + 0.3 * d.z].map(|v| v as f32)
+}
+
+#[test]
+fn without_masks_the_background_field_takes_the_background_and_the_sphere_is_found() {
+    let dataset = sphere_dataset_over(12, sky);
+    let config = small_config(400);
+    let options = TrainOptions {
+        use_masks: false,
+        ..options()
+    };
+    let mut trainer = Trainer::new(&config.stage1, &dataset, options).unwrap();
+    assert!(trainer.model.background.is_some());
+    let mut psnr = Vec::new();
+    for i in 0..config.stage1.iterations {
+        let r = trainer.step().unwrap();
+        if i % 50 == 0 {
+            eprintln!(
+                "{i}: boundary {} psnr {} inv_s {} vol {}",
+                r.loss_boundary, r.psnr, r.inv_s, r.loss_volume
+            );
+        }
+        psnr.push(r.psnr);
+    }
+    let late = psnr[psnr.len() - 20..].iter().sum::<f64>() / 20.0;
+    assert!(late > 25.0, "whole-image batch PSNR {late} dB at the end");
+    for dir in [[1.0f32, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.6, 0.8]] {
+        let radii: Vec<f32> = (0..=400).map(|i| i as f32 / 400.0).collect();
+        let points: Vec<[f32; 3]> = radii.iter().map(|r| dir.map(|c| c * r)).collect();
+        let sdf = trainer.model.sdf_values(&points);
+        let crossing = (1..sdf.len())
+            .rev()
+            .find(|&i| sdf[i - 1] < 0.0 && sdf[i] >= 0.0)
+            .map(|i| radii[i]);
+        let r = crossing.unwrap_or(f32::NAN) as f64;
+        assert!(
+            (r - RADIUS).abs() < 0.06 * RADIUS,
+            "zero level along {dir:?} at {r}, want {RADIUS}"
+        );
+    }
+}
+
 #[test]
 fn resuming_from_a_checkpoint_equals_the_uninterrupted_run() {
-    let dataset = sphere_dataset(6);
+    resume_equals_uninterrupted(true);
+    resume_equals_uninterrupted(false);
+}
+
+fn resume_equals_uninterrupted(use_masks: bool) {
+    let dataset = sphere_dataset_over(6, sky);
     let config = small_config(40);
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("stage1.safetensors");
+    let options = || TrainOptions {
+        use_masks,
+        ..options()
+    };
     let mut straight = Trainer::new(&config.stage1, &dataset, options()).unwrap();
     for step in 0..40 {
         straight.step().unwrap();

@@ -69,6 +69,18 @@ pub fn save(path: &Path, params: &[Parameter], adam: &Adam) -> Result<()> {
     })
 }
 
+/// The names of the tensors a checkpoint holds (parameters as `name.view`, optimiser state as `adam.*`), so a
+/// caller can tell which optional parts of a model were saved before building it.
+pub fn tensor_names(path: &Path) -> Result<Vec<String>> {
+    let bytes = std::fs::read(path).map_err(|source| NnError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let file = SafeTensors::deserialize(&bytes)
+        .map_err(|e| ck_err(path, format!("not a safetensors file: {e}")))?;
+    Ok(file.names().into_iter().map(str::to_string).collect())
+}
+
 /// Reads a checkpoint written by [`save`] into `params` and `adam`, which must have the same names and shapes.
 pub fn load(path: &Path, params: &mut [Parameter], adam: &mut Adam) -> Result<()> {
     let bytes = std::fs::read(path).map_err(|source| NnError::Io {

@@ -242,6 +242,15 @@ fn save_load_continue_equals_uninterrupted() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("ckpt.safetensors");
     checkpoint::save(&path, &first.params, &first.adam).unwrap();
+    let names = checkpoint::tensor_names(&path).unwrap();
+    for p in &first.params {
+        assert!(
+            names.iter().any(|n| n.starts_with(&format!("{}.", p.name))),
+            "{} is not listed in {names:?}",
+            p.name
+        );
+    }
+    assert!(names.iter().any(|n| n.starts_with("adam.exp_avg.")));
     let mut resumed = model();
     checkpoint::load(&path, &mut resumed.params, &mut resumed.adam).unwrap();
     assert_eq!(resumed.adam.step, 6);

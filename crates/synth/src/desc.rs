@@ -428,7 +428,7 @@ impl SceneDesc {
                     MaterialDesc {
                         diffuse: Field::Constant([0.2, 0.35, 0.6]),
                         specular: Field::Constant([0.25, 0.25, 0.25]),
-                        roughness: Field::Constant(0.3),
+                        roughness: Field::Constant(0.15),
                         diffuse_from_mesh: false,
                     },
                 )

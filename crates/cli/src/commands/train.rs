@@ -99,8 +99,8 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let dataset = meta.dataset.load()?;
     let use_masks = meta.dataset.use_masks(&dataset);
     if !use_masks {
-        tracing::warn!(
-            "training without masks: there is no background model yet, so the background must be uniform"
+        tracing::info!(
+            "training without masks: a background field takes what lies outside the unit sphere"
         );
     }
     let options = Stage1Run {

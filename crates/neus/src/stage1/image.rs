@@ -5,6 +5,7 @@ use scene::camera::Camera;
 
 use super::model::Stage1Model;
 use super::trace::{TraceOptions, Tracer};
+use super::train::composite_background;
 use crate::occupancy::OccupancyGrid;
 
 /// Rays traced per batch while rendering an image.
@@ -17,7 +18,8 @@ pub struct RenderedImage {
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
-    /// Volume-rendered colour (the loss's colour space: sRGB values for sRGB data).
+    /// Volume-rendered colour (the loss's colour space: sRGB values for sRGB data), with the background field
+    /// composited behind the object when the model has one.
     pub colour: Vec<[f32; 3]>,
     /// Accumulated opacity.
     pub opacity: Vec<f32>,
@@ -46,6 +48,8 @@ pub fn render_image(
         ..Default::default()
     };
     let mut tracer = Tracer::default();
+    let mut background_ws = crate::field::BackgroundWorkspace::default();
+    let mut background_colour = Vec::with_capacity(RENDER_BATCH);
     let (mut origins, mut dirs) = (
         Vec::with_capacity(RENDER_BATCH),
         Vec::with_capacity(RENDER_BATCH),
@@ -61,7 +65,20 @@ pub fn render_image(
         }
         tracer.forward(model, grid, &origins, &dirs, None, &[], options);
         let out = &tracer.out;
+        let first = image.colour.len();
         image.colour.extend_from_slice(&out.colour);
+        if let Some(background) = &model.background {
+            background_colour.resize(origins.len(), [0.0; 3]);
+            background.forward(
+                &model.params,
+                &origins,
+                &dirs,
+                None,
+                &mut background_colour,
+                &mut background_ws,
+            );
+            composite_background(&mut image.colour[first..], &out.opacity, &background_colour);
+        }
         image.opacity.extend_from_slice(&out.opacity);
         image.normal.extend_from_slice(&out.normal);
         image.depth.extend_from_slice(&out.depth);

@@ -6,7 +6,7 @@ use rand::SeedableRng;
 
 use crate::config::Stage1Config;
 use crate::error::Result;
-use crate::field::{ColourHeads, SdfField};
+use crate::field::{BackgroundField, ColourHeads, SdfField};
 use crate::render::alpha::InvS;
 
 /// Everything stage 1 trains.
@@ -18,14 +18,29 @@ pub struct Stage1Model {
     pub sdf: SdfField,
     /// Volume, diffuse and specular colour heads.
     pub heads: ColourHeads,
+    /// What lies outside the unit sphere, for runs trained without masks (`None` with masks).
+    pub background: Option<BackgroundField>,
     /// All trainable values, in a fixed order (the checkpoint and optimiser order).
     pub params: Vec<Parameter>,
     variance: usize,
 }
 
+/// Prefix of the background field's parameter names, by which a checkpoint shows that it has one.
+const BACKGROUND_PREFIX: &str = "background.";
+
 impl Stage1Model {
-    /// A freshly initialised model (deterministic for `seed`).
+    /// A freshly initialised model (deterministic for `seed`), without a background field.
     pub fn new(config: &Stage1Config, seed: u64) -> Result<Self> {
+        Self::build(config, seed, false)
+    }
+
+    /// A freshly initialised model with a background field (its parameters come after all the others, so the
+    /// object's fields start exactly as in [`Self::new`]).
+    pub fn with_background(config: &Stage1Config, seed: u64) -> Result<Self> {
+        Self::build(config, seed, true)
+    }
+
+    fn build(config: &Stage1Config, seed: u64, background: bool) -> Result<Self> {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
         let mut params = Vec::new();
         let sdf = SdfField::new(
@@ -52,13 +67,29 @@ impl Stage1Model {
             "variance",
             vec![config.variance_init],
             vec![view],
-            config.variance_learning_rate,
+            if background {
+                config.background.variance_learning_rate
+            } else {
+                config.variance_learning_rate
+            },
         ));
         let variance = params.len() - 1;
+        let background = if background {
+            Some(BackgroundField::new(
+                &config.background,
+                config.learning_rate,
+                config.grid_learning_rate,
+                &mut params,
+                &mut rng,
+            )?)
+        } else {
+            None
+        };
         let mut model = Self {
             config: config.clone(),
             sdf,
             heads,
+            background,
             params,
             variance,
         };
@@ -66,21 +97,23 @@ impl Stage1Model {
         Ok(model)
     }
 
-    /// Reads a trained model from a checkpoint written by [`crate::stage1::Trainer::save`]; returns it with the
-    /// number of steps it was trained for (its progressive levels set accordingly).
+    /// Reads a trained model from a checkpoint written by [`crate::stage1::Trainer::save`] (with a background
+    /// field when the checkpoint has one); returns it with the number of steps it was trained for (its
+    /// progressive levels set accordingly).
     pub fn load(config: &Stage1Config, path: &std::path::Path) -> Result<(Self, u64)> {
-        let mut model = Self::new(config, 0)?;
+        let checkpoint_error = |e: nn::NnError| crate::error::NeusError::Checkpoint {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        };
+        let names = nn::checkpoint::tensor_names(path).map_err(checkpoint_error)?;
+        let background = names.iter().any(|n| n.starts_with(BACKGROUND_PREFIX));
+        let mut model = Self::build(config, 0, background)?;
         let mut adam = nn::Adam::new(
             nn::AdamConfig::default(),
             nn::LrSchedule::constant(),
             &model.params,
         );
-        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| {
-            crate::error::NeusError::Checkpoint {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            }
-        })?;
+        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(checkpoint_error)?;
         model.set_step(adam.step);
         Ok((model, adam.step))
     }

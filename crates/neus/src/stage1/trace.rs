@@ -529,6 +529,11 @@ impl Tracer {
         (out_d, out_s)
     }
 
+    /// The SDF values at the extra points of the last forward, in their order.
+    pub fn extra_values(&self) -> &[f32] {
+        &self.value[self.active.len()..]
+    }
+
     /// The eikonal loss over the active samples and extra points of the last forward.
     pub fn eikonal_loss(&self) -> f64 {
         eikonal_loss(&self.grad, &self.relax)
@@ -551,6 +556,7 @@ impl Tracer {
         d_colour: &[[f32; 3]],
         d_opacity: &[f32],
         d_surface: &[[f32; 3]],
+        d_extra_value: &[f32],
         eikonal_scale: f64,
     ) {
         let options = self.options.expect("backward follows a forward");
@@ -606,6 +612,9 @@ impl Tracer {
         g.d_alpha_active
             .extend(self.active.iter().map(|&s| g.d_alpha[s as usize]));
         refill(&mut g.d_value, total, 0.0);
+        for (d, &e) in g.d_value[m..].iter_mut().zip(d_extra_value) {
+            *d += e;
+        }
         refill(&mut g.d_true_cos, m, 0.0);
         let d_v = neus_alpha_backward(
             &self.value[..m],

@@ -18,6 +18,7 @@ use super::rays::{RayBatch, TrainingRays};
 use super::trace::{TraceOptions, Tracer};
 use crate::config::Stage1Config;
 use crate::error::{NeusError, Result};
+use crate::field::BackgroundWorkspace;
 use crate::occupancy::OccupancyGrid;
 use crate::render::alpha::cos_anneal_ratio;
 use crate::render::loss::{
@@ -44,6 +45,8 @@ pub struct StepRecord {
     pub loss_eikonal: f64,
     /// Mask BCE (0 without masks).
     pub loss_mask: f64,
+    /// Boundary loss (0 when off).
+    pub loss_boundary: f64,
     /// PSNR of the batch's volume colour against its targets (masked), in the loss's colour space.
     pub psnr: f64,
     /// Current NeuS sharpness inv_s.
@@ -63,7 +66,8 @@ pub struct TrainOptions {
     pub seed: u64,
     /// Render and supervise the surface branch (false: plain NeuS, the ablation).
     pub surface_branch: bool,
-    /// Use the dataset's masks (coverage-weighted colour losses and the mask loss).
+    /// Use the dataset's masks (coverage-weighted colour losses and the mask loss); without them the model gets
+    /// a background field.
     pub use_masks: bool,
 }
 
@@ -80,12 +84,19 @@ pub struct Trainer {
     batch: RayBatch,
     tracer: Tracer,
     grid_step: Option<u64>,
+    background_ws: BackgroundWorkspace,
+    background_colour: Vec<[f32; 3]>,
+    colour: Vec<[f32; 3]>,
 }
 
 impl Trainer {
     /// A fresh run on `dataset`.
     pub fn new(config: &Stage1Config, dataset: &Dataset, options: TrainOptions) -> Result<Self> {
-        let model = Stage1Model::new(config, options.seed)?;
+        let model = if options.use_masks {
+            Stage1Model::new(config, options.seed)?
+        } else {
+            Stage1Model::with_background(config, options.seed)?
+        };
         let rays = TrainingRays::new(dataset, options.use_masks)?;
         let schedule = LrSchedule {
             warmup_steps: config.warmup_iterations,
@@ -104,6 +115,9 @@ impl Trainer {
             batch: RayBatch::default(),
             tracer: Tracer::default(),
             grid_step: None,
+            background_ws: BackgroundWorkspace::default(),
+            background_colour: Vec::new(),
+            colour: Vec::new(),
         })
     }
 
@@ -157,9 +171,17 @@ impl Trainer {
         let jitter: Vec<f32> = (0..config.batch_rays)
             .map(|_| rng.random::<f32>())
             .collect();
-        let extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
+        let mut extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
             .map(|_| uniform_in_ball(&mut rng))
             .collect();
+        let boundary_weight = if config.boundary_points > 0 {
+            config.boundary_weight
+        } else {
+            0.0
+        };
+        if boundary_weight > 0.0 {
+            extra.extend((0..config.boundary_points).map(|_| uniform_on_sphere(&mut rng)));
+        }
         let options = TraceOptions {
             anneal: cos_anneal_ratio(step, config.anneal_end),
             surface: self.options.surface_branch,
@@ -179,14 +201,35 @@ impl Trainer {
             options,
         );
         let out = &self.tracer.out;
+        let rays = batch.origins.len();
+        self.colour.clear();
+        self.colour.extend_from_slice(&out.colour);
+        if let Some(background) = &self.model.background {
+            let jitter: Vec<f32> = (0..rays * background.samples())
+                .map(|_| rng.random::<f32>())
+                .collect();
+            self.background_colour.resize(rays, [0.0; 3]);
+            background.forward(
+                &self.model.params,
+                &batch.origins,
+                &batch.dirs,
+                Some(&jitter),
+                &mut self.background_colour,
+                &mut self.background_ws,
+            );
+            composite_background(&mut self.colour, &out.opacity, &self.background_colour);
+        }
+        let colour = &self.colour;
         let brackets = self.tracer.brackets();
-        let loss_volume = colour_l1_loss(&out.colour, &batch.targets, &batch.mask);
+        let loss_volume = colour_l1_loss(colour, &batch.targets, &batch.mask);
         let loss_surface = if self.options.surface_branch {
             surface_l1_loss(&out.surface, &batch.targets, &batch.mask, brackets)
         } else {
             0.0
         };
         let loss_eikonal = self.tracer.eikonal_loss();
+        let boundary_values = &self.tracer.extra_values()[config.eikonal_random_points..];
+        let loss_boundary = boundary_loss(boundary_values);
         let mask_weight = if self.options.use_masks {
             config.mask_weight
         } else {
@@ -200,12 +243,14 @@ impl Trainer {
         let loss = loss_volume
             + config.surface_weight * loss_surface
             + config.eikonal_weight * loss_eikonal
-            + mask_weight * loss_mask;
+            + mask_weight * loss_mask
+            + boundary_weight * loss_boundary;
         for (what, value) in [
             ("the volume colour loss", loss_volume),
             ("the surface colour loss", loss_surface),
             ("the eikonal loss", loss_eikonal),
             ("the mask loss", loss_mask),
+            ("the boundary loss", loss_boundary),
         ] {
             if !value.is_finite() {
                 return Err(NeusError::NonFinite {
@@ -214,9 +259,8 @@ impl Trainer {
                 });
             }
         }
-        let rays = batch.origins.len();
         let mut d_colour = vec![[0.0f32; 3]; rays];
-        colour_l1_backward(&out.colour, &batch.targets, &batch.mask, 1.0, &mut d_colour);
+        colour_l1_backward(colour, &batch.targets, &batch.mask, 1.0, &mut d_colour);
         let mut d_surface = vec![[0.0f32; 3]; rays];
         if self.options.surface_branch {
             surface_l1_backward(
@@ -232,15 +276,33 @@ impl Trainer {
         if mask_weight > 0.0 {
             mask_bce_backward(&out.opacity, &batch.mask, mask_weight, &mut d_opacity);
         }
-        let psnr = batch_psnr(&out.colour, &batch.targets, &batch.mask);
+        let mut d_extra_value = vec![0.0f32; config.eikonal_random_points];
+        d_extra_value.extend(boundary_loss_backward(boundary_values, boundary_weight));
+        let psnr = batch_psnr(colour, &batch.targets, &batch.mask);
+        let d_background = self.model.background.as_ref().map(|_| {
+            composite_background_backward(
+                &out.opacity,
+                &self.background_colour,
+                &d_colour,
+                &mut d_opacity,
+            )
+        });
         let active_per_ray = self.tracer.active_samples() as f64 / rays as f64;
         self.tracer.backward(
             &mut self.model,
             &d_colour,
             &d_opacity,
             &d_surface,
+            &d_extra_value,
             config.eikonal_weight,
         );
+        if let (Some(background), Some(d_background)) = (&self.model.background, d_background) {
+            background.backward(
+                &mut self.model.params,
+                &d_background,
+                &mut self.background_ws,
+            );
+        }
         if let Some(bad) = self
             .model
             .params
@@ -263,6 +325,7 @@ impl Trainer {
             loss_surface,
             loss_eikonal,
             loss_mask,
+            loss_boundary,
             psnr,
             inv_s: self.model.inv_s().value,
             lr_factor,
@@ -276,6 +339,74 @@ fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
     NeusError::Checkpoint {
         path: path.to_path_buf(),
         message: e.to_string(),
+    }
+}
+
+/// C = C_object + (1 − opacity)·C_background per ray (see `field::background`), in place.
+pub(crate) fn composite_background(
+    colour: &mut [[f32; 3]],
+    opacity: &[f32],
+    background: &[[f32; 3]],
+) {
+    for ((c, &o), b) in colour.iter_mut().zip(opacity).zip(background) {
+        for ch in 0..3 {
+            c[ch] += (1.0 - o) * b[ch];
+        }
+    }
+}
+
+/// Backward of [`composite_background`]: adds −dL/dC·C_background to dL/d(opacity) and returns
+/// dL/dC_background = (1 − opacity)·dL/dC.
+fn composite_background_backward(
+    opacity: &[f32],
+    background: &[[f32; 3]],
+    d_colour: &[[f32; 3]],
+    d_opacity: &mut [f32],
+) -> Vec<[f32; 3]> {
+    opacity
+        .iter()
+        .zip(background)
+        .zip(d_colour)
+        .zip(d_opacity.iter_mut())
+        .map(|(((&o, b), dc), d_o)| {
+            *d_o -= dc[0] * b[0] + dc[1] * b[1] + dc[2] * b[2];
+            dc.map(|g| (1.0 - o) * g)
+        })
+        .collect()
+}
+
+/// The SDF must exceed this on the region of interest's boundary (normalised units).
+const BOUNDARY_MARGIN: f32 = 0.05;
+
+/// mean(max(0, margin − f)) over the boundary points (0 when there are none).
+fn boundary_loss(values: &[f32]) -> f64 {
+    if values.is_empty() {
+        return 0.0;
+    }
+    let sum: f64 = values
+        .iter()
+        .map(|&f| f64::from((BOUNDARY_MARGIN - f).max(0.0)))
+        .sum();
+    sum / values.len() as f64
+}
+
+/// dL/df of `weight`·[`boundary_loss`] at each boundary point.
+fn boundary_loss_backward(values: &[f32], weight: f64) -> Vec<f32> {
+    let scale = (weight / values.len().max(1) as f64) as f32;
+    values
+        .iter()
+        .map(|&f| if f < BOUNDARY_MARGIN { -scale } else { 0.0 })
+        .collect()
+}
+
+/// A point uniform on the unit sphere (a normalised Gaussian-free rejection sample from the ball).
+fn uniform_on_sphere(rng: &mut impl rand::Rng) -> [f32; 3] {
+    loop {
+        let p = uniform_in_ball(rng);
+        let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        if r > 1e-3 {
+            return p.map(|c| c / r);
+        }
     }
 }
 
@@ -302,4 +433,61 @@ fn batch_psnr(pred: &[[f32; 3]], target: &[[f32; 3]], mask: &[f32]) -> f64 {
         return 0.0;
     }
     -10.0 * (se / count).max(1e-12).log10()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn boundary_loss_backward_matches_finite_differences() {
+        let values = [0.3f32, 0.01, -0.2, 0.049];
+        let (weight, h) = (0.5, 1e-3f32);
+        let grad = boundary_loss_backward(&values, weight);
+        for i in 0..values.len() {
+            let (mut up, mut down) = (values, values);
+            up[i] += h;
+            down[i] -= h;
+            let numeric =
+                weight * (boundary_loss(&up) - boundary_loss(&down)) / (2.0 * f64::from(h));
+            assert!(
+                (f64::from(grad[i]) - numeric).abs() < 1e-4,
+                "point {i}: {} vs {numeric}",
+                grad[i]
+            );
+        }
+        assert_eq!(boundary_loss(&[]), 0.0);
+    }
+
+    #[test]
+    fn background_composition_backward_matches_finite_differences() {
+        let (opacity, background, target) = (0.3f32, [0.2f32, 0.7, 0.5], [0.9f32, 0.1, 0.4]);
+        let object = [0.25f32, 0.05, 0.1];
+        // L = Σ (C − target)², so dL/dC = 2 (C − target).
+        let loss = |o: f32, b: [f32; 3]| {
+            let mut c = [object];
+            composite_background(&mut c, &[o], &[b]);
+            (0..3).map(|i| (c[0][i] - target[i]).powi(2)).sum::<f32>()
+        };
+        let mut c = [object];
+        composite_background(&mut c, &[opacity], &[background]);
+        let d_colour = [[0, 1, 2].map(|i| 2.0 * (c[0][i] - target[i]))];
+        let mut d_opacity = [0.0f32];
+        let d_background =
+            composite_background_backward(&[opacity], &[background], &d_colour, &mut d_opacity);
+        let h = 1e-3;
+        let numeric = (loss(opacity + h, background) - loss(opacity - h, background)) / (2.0 * h);
+        assert!(
+            (d_opacity[0] - numeric).abs() < 1e-3,
+            "{} vs {numeric}",
+            d_opacity[0]
+        );
+        for ch in 0..3 {
+            let (mut up, mut down) = (background, background);
+            up[ch] += h;
+            down[ch] -= h;
+            let numeric = (loss(opacity, up) - loss(opacity, down)) / (2.0 * h);
+            assert!((d_background[0][ch] - numeric).abs() < 1e-3, "channel {ch}");
+        }
+    }
 }
