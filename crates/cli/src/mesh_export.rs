@@ -24,6 +24,16 @@ const DILATION_PER_DIAGONAL: f64 = 0.006;
 /// The smallest dilation in pixels, so that low-resolution masks still forgive a pixel of silhouette error.
 const MIN_DILATION_PX: f64 = 1.5;
 
+/// Which clean-ups follow marching cubes.
+#[derive(Clone, Copy, Debug)]
+pub struct MeshCleaning {
+    /// Fill the space no training view sees (hidden inner shells go; the mesh stays watertight).
+    pub carve: bool,
+    /// Remove surface that a training view's dilated mask rejects (DTU-protocol style; can open holes where the
+    /// reconstruction overshoots a silhouette by more than the dilation).
+    pub masks: bool,
+}
+
 /// Extracts the zero level set at `resolution`³ over the normalised cube [−1, 1]³ (the ROI's bounding cube) and
 /// maps it back to the dataset's world units. Closed cavities are filled first (`asset::cavities`). With `clean_with_masks`, surface that a training view sees over
 /// background (in its slightly dilated mask) is removed first — floaters and walls outside the object that the
@@ -32,7 +42,7 @@ pub fn extract_mesh(
     model: &Stage1Model,
     dataset: &Dataset,
     resolution: usize,
-    clean: bool,
+    cleaning: MeshCleaning,
 ) -> Result<TriMesh> {
     let spec = GridSpec::spanning(DVec3::splat(-1.0), DVec3::splat(1.0), resolution)?;
     let mut grid = ScalarGrid::from_batched_field(spec, FIELD_BATCH, |points| {
@@ -40,14 +50,14 @@ pub fn extract_mesh(
         model.sdf_values(&points)
     })?;
     let mut mesh = marching_cubes(&grid)?;
-    if clean {
+    if cleaning.carve {
         let filled = fill_space_no_view_sees(&mut grid, &mesh, dataset);
         tracing::debug!("filled {filled} grid samples that no training view sees");
         mesh = marching_cubes(&grid)?;
     }
     let n = dataset.normalization;
     mesh = Similarity::new(n.scale, n.center)?.apply(&mesh);
-    if clean && dataset.has_masks() {
+    if cleaning.masks && dataset.has_masks() {
         mesh = clean_with_training_masks(&mesh, dataset)?;
     }
     Ok(keep_largest_component(&mesh))

@@ -10,7 +10,7 @@ use synth::SceneDesc;
 
 use crate::commands::eval::evaluate;
 use crate::dataset_args::{DatasetSpec, MaskMode};
-use crate::mesh_export::{extract_mesh, write_mesh};
+use crate::mesh_export::{MeshCleaning, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta};
 use crate::stage1_run::{self, Stage1Run};
@@ -97,7 +97,11 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         args.time_budget
     );
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256, true)?;
+    let cleaning = MeshCleaning {
+        carve: true,
+        masks: false,
+    };
+    let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256, cleaning)?;
     write_mesh(run.root(), &mesh)?;
     println!(
         "demo: {} steps in {:.0} s; mesh with {} triangles",

@@ -7,7 +7,7 @@ use neus::config::Config;
 use neus::stage1::TrainOptions;
 
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{extract_mesh, write_mesh};
+use crate::mesh_export::{MeshCleaning, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta, read_config};
 use crate::stage1_run::{self, Stage1Run};
@@ -48,9 +48,12 @@ pub struct Args {
     /// Marching-cubes resolution of the exported mesh.
     #[arg(long, default_value_t = 256)]
     pub mesh_resolution: usize,
-    /// Keep hidden inner surfaces and surface the training masks reject (cleaned by default).
+    /// Keep the hidden inner surfaces that no training view sees (they are filled by default).
     #[arg(long)]
     pub no_mesh_cleaning: bool,
+    /// Also remove surface that a training view sees over background in its (slightly dilated) mask.
+    #[arg(long)]
+    pub clean_with_masks: bool,
 }
 
 /// Runs `train`.
@@ -118,7 +121,10 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         &outcome.trainer.model,
         &dataset,
         args.mesh_resolution,
-        !args.no_mesh_cleaning,
+        MeshCleaning {
+            carve: !args.no_mesh_cleaning,
+            masks: args.clean_with_masks,
+        },
     )?;
     write_mesh(run.root(), &mesh)?;
     summary::write_report(&run, &dataset)?;
