@@ -16,6 +16,8 @@ use crate::run_folder::RunFolder;
 pub const CHECKPOINT: &str = "checkpoints/stage1.safetensors";
 /// The training log inside the run folder.
 pub const LOG: &str = "log.jsonl";
+/// Steps between re-estimates of the step count a time budget allows, after the first.
+const BUDGET_REESTIMATE_EVERY: u64 = 250;
 /// Steps timed before a time budget fixes the number of steps.
 const BUDGET_PROBE_STEPS: u64 = 20;
 
@@ -75,20 +77,25 @@ pub fn train(
         let record = trainer.step()?;
         let done = record.step - start_step;
         if let Some(budget) = options.time_budget
-            && done == BUDGET_PROBE_STEPS
+            && (done == BUDGET_PROBE_STEPS
+                || (done > BUDGET_PROBE_STEPS && done.is_multiple_of(BUDGET_REESTIMATE_EVERY)))
         {
-            let per_step = started.elapsed().as_secs_f64() / done as f64;
-            let affordable = start_step
-                + done
-                + ((budget - started.elapsed().as_secs_f64()).max(0.0) / per_step) as u64;
-            if affordable < total {
-                total = affordable;
+            // Re-estimated as the run goes: steps get dearer as hash levels switch on, and validation renders
+            // and checkpoints take their share, so the first estimate alone overshoots.
+            let elapsed = started.elapsed().as_secs_f64();
+            let per_step = elapsed / done as f64;
+            let affordable = start_step + done + ((budget - elapsed).max(0.0) / per_step) as u64;
+            let fitted = affordable.clamp(record.step, stage.iterations);
+            if fitted != total {
+                if done == BUDGET_PROBE_STEPS {
+                    tracing::info!(
+                        "time budget {budget:.0} s: {fitted} steps at {:.1} ms per step",
+                        per_step * 1e3
+                    );
+                }
+                total = fitted;
                 trainer.set_total_steps(total);
                 bar.set_length(total);
-                tracing::info!(
-                    "time budget {budget:.0} s: {total} steps at {:.1} ms per step",
-                    per_step * 1e3
-                );
             }
         }
         let elapsed = started.elapsed().as_secs_f64();
