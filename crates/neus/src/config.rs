@@ -19,6 +19,8 @@ pub const PRESETS: [(&str, &str); 2] = [
 pub struct Config {
     /// Stage 1: surface reconstruction.
     pub stage1: Stage1Config,
+    /// Stage 3: environment light and materials.
+    pub stage3: Stage3Config,
 }
 
 /// Stage 1 (METHOD.md §1): optimisation and loss weights.
@@ -239,6 +241,132 @@ impl Config {
         if !(s.learning_rate > 0.0 && s.grid_learning_rate > 0.0 && s.variance_learning_rate >= 0.0)
         {
             return Err("stage1 learning rates must be positive".into());
+        }
+        self.stage3.validate()
+    }
+}
+
+/// Stage 3 (METHOD.md §3): SG environment light and material networks, their optimisation and the §5 switches.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stage3Config {
+    /// Optimiser steps.
+    pub iterations: u64,
+    /// Surface pixels per step.
+    pub batch_pixels: usize,
+    /// Base learning rate of the material MLPs.
+    pub learning_rate: f32,
+    /// Base learning rate of the material hash table (hash encoding).
+    pub grid_learning_rate: f32,
+    /// Base learning rate of the raw light parameters.
+    pub light_learning_rate: f32,
+    /// Linear warm-up steps of the learning-rate schedule.
+    pub warmup_iterations: u64,
+    /// Learning-rate factor reached at the last step by the cosine decay.
+    pub final_lr_factor: f64,
+    /// Number of light lobes M (even, ≥ 4; METHOD.md §3.2 uses 128).
+    pub light_lobes: usize,
+    /// Cone samples per light lobe for the direct-light visibility (METHOD.md §3.5 uses 32).
+    pub cone_samples: usize,
+    /// Multiply the direct specular lobe by s too (the released code), not only the indirect one (METHOD.md §5.1).
+    pub sai_on_direct: bool,
+    /// s depends on x only instead of (x, ω_r) (METHOD.md §5.1).
+    pub view_independent_specular_albedo: bool,
+    /// Weight of the KL sparsity loss on the BRDF latent (used only with `material.latent_dim` > 0).
+    pub kl_weight: f64,
+    /// Target activation ρ of the KL sparsity loss.
+    pub kl_target: f64,
+    /// Steps between checkpoints.
+    pub checkpoint_every: u64,
+    /// Steps between log records.
+    pub log_every: u64,
+    /// The material networks.
+    pub material: MaterialConfig,
+}
+
+/// The material networks of stage 3 (METHOD.md §3.3): a position encoding, the BRDF network giving diffuse albedo
+/// and roughness (optionally through a sigmoid latent, the IndiSG auto-encoder) and the specular-albedo network.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialConfig {
+    /// Encoding of the position.
+    pub encoding: SdfEncodingKind,
+    /// Frequencies L of γ_L(x) (frequency encoding).
+    pub frequency_levels: usize,
+    /// Hash-grid levels.
+    pub hash_levels: usize,
+    /// Features per hash-grid level.
+    pub hash_features: usize,
+    /// log2 of the hash table size per level.
+    pub hash_log2_table: u32,
+    /// Resolution of the coarsest level.
+    pub hash_base_resolution: u32,
+    /// Resolution of the finest level.
+    pub hash_finest_resolution: u32,
+    /// Width of the hidden layers of the BRDF network (the encoder when `latent_dim` > 0).
+    pub brdf_hidden_width: usize,
+    /// Number of its hidden layers.
+    pub brdf_hidden_layers: usize,
+    /// Width of the sigmoid latent of the auto-encoder (0: the BRDF network outputs the 4 values directly).
+    pub latent_dim: usize,
+    /// Width of the decoder's hidden layers.
+    pub decoder_hidden_width: usize,
+    /// Number of the decoder's hidden layers.
+    pub decoder_hidden_layers: usize,
+    /// Width of the hidden layers of the specular-albedo network.
+    pub specular_hidden_width: usize,
+    /// Number of its hidden layers.
+    pub specular_hidden_layers: usize,
+    /// Frequencies of γ(ω_r), the reflection-direction encoding of the specular-albedo network.
+    pub direction_levels: usize,
+    /// Negative slope of the LeakyReLU hidden activations.
+    pub leaky_slope: f32,
+}
+
+impl Stage3Config {
+    fn validate(&self) -> std::result::Result<(), String> {
+        let m = &self.material;
+        let positive = [
+            ("stage3.iterations", self.iterations as f64),
+            ("stage3.batch_pixels", self.batch_pixels as f64),
+            ("stage3.cone_samples", self.cone_samples as f64),
+            ("stage3.checkpoint_every", self.checkpoint_every as f64),
+            ("stage3.log_every", self.log_every as f64),
+            ("stage3.learning_rate", f64::from(self.learning_rate)),
+            ("stage3.grid_learning_rate", f64::from(self.grid_learning_rate)),
+            ("stage3.light_learning_rate", f64::from(self.light_learning_rate)),
+            ("stage3.material.brdf_hidden_width", m.brdf_hidden_width as f64),
+            ("stage3.material.specular_hidden_width", m.specular_hidden_width as f64),
+        ];
+        for (key, value) in positive {
+            if !(value > 0.0) {
+                return Err(format!("{key} must be positive"));
+            }
+        }
+        if self.light_lobes < 4 || self.light_lobes % 2 == 1 {
+            return Err(format!(
+                "stage3.light_lobes must be even and at least 4, got {}",
+                self.light_lobes
+            ));
+        }
+        if !(self.kl_target > 0.0 && self.kl_target < 1.0) {
+            return Err("stage3.kl_target must lie in (0, 1)".into());
+        }
+        if !(self.kl_weight >= 0.0) {
+            return Err("stage3.kl_weight must be non-negative".into());
+        }
+        if m.latent_dim > 0 && m.decoder_hidden_width == 0 {
+            return Err("stage3.material.decoder_hidden_width must be positive with a latent".into());
+        }
+        if m.encoding == SdfEncodingKind::Hash
+            && (m.hash_levels == 0 || m.hash_finest_resolution < m.hash_base_resolution)
+        {
+            return Err(
+                "stage3.material needs hash_levels > 0 and hash_finest_resolution ≥ hash_base_resolution".into(),
+            );
+        }
+        if !(m.leaky_slope >= 0.0) {
+            return Err("stage3.material.leaky_slope must be non-negative".into());
         }
         Ok(())
     }

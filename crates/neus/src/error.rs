@@ -27,6 +27,14 @@ pub enum NeusError {
         /// What is wrong with it.
         message: String,
     },
+    /// An output file could not be written.
+    #[error("{path}: {message}")]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 /// Result with [`NeusError`].

@@ -7,4 +7,5 @@ pub mod occupancy;
 pub mod render;
 pub mod sg;
 pub mod stage1;
+pub mod stage3;
 pub mod stencil;

@@ -14,9 +14,9 @@ pub enum SurfaceCurve {
 
 impl SurfaceCurve {
     /// The clipped curve and its derivative at a linear value (0 where the clip is active; the clip passes its
-    /// boundaries, as the reference's clamp does).
+    /// boundaries, as the reference's clamp does). Stage 3 applies it to its rendered radiance (METHOD.md §3.5).
     #[inline]
-    fn eval(self, x: f32) -> (f32, f32) {
+    pub fn eval(self, x: f32) -> (f32, f32) {
         let (y, dy) = match self {
             Self::Srgb => (linear_to_srgb(x), linear_to_srgb_derivative(x)),
             Self::Linear => (x, 1.0),

@@ -1,0 +1,266 @@
+//! The stage-3 optimisation step (METHOD.md §3.6) and its bookkeeping: batch sampling, loss, NaN guard, schedule
+//! and checkpoints.
+//!
+//! L = Σ_hit Σ_rgb |C − C_gt|·M / (Σ_hit M + 1e-5) + w_KL·KL. Determinism: every random draw of step k (the batch
+//! and the cone directions) comes from a generator seeded by (seed, k), so a run resumed from a checkpoint at step
+//! k continues exactly as the uninterrupted run.
+
+use std::path::Path;
+
+use nn::{Adam, AdamConfig, LrSchedule};
+use rand::{RngExt, SeedableRng};
+use scene::image::ColourSpace;
+use serde::Serialize;
+
+use super::cone::ConeSamples;
+use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
+use super::pixels::SurfacePixel;
+use super::shading::output_colour;
+use super::transport::LightTransport;
+use crate::config::Stage3Config;
+use crate::error::{NeusError, Result};
+use crate::render::loss::{colour_l1_backward, colour_l1_loss};
+use crate::render::srgb::SurfaceCurve;
+use crate::sg::light::{decode_lobes, decode_lobes_backward};
+use crate::sg::shade::MaterialGrad;
+use crate::sg::{Sg, V3};
+
+/// Mixes the step into the seed so each step has its own independent stream.
+const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
+
+/// What one step measured (one line of `log.jsonl`).
+#[derive(Clone, Debug, Serialize)]
+pub struct StepRecord {
+    /// Steps completed after this one.
+    pub step: u64,
+    /// Total loss.
+    pub loss: f64,
+    /// Masked L1 colour loss.
+    pub loss_rgb: f64,
+    /// KL sparsity loss of the BRDF latent (0 without the auto-encoder), before its weight.
+    pub loss_kl: f64,
+    /// Learning-rate factor of this step.
+    pub lr_factor: f64,
+    /// Mean per-lobe visibility over the batch.
+    pub mean_visibility: f64,
+}
+
+/// Options of a stage-3 run that are not part of the model's configuration.
+#[derive(Clone, Copy, Debug)]
+pub struct TrainOptions {
+    /// Seed of every random choice.
+    pub seed: u64,
+    /// Colour space of the training images: the render goes through the sRGB curve for sRGB, the identity for
+    /// linear (METHOD.md §3.5).
+    pub colour_space: ColourSpace,
+}
+
+/// A stage-3 training run in memory.
+pub struct Trainer {
+    /// The model being trained.
+    pub model: Stage3Model,
+    /// Its optimiser.
+    pub adam: Adam,
+    options: TrainOptions,
+    pixels: Vec<SurfacePixel>,
+    batch: Vec<SurfacePixel>,
+    ws: BatchWorkspace,
+    colours: Vec<[f32; 3]>,
+    slopes: Vec<[f32; 3]>,
+    targets: Vec<[f32; 3]>,
+    weights: Vec<f32>,
+    d_colour: Vec<[f32; 3]>,
+    d_linear: Vec<V3<f32>>,
+    material_grads: Vec<MaterialGrad<f32>>,
+    light_grads: Vec<Sg<f32>>,
+}
+
+impl Trainer {
+    /// A fresh run on `pixels` (the hit pixels of the training views). Fails if there are none or one holds a
+    /// non-finite value.
+    pub fn new(config: &Stage3Config, pixels: Vec<SurfacePixel>, options: TrainOptions) -> Result<Self> {
+        if pixels.is_empty() {
+            return Err(NeusError::Dataset(
+                "stage 3 needs surface pixels, but no training ray hits the stage-1 surface".into(),
+            ));
+        }
+        if let Some(i) = pixels.iter().position(|p| {
+            !p.point
+                .iter()
+                .chain(&p.normal)
+                .chain(&p.view_dir)
+                .chain(&p.target_rgb)
+                .chain([&p.weight])
+                .all(|v| v.is_finite())
+        }) {
+            return Err(NeusError::Dataset(format!(
+                "stage-3 surface pixel {i} has a non-finite value"
+            )));
+        }
+        let model = Stage3Model::new(config, options.seed)?;
+        let schedule = LrSchedule {
+            warmup_steps: config.warmup_iterations,
+            total_steps: config.iterations,
+            alpha: config.final_lr_factor,
+        };
+        let adam = Adam::new(AdamConfig::default(), schedule, &model.params);
+        Ok(Self {
+            model,
+            adam,
+            options,
+            pixels,
+            batch: Vec::new(),
+            ws: BatchWorkspace::default(),
+            colours: Vec::new(),
+            slopes: Vec::new(),
+            targets: Vec::new(),
+            weights: Vec::new(),
+            d_colour: Vec::new(),
+            d_linear: Vec::new(),
+            material_grads: Vec::new(),
+            light_grads: Vec::new(),
+        })
+    }
+
+    /// Steps completed.
+    pub fn step_count(&self) -> u64 {
+        self.adam.step
+    }
+
+    /// The output curve of the training colour space.
+    pub fn curve(&self) -> SurfaceCurve {
+        match self.options.colour_space {
+            ColourSpace::Srgb => SurfaceCurve::Srgb,
+            ColourSpace::Linear => SurfaceCurve::Linear,
+        }
+    }
+
+    /// Changes the step at which the cosine schedule ends (a time budget shortens the run).
+    pub fn set_total_steps(&mut self, total: u64) {
+        self.adam.schedule.total_steps = total.max(self.adam.schedule.warmup_steps + 1);
+    }
+
+    /// Writes the model and optimiser state to `path` (safetensors).
+    pub fn save(&self, path: &Path) -> Result<()> {
+        nn::checkpoint::save(path, &self.model.params, &self.adam).map_err(|e| checkpoint_error(path, e))
+    }
+
+    /// Restores the model and optimiser state from `path`.
+    pub fn load(&mut self, path: &Path) -> Result<()> {
+        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam).map_err(|e| checkpoint_error(path, e))
+    }
+
+    /// Runs one optimisation step on a fresh batch under `transport`; fails (naming the step) if the loss or a
+    /// gradient is not finite.
+    pub fn step(&mut self, transport: &dyn LightTransport) -> Result<StepRecord> {
+        let step = self.adam.step;
+        let config = &self.model.config;
+        let (batch_size, cone_samples, sai) = (config.batch_pixels, config.cone_samples, config.sai_on_direct);
+        let (kl_weight, rho) = (config.kl_weight, config.kl_target);
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX));
+        self.batch.clear();
+        for _ in 0..batch_size {
+            self.batch.push(self.pixels[rng.random_range(0..self.pixels.len())]);
+        }
+        let raw = self.model.params[LIGHT_PARAM].data.clone();
+        let lights = decode_lobes(&raw);
+        let cones = ConeSamples::draw(&lights, cone_samples, &mut rng);
+        self.model
+            .forward_batch(&self.batch, &lights, &cones, transport, true, sai, &mut self.ws);
+
+        let curve = self.curve();
+        self.colours.clear();
+        self.slopes.clear();
+        for r in &self.ws.renders {
+            let (c, d) = output_colour(curve, r.linear);
+            self.colours.push(c);
+            self.slopes.push(d);
+        }
+        self.targets.clear();
+        self.targets.extend(self.batch.iter().map(|p| p.target_rgb));
+        self.weights.clear();
+        self.weights.extend(self.batch.iter().map(|p| p.weight));
+        let loss_rgb = colour_l1_loss(&self.colours, &self.targets, &self.weights);
+        let loss_kl = self.model.material.kl_loss(rho, &self.ws.material_ws);
+        let loss = loss_rgb + kl_weight * loss_kl;
+        for (what, value) in [("the colour loss", loss_rgb), ("the KL loss", loss_kl)] {
+            if !value.is_finite() {
+                return Err(NeusError::NonFinite {
+                    step,
+                    what: what.into(),
+                });
+            }
+        }
+
+        let n = self.batch.len();
+        self.d_colour.clear();
+        self.d_colour.resize(n, [0.0; 3]);
+        colour_l1_backward(&self.colours, &self.targets, &self.weights, 1.0, &mut self.d_colour);
+        self.d_linear.clear();
+        self.d_linear.extend(
+            self.d_colour
+                .iter()
+                .zip(&self.slopes)
+                .map(|(d, s)| V3::new(d[0] * s[0], d[1] * s[1], d[2] * s[2])),
+        );
+        self.material_grads.clear();
+        self.material_grads.resize(n, MaterialGrad::default());
+        self.light_grads.clear();
+        self.light_grads.resize(lights.len(), Sg::ZERO);
+        batch_of(&self.ws, &lights, sai).backward(
+            &self.ws.renders,
+            &self.d_linear,
+            &mut self.material_grads,
+            &mut self.light_grads,
+        );
+        decode_lobes_backward(&raw, &self.light_grads, &mut self.model.params[LIGHT_PARAM].grad);
+        let d_albedo: Vec<[f32; 3]> = self.material_grads.iter().map(|g| g.albedo.to_array()).collect();
+        let d_roughness: Vec<f32> = self.material_grads.iter().map(|g| g.roughness).collect();
+        let d_specular: Vec<f32> = self
+            .material_grads
+            .iter()
+            .map(|g| g.specular_albedo.x + g.specular_albedo.y + g.specular_albedo.z)
+            .collect();
+        self.model.material.backward(
+            &mut self.model.params,
+            &d_albedo,
+            &d_roughness,
+            &d_specular,
+            kl_weight,
+            rho,
+            &mut self.ws.material_ws,
+        );
+        if let Some(bad) = self
+            .model
+            .params
+            .iter()
+            .find(|p| p.grad.iter().any(|g| !g.is_finite()))
+        {
+            return Err(NeusError::NonFinite {
+                step,
+                what: format!("the gradient of {}", bad.name),
+            });
+        }
+        let mean_visibility = self.ws.visibility.iter().map(|&v| f64::from(v)).sum::<f64>()
+            / self.ws.visibility.len().max(1) as f64;
+        let lr_factor = self.adam.lr_factor();
+        self.adam
+            .step(&mut self.model.params)
+            .map_err(|e| NeusError::Config(e.to_string()))?;
+        Ok(StepRecord {
+            step: self.adam.step,
+            loss,
+            loss_rgb,
+            loss_kl,
+            lr_factor,
+            mean_visibility,
+        })
+    }
+}
+
+fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
+    NeusError::Checkpoint {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    }
+}
