@@ -333,13 +333,25 @@ impl Stage3Config {
             ("stage3.checkpoint_every", self.checkpoint_every as f64),
             ("stage3.log_every", self.log_every as f64),
             ("stage3.learning_rate", f64::from(self.learning_rate)),
-            ("stage3.grid_learning_rate", f64::from(self.grid_learning_rate)),
-            ("stage3.light_learning_rate", f64::from(self.light_learning_rate)),
-            ("stage3.material.brdf_hidden_width", m.brdf_hidden_width as f64),
-            ("stage3.material.specular_hidden_width", m.specular_hidden_width as f64),
+            (
+                "stage3.grid_learning_rate",
+                f64::from(self.grid_learning_rate),
+            ),
+            (
+                "stage3.light_learning_rate",
+                f64::from(self.light_learning_rate),
+            ),
+            (
+                "stage3.material.brdf_hidden_width",
+                m.brdf_hidden_width as f64,
+            ),
+            (
+                "stage3.material.specular_hidden_width",
+                m.specular_hidden_width as f64,
+            ),
         ];
         for (key, value) in positive {
-            if !(value > 0.0) {
+            if value.is_nan() || value <= 0.0 {
                 return Err(format!("{key} must be positive"));
             }
         }
@@ -352,11 +364,13 @@ impl Stage3Config {
         if !(self.kl_target > 0.0 && self.kl_target < 1.0) {
             return Err("stage3.kl_target must lie in (0, 1)".into());
         }
-        if !(self.kl_weight >= 0.0) {
+        if self.kl_weight.is_nan() || self.kl_weight < 0.0 {
             return Err("stage3.kl_weight must be non-negative".into());
         }
         if m.latent_dim > 0 && m.decoder_hidden_width == 0 {
-            return Err("stage3.material.decoder_hidden_width must be positive with a latent".into());
+            return Err(
+                "stage3.material.decoder_hidden_width must be positive with a latent".into(),
+            );
         }
         if m.encoding == SdfEncodingKind::Hash
             && (m.hash_levels == 0 || m.hash_finest_resolution < m.hash_base_resolution)
@@ -365,7 +379,7 @@ impl Stage3Config {
                 "stage3.material needs hash_levels > 0 and hash_finest_resolution ≥ hash_base_resolution".into(),
             );
         }
-        if !(m.leaky_slope >= 0.0) {
+        if m.leaky_slope.is_nan() || m.leaky_slope < 0.0 {
             return Err("stage3.material.leaky_slope must be non-negative".into());
         }
         Ok(())

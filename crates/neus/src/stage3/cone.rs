@@ -57,7 +57,8 @@ impl ConeSamples {
             let lambda = f64::from(light.sharpness);
             let axis = [light.axis.x, light.axis.y, light.axis.z].map(f64::from);
             let (u, v) = tangent_frame(axis);
-            let cos_max = (1.0 - CONE_SPREAD * lambda_min / lambda.max(f64::MIN_POSITIVE)).clamp(-1.0, 1.0);
+            let cos_max =
+                (1.0 - CONE_SPREAD * lambda_min / lambda.max(f64::MIN_POSITIVE)).clamp(-1.0, 1.0);
             let phi_max = cos_max.acos();
             let first = weights.len();
             for _ in 0..per_lobe {
@@ -147,7 +148,9 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 fn normalized(a: [f64; 3]) -> [f64; 3] {
-    let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt().max(f64::MIN_POSITIVE);
+    let len = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+        .sqrt()
+        .max(f64::MIN_POSITIVE);
     a.map(|c| c / len)
 }
 
@@ -183,7 +186,10 @@ mod tests {
                 widest = widest.min(c);
             }
             // 32 uniform polar angles reach well into the cone.
-            assert!(widest < 1.0 - 0.5 * (1.0 - cos_max), "lobe {k}: widest cos {widest}");
+            assert!(
+                widest < 1.0 - 0.5 * (1.0 - cos_max),
+                "lobe {k}: widest cos {widest}"
+            );
         }
     }
 
@@ -195,7 +201,13 @@ mod tests {
         // The first normal sees lobe 0's cone entirely; the second (−z) sees none of it.
         let normals = [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]];
         let mut out = vec![0.0; 6];
-        cones.visibility(&Unoccluded, &points, &normals, &mut out, &mut ConeScratch::default());
+        cones.visibility(
+            &Unoccluded,
+            &points,
+            &normals,
+            &mut out,
+            &mut ConeScratch::default(),
+        );
         // Lobe 0 has λ_min = λ so its cone reaches 1 − 1.95 below the horizon: V is the weight above it.
         let expected: f32 = cones
             .directions(0)
@@ -204,7 +216,10 @@ mod tests {
             .filter(|(d, _)| d[2] > 1e-6)
             .map(|(_, w)| *w)
             .sum();
-        assert!((out[0] - expected).abs() < 1e-6 && expected > 0.9, "{out:?}");
+        assert!(
+            (out[0] - expected).abs() < 1e-6 && expected > 0.9,
+            "{out:?}"
+        );
         // Lobe 1 (λ = 40) has a cone of cos ≥ 0.51 about an axis 37° from +z: all above the horizon.
         assert!((out[1] - 1.0).abs() < 1e-5, "{out:?}");
         assert!(out[3] < 1.0 - expected + 1e-6, "{out:?}");
@@ -221,7 +236,13 @@ mod tests {
         // A normal along +x sees all three lobes' upper parts; the ground blocks ω_z ≤ 0.
         let mut out = vec![0.0; 3];
         let ground = GroundPlane::default();
-        cones.visibility(&ground, &[[0.0; 3]], &[[1.0, 0.0, 0.0]], &mut out, &mut ConeScratch::default());
+        cones.visibility(
+            &ground,
+            &[[0.0; 3]],
+            &[[1.0, 0.0, 0.0]],
+            &mut out,
+            &mut ConeScratch::default(),
+        );
         assert!(out[1] < 1e-6, "{out:?}");
         let upper: f32 = cones
             .directions(2)
@@ -231,6 +252,9 @@ mod tests {
             .map(|(_, w)| *w)
             .sum();
         // Only the few samples near the axis carry weight, so the split is noisy; it must be partial, not 0 or 1.
-        assert!((out[2] - upper).abs() < 1e-6 && (0.05..0.95).contains(&out[2]), "{out:?}");
+        assert!(
+            (out[2] - upper).abs() < 1e-6 && (0.05..0.95).contains(&out[2]),
+            "{out:?}"
+        );
     }
 }

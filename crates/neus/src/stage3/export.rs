@@ -20,8 +20,7 @@ pub const DEFAULT_ENV_WIDTH: usize = 512;
 /// Default height of the exported lat-long map.
 pub const DEFAULT_ENV_HEIGHT: usize = 256;
 /// The `convention` entry of the JSON file.
-const JSON_CONVENTION: &str =
-    "radiance(w) = sum amplitude * exp(sharpness * (dot(w, axis) - 1)); linear RGB; z up, normalised scene frame";
+const JSON_CONVENTION: &str = "radiance(w) = sum amplitude * exp(sharpness * (dot(w, axis) - 1)); linear RGB; z up, normalised scene frame";
 
 /// One lobe as written to JSON.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,7 +52,11 @@ fn output_error(path: &Path, message: impl Into<String>) -> NeusError {
 }
 
 /// Σ_k G_k(ω) of `lobes` at every pixel centre of a `width` × `height` lat-long map.
-pub fn light_image(lobes: &[Sg<f32>], width: usize, height: usize) -> Result<scene::image::RgbImage> {
+pub fn light_image(
+    lobes: &[Sg<f32>],
+    width: usize,
+    height: usize,
+) -> Result<scene::image::RgbImage> {
     let image = LatLongImage::from_lobes(lobes, width, height)
         .map_err(|e| NeusError::Config(format!("environment map size: {e}")))?;
     Ok(scene::image::RgbImage {
@@ -82,9 +85,12 @@ pub fn write_lobes_json(path: &Path, lobes: &[Sg<f32>]) -> Result<()> {
             })
             .collect(),
     };
-    let text = serde_json::to_string_pretty(&file).map_err(|e| output_error(path, e.to_string()))?;
-    scene::error::write_atomically(path, |tmp| std::fs::write(tmp, &text).map_err(|e| e.to_string()))
-        .map_err(|e| output_error(path, e.message))
+    let text =
+        serde_json::to_string_pretty(&file).map_err(|e| output_error(path, e.to_string()))?;
+    scene::error::write_atomically(path, |tmp| {
+        std::fs::write(tmp, &text).map_err(|e| e.to_string())
+    })
+    .map_err(|e| output_error(path, e.message))
 }
 
 /// Reads a file written by [`write_lobes_json`]; every lobe needs a non-zero finite axis (renormalised), a positive
@@ -99,13 +105,22 @@ pub fn read_lobes_json(path: &Path) -> Result<Vec<Sg<f32>>> {
         .map(|(i, l)| {
             let axis = V3::from_array(l.axis);
             let len = axis.length();
-            let finite = l.axis.iter().chain(&l.amplitude).chain([&l.sharpness]).all(|v| v.is_finite());
+            let finite = l
+                .axis
+                .iter()
+                .chain(&l.amplitude)
+                .chain([&l.sharpness])
+                .all(|v| v.is_finite());
             if !finite || len == 0.0 || l.sharpness <= 0.0 || l.amplitude.iter().any(|&a| a < 0.0) {
                 return Err(bad(format!(
                     "lobe {i} needs a finite non-zero axis, sharpness > 0 and amplitude ≥ 0"
                 )));
             }
-            Ok(Sg::new(axis * (1.0 / len), l.sharpness, V3::from_array(l.amplitude)))
+            Ok(Sg::new(
+                axis * (1.0 / len),
+                l.sharpness,
+                V3::from_array(l.amplitude),
+            ))
         })
         .collect()
 }
@@ -146,8 +161,11 @@ mod tests {
         write_lobes_json(&path, &lobes).unwrap();
         assert_eq!(read_lobes_json(&path).unwrap(), lobes);
         let bad = dir.path().join("bad.json");
-        std::fs::write(&bad, r#"{"convention":"x","lobes":[{"axis":[0,0,0],"sharpness":1,"amplitude":[1,1,1]}]}"#)
-            .unwrap();
+        std::fs::write(
+            &bad,
+            r#"{"convention":"x","lobes":[{"axis":[0,0,0],"sharpness":1,"amplitude":[1,1,1]}]}"#,
+        )
+        .unwrap();
         let err = read_lobes_json(&bad).unwrap_err().to_string();
         assert!(err.contains("bad.json") && err.contains("lobe 0"), "{err}");
     }

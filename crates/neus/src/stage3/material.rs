@@ -10,8 +10,8 @@
 //! Positions and directions receive no gradient (the surface is frozen).
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
-    MlpWorkspace, Parameter, Real,
+    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter, Real,
 };
 use rand::Rng;
 
@@ -100,8 +100,9 @@ impl MaterialField {
         let (position, position_dim) = match config.encoding {
             SdfEncodingKind::Hash => {
                 let growth = if config.hash_levels > 1 {
-                    (f64::from(config.hash_finest_resolution) / f64::from(config.hash_base_resolution))
-                        .powf(1.0 / (config.hash_levels - 1) as f64)
+                    (f64::from(config.hash_finest_resolution)
+                        / f64::from(config.hash_base_resolution))
+                    .powf(1.0 / (config.hash_levels - 1) as f64)
                 } else {
                     1.0
                 };
@@ -332,7 +333,8 @@ impl MaterialField {
         let hash = matches!(self.position, PositionEncoding::Hash(_));
         ws.d_brdf_out.clear();
         for (a, &r) in d_albedo.iter().zip(d_roughness) {
-            ws.d_brdf_out.extend_from_slice(&[a[0], a[1], a[2], ROUGHNESS_SCALE * r]);
+            ws.d_brdf_out
+                .extend_from_slice(&[a[0], a[1], a[2], ROUGHNESS_SCALE * r]);
         }
         ws.d_position
             .resize(if hash { n * position_dim } else { 0 }, 0.0);
@@ -404,8 +406,12 @@ impl MaterialField {
                 .chunks_exact(position_dim)
                 .zip(ws.d_specular_in.chunks_exact(specular_width))
             {
-                ws.d_grid
-                    .extend(a[RAW_DIMS..].iter().zip(&b[RAW_DIMS..RAW_DIMS + width]).map(|(x, y)| x + y));
+                ws.d_grid.extend(
+                    a[RAW_DIMS..]
+                        .iter()
+                        .zip(&b[RAW_DIMS..RAW_DIMS + width])
+                        .map(|(x, y)| x + y),
+                );
             }
             let table = params[self.grid_param.expect("hash encoding has a table")].split();
             grid.backward(
@@ -448,7 +454,13 @@ pub fn kl_sparsity_loss<T: Real>(latent: &[T], dim: usize, rho: f64) -> f64 {
 }
 
 /// Backward of [`kl_sparsity_loss`] times `scale`, added into `d_latent` (points × `dim`).
-pub fn kl_sparsity_backward<T: Real>(latent: &[T], dim: usize, rho: f64, scale: f64, d_latent: &mut [T]) {
+pub fn kl_sparsity_backward<T: Real>(
+    latent: &[T],
+    dim: usize,
+    rho: f64,
+    scale: f64,
+    d_latent: &mut [T],
+) {
     let n = (latent.len() / dim).max(1) as f64;
     let d_rates: Vec<T> = mean_rates(latent, dim)
         .iter()
@@ -470,7 +482,9 @@ mod tests {
 
     #[test]
     fn kl_backward_matches_finite_differences() {
-        let latent: Vec<f64> = (0..4 * 3).map(|i| 0.05 + 0.07 * ((i * 5) % 11) as f64).collect();
+        let latent: Vec<f64> = (0..4 * 3)
+            .map(|i| 0.05 + 0.07 * ((i * 5) % 11) as f64)
+            .collect();
         let mut analytic = vec![0.0; latent.len()];
         kl_sparsity_backward(&latent, 3, 0.05, 0.7, &mut analytic);
         let numeric = central_diff(&latent, |z| 0.7 * kl_sparsity_loss(z, 3, 0.05));
@@ -487,7 +501,15 @@ mod tests {
         material.decoder_hidden_width = material.decoder_hidden_width.min(16);
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
-        let field = MaterialField::new(&material, view_independent, 1e-3, 1e-2, &mut params, &mut rng).unwrap();
+        let field = MaterialField::new(
+            &material,
+            view_independent,
+            1e-3,
+            1e-2,
+            &mut params,
+            &mut rng,
+        )
+        .unwrap();
         if let Some(g) = field.grid_param {
             for (i, v) in params[g].data.iter_mut().enumerate() {
                 *v = ((i * 7919) % 1000) as f32 * 2e-4 - 0.1;
@@ -511,7 +533,9 @@ mod tests {
                 field.forward(params, &points, &dirs, &mut out, &mut ws);
                 let mut l = 0.3 * field.kl_loss(0.05, &ws);
                 for i in 0..3 {
-                    l += (0..3).map(|c| f64::from(out.albedo[i][c] * wa[i][c])).sum::<f64>()
+                    l += (0..3)
+                        .map(|c| f64::from(out.albedo[i][c] * wa[i][c]))
+                        .sum::<f64>()
                         + f64::from(out.roughness[i] * wr[i])
                         + f64::from(out.specular_albedo[i] * ws_[i]);
                 }
@@ -520,8 +544,17 @@ mod tests {
             let mut ws = MaterialWorkspace::default();
             let mut out = MaterialSamples::default();
             field.forward(&params, &points, &dirs, &mut out, &mut ws);
-            assert!(out.roughness.iter().all(|r| (0.09..=0.99).contains(r)), "{preset}");
-            assert!(out.albedo.iter().flatten().chain(&out.specular_albedo).all(|v| (0.0..1.0).contains(v)));
+            assert!(
+                out.roughness.iter().all(|r| (0.09..=0.99).contains(r)),
+                "{preset}"
+            );
+            assert!(
+                out.albedo
+                    .iter()
+                    .flatten()
+                    .chain(&out.specular_albedo)
+                    .all(|v| (0.0..1.0).contains(v))
+            );
             field.backward(&mut params, &wa, &wr, &ws_, 0.3, 0.05, &mut ws);
             for p in 0..params.len() {
                 let grad = params[p].grad.clone();

@@ -14,8 +14,8 @@ use super::transport::LightTransport;
 use crate::config::Stage3Config;
 use crate::error::{NeusError, Result};
 use crate::render::srgb::SurfaceCurve;
-use crate::sg::lobe::LOBE_LEN;
 use crate::sg::light::{decode_lobes, init_light_raw};
+use crate::sg::lobe::LOBE_LEN;
 use crate::sg::shade::SurfacePoint;
 use crate::sg::{Sg, V3};
 
@@ -117,10 +117,16 @@ impl Stage3Model {
     /// steps it was trained for.
     pub fn load(config: &Stage3Config, path: &Path) -> Result<(Self, u64)> {
         let mut model = Self::new(config, 0)?;
-        let mut adam = nn::Adam::new(nn::AdamConfig::default(), nn::LrSchedule::constant(), &model.params);
-        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| NeusError::Checkpoint {
-            path: path.to_path_buf(),
-            message: e.to_string(),
+        let mut adam = nn::Adam::new(
+            nn::AdamConfig::default(),
+            nn::LrSchedule::constant(),
+            &model.params,
+        );
+        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| {
+            NeusError::Checkpoint {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
         })?;
         Ok((model, adam.step))
     }
@@ -137,6 +143,7 @@ impl Stage3Model {
 
     /// Forward pass of a batch: materials, visibility under `cones` (all ones without lights' occluders), the
     /// indirect lobes (when `include_indirect`), and the shading of every pixel into `ws.renders`.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn forward_batch(
         &self,
         pixels: &[SurfacePixel],
@@ -164,7 +171,13 @@ impl Stage3Model {
             &mut ws.material_ws,
         );
         ws.visibility.resize(n * lights.len(), 0.0);
-        cones.visibility(transport, &ws.points, &ws.normals, &mut ws.visibility, &mut ws.cone);
+        cones.visibility(
+            transport,
+            &ws.points,
+            &ws.normals,
+            &mut ws.visibility,
+            &mut ws.cone,
+        );
         ws.indirect_per_point = if include_indirect {
             transport.indirect_lobes_per_point()
         } else {
@@ -198,8 +211,12 @@ impl Stage3Model {
         let mut out = MaterialSamples::default();
         for chunk in pixels.chunks(INFERENCE_CHUNK) {
             let points: Vec<[f32; 3]> = chunk.iter().map(|p| p.point).collect();
-            let dirs: Vec<[f32; 3]> = chunk.iter().map(|p| reflect(p.view_dir, p.normal)).collect();
-            self.material.forward(&self.params, &points, &dirs, &mut out, &mut ws);
+            let dirs: Vec<[f32; 3]> = chunk
+                .iter()
+                .map(|p| reflect(p.view_dir, p.normal))
+                .collect();
+            self.material
+                .forward(&self.params, &points, &dirs, &mut out, &mut ws);
             all.albedo.extend_from_slice(&out.albedo);
             all.roughness.extend_from_slice(&out.roughness);
             all.specular_albedo.extend_from_slice(&out.specular_albedo);
@@ -232,20 +249,28 @@ impl Stage3Model {
             );
             for r in &ws.renders {
                 out.colour.push(output_colour(settings.curve, r.linear).0);
-                out.diffuse.push((r.direct.diffuse + r.indirect.diffuse).to_array());
-                out.specular.push((r.direct.specular + r.indirect.specular).to_array());
+                out.diffuse
+                    .push((r.direct.diffuse + r.indirect.diffuse).to_array());
+                out.specular
+                    .push((r.direct.specular + r.indirect.specular).to_array());
             }
             let m = &ws.materials;
             out.materials.albedo.extend_from_slice(&m.albedo);
             out.materials.roughness.extend_from_slice(&m.roughness);
-            out.materials.specular_albedo.extend_from_slice(&m.specular_albedo);
+            out.materials
+                .specular_albedo
+                .extend_from_slice(&m.specular_albedo);
         }
         out
     }
 }
 
 /// The [`RenderBatch`] view of a forward's buffers.
-pub(crate) fn batch_of<'a>(ws: &'a BatchWorkspace, lights: &'a [Sg<f32>], sai_on_direct: bool) -> RenderBatch<'a> {
+pub(crate) fn batch_of<'a>(
+    ws: &'a BatchWorkspace,
+    lights: &'a [Sg<f32>],
+    sai_on_direct: bool,
+) -> RenderBatch<'a> {
     RenderBatch {
         points: &ws.surface,
         lights,

@@ -16,7 +16,11 @@ use crate::sg::latlong::LatLongImage;
 
 /// Fits `options.num_lobes` SG lobes to `map` turned by `rotation_degrees` about +z (the env-map up axis,
 /// [`scene::envmap`]): a feature the original map shows in direction d appears in R_z(angle)·d.
-pub fn fit_environment(map: &EnvMap, rotation_degrees: f32, options: &FitOptions) -> Result<Vec<Sg<f32>>> {
+pub fn fit_environment(
+    map: &EnvMap,
+    rotation_degrees: f32,
+    options: &FitOptions,
+) -> Result<Vec<Sg<f32>>> {
     let turned = if rotation_degrees == 0.0 {
         map.clone()
     } else {
@@ -33,7 +37,11 @@ pub fn fit_environment(map: &EnvMap, rotation_degrees: f32, options: &FitOptions
 }
 
 /// Reads a lat-long HDR (EXR or Radiance HDR) from `path` and fits it as [`fit_environment`] does.
-pub fn load_environment(path: &Path, rotation_degrees: f32, options: &FitOptions) -> Result<Vec<Sg<f32>>> {
+pub fn load_environment(
+    path: &Path,
+    rotation_degrees: f32,
+    options: &FitOptions,
+) -> Result<Vec<Sg<f32>>> {
     let map = EnvMap::load(path).map_err(|e| NeusError::Dataset(e.to_string()))?;
     fit_environment(&map, rotation_degrees, options)
         .map_err(|e| NeusError::Dataset(format!("{}: {e}", path.display())))
@@ -66,8 +74,8 @@ pub fn relight(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::lobe::eval_sum;
     use crate::sg::V3;
+    use crate::sg::lobe::eval_sum;
 
     #[test]
     fn rotation_turns_the_fitted_light_about_up() {
@@ -93,7 +101,9 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("sky.exr");
         std::fs::write(&path, b"nope").unwrap();
-        let err = load_environment(&path, 0.0, &FitOptions::default()).unwrap_err().to_string();
+        let err = load_environment(&path, 0.0, &FitOptions::default())
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("sky.exr"), "{err}");
     }
 }

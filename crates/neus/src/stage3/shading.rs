@@ -46,7 +46,12 @@ pub fn render_point<T: Real>(
     sai_on_direct: bool,
 ) -> PointRender<T> {
     let direct = shade(p, lights, visibility, &direct_options(sai_on_direct));
-    let indirect = shade(p, indirect, &ones[..indirect.len()], &ShadeOptions::default());
+    let indirect = shade(
+        p,
+        indirect,
+        &ones[..indirect.len()],
+        &ShadeOptions::default(),
+    );
     PointRender {
         direct,
         indirect,
@@ -131,8 +136,16 @@ impl RenderBatch<'_> {
     }
 
     fn check(&self) {
-        assert_eq!(self.visibility.len(), self.points.len() * self.lights.len(), "visibility rows");
-        assert_eq!(self.indirect.len(), self.points.len() * self.indirect_per_point, "indirect lobes");
+        assert_eq!(
+            self.visibility.len(),
+            self.points.len() * self.lights.len(),
+            "visibility rows"
+        );
+        assert_eq!(
+            self.indirect.len(),
+            self.points.len() * self.indirect_per_point,
+            "indirect lobes"
+        );
     }
 
     /// [`render_point`] of every point into `out`.
@@ -140,13 +153,22 @@ impl RenderBatch<'_> {
         self.check();
         assert_eq!(out.len(), self.points.len());
         let ones = vec![1.0f32; self.indirect_per_point];
-        out.par_chunks_mut(POINTS_PER_TASK).enumerate().for_each(|(chunk, outs)| {
-            for (j, o) in outs.iter_mut().enumerate() {
-                let i = chunk * POINTS_PER_TASK + j;
-                let (vis, ind) = self.rows(i);
-                *o = render_point(&self.points[i], self.lights, vis, ind, &ones, self.sai_on_direct);
-            }
-        });
+        out.par_chunks_mut(POINTS_PER_TASK)
+            .enumerate()
+            .for_each(|(chunk, outs)| {
+                for (j, o) in outs.iter_mut().enumerate() {
+                    let i = chunk * POINTS_PER_TASK + j;
+                    let (vis, ind) = self.rows(i);
+                    *o = render_point(
+                        &self.points[i],
+                        self.lights,
+                        vis,
+                        ind,
+                        &ones,
+                        self.sai_on_direct,
+                    );
+                }
+            });
     }
 
     /// Backward of [`Self::render`] given its outputs and ∂L/∂linear per point: writes each point's material
@@ -188,7 +210,10 @@ impl RenderBatch<'_> {
             })
             .collect();
         for local in &partial {
-            light_grads.iter_mut().zip(local).for_each(|(a, b)| a.accumulate(b));
+            light_grads
+                .iter_mut()
+                .zip(local)
+                .for_each(|(a, b)| a.accumulate(b));
         }
     }
 }
@@ -202,8 +227,16 @@ mod tests {
 
     fn indirect() -> Vec<Sg<f64>> {
         vec![
-            Sg::new(normalize(V3::new(0.2, 0.3, 0.9)), 6.0, V3::new(0.05, 0.08, 0.04)),
-            Sg::new(normalize(V3::new(-0.7, 0.1, 0.5)), 15.0, V3::new(0.1, 0.05, 0.02)),
+            Sg::new(
+                normalize(V3::new(0.2, 0.3, 0.9)),
+                6.0,
+                V3::new(0.05, 0.08, 0.04),
+            ),
+            Sg::new(
+                normalize(V3::new(-0.7, 0.1, 0.5)),
+                15.0,
+                V3::new(0.1, 0.05, 0.02),
+            ),
         ]
     }
 
@@ -222,7 +255,13 @@ mod tests {
         let raw = init_light_raw(8, 21).expect("valid count");
         raw.iter()
             .enumerate()
-            .map(|(i, &v)| if i % 7 >= 4 { f64::from(v) * 0.3 } else { f64::from(v) })
+            .map(|(i, &v)| {
+                if i % 7 >= 4 {
+                    f64::from(v) * 0.3
+                } else {
+                    f64::from(v)
+                }
+            })
             .collect()
     }
 
@@ -237,17 +276,35 @@ mod tests {
         for sai in [true, false] {
             let lights = decode_lobes(&raw);
             let out = render_point(&point(&material), &lights, &visibility, &ind, &ones, sai);
-            for c in [out.direct.total, out.indirect.total, out.direct.specular, out.indirect.diffuse] {
-                assert!(c.to_array().iter().all(|&x| x > 0.0 && x < 1.0), "clamped: {out:?}");
+            for c in [
+                out.direct.total,
+                out.indirect.total,
+                out.direct.specular,
+                out.indirect.diffuse,
+            ] {
+                assert!(
+                    c.to_array().iter().all(|&x| x > 0.0 && x < 1.0),
+                    "clamped: {out:?}"
+                );
             }
             let mut d_lights = vec![Sg::ZERO; lights.len()];
             let mut scratch = vec![Sg::ZERO; 2];
             let g = render_point_backward(
-                &point(&material), &lights, &visibility, &ind, &ones, sai, &out, w, &mut d_lights,
+                &point(&material),
+                &lights,
+                &visibility,
+                &ind,
+                &ones,
+                sai,
+                &out,
+                w,
+                &mut d_lights,
                 &mut scratch,
             );
             let numeric = central_diff(&material, |m| {
-                render_point(&point(m), &lights, &visibility, &ind, &ones, sai).linear.dot(w)
+                render_point(&point(m), &lights, &visibility, &ind, &ones, sai)
+                    .linear
+                    .dot(w)
             });
             let analytic = [
                 g.albedo.x,
@@ -260,9 +317,16 @@ mod tests {
             let mut d_raw = vec![0.0; raw.len()];
             decode_lobes_backward(&raw, &d_lights, &mut d_raw);
             let numeric = central_diff(&raw, |r| {
-                render_point(&point(&material), &decode_lobes(r), &visibility, &ind, &ones, sai)
-                    .linear
-                    .dot(w)
+                render_point(
+                    &point(&material),
+                    &decode_lobes(r),
+                    &visibility,
+                    &ind,
+                    &ones,
+                    sai,
+                )
+                .linear
+                .dot(w)
             });
             assert_grad_close(&d_raw, &numeric, 1e-6, "render d/raw light");
         }
@@ -303,7 +367,13 @@ mod tests {
             .collect();
         let visibility: Vec<f32> = (0..n * 16).map(|i| (i % 5) as f32 / 4.0).collect();
         let indirect: Vec<Sg<f32>> = (0..n * k)
-            .map(|i| Sg::new(normalize(V3::new(0.1 * (i % 7) as f32, 0.5, 0.6)), 8.0, V3::splat(0.05)))
+            .map(|i| {
+                Sg::new(
+                    normalize(V3::new(0.1 * (i % 7) as f32, 0.5, 0.6)),
+                    8.0,
+                    V3::splat(0.05),
+                )
+            })
             .collect();
         let batch = RenderBatch {
             points: &points,
@@ -315,18 +385,32 @@ mod tests {
         };
         let mut outs = vec![PointRender::default(); n];
         batch.render(&mut outs);
-        let d: Vec<V3<f32>> = (0..n).map(|i| V3::new(1.0, -0.3, (i % 4) as f32 * 0.5)).collect();
+        let d: Vec<V3<f32>> = (0..n)
+            .map(|i| V3::new(1.0, -0.3, (i % 4) as f32 * 0.5))
+            .collect();
         let mut mats = vec![MaterialGrad::default(); n];
         let mut grads = vec![Sg::ZERO; 16];
         batch.backward(&outs, &d, &mut mats, &mut grads);
         let mut expected = vec![Sg::<f64>::ZERO; 16];
         for i in 0..n {
-            let (vis, ind) = (&visibility[i * 16..(i + 1) * 16], &indirect[i * k..(i + 1) * k]);
+            let (vis, ind) = (
+                &visibility[i * 16..(i + 1) * 16],
+                &indirect[i * k..(i + 1) * k],
+            );
             let out = render_point(&points[i], &lights, vis, ind, &[1.0; 3], true);
             assert_eq!(out, outs[i]);
             let mut local = vec![Sg::ZERO; 16];
             let g = render_point_backward(
-                &points[i], &lights, vis, ind, &[1.0; 3], true, &out, d[i], &mut local, &mut [Sg::ZERO; 3],
+                &points[i],
+                &lights,
+                vis,
+                ind,
+                &[1.0; 3],
+                true,
+                &out,
+                d[i],
+                &mut local,
+                &mut [Sg::ZERO; 3],
             );
             assert_eq!(g, mats[i]);
             for (e, l) in expected.iter_mut().zip(&local) {
@@ -335,7 +419,10 @@ mod tests {
         }
         for (e, g) in expected.iter().zip(&grads) {
             for (x, y) in e.to_array().iter().zip(g.to_array()) {
-                assert!((x - f64::from(y)).abs() <= 1e-4 * (1.0 + x.abs()), "{x} vs {y}");
+                assert!(
+                    (x - f64::from(y)).abs() <= 1e-4 * (1.0 + x.abs()),
+                    "{x} vs {y}"
+                );
             }
         }
     }

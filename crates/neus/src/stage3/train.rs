@@ -78,7 +78,11 @@ pub struct Trainer {
 impl Trainer {
     /// A fresh run on `pixels` (the hit pixels of the training views). Fails if there are none or one holds a
     /// non-finite value.
-    pub fn new(config: &Stage3Config, pixels: Vec<SurfacePixel>, options: TrainOptions) -> Result<Self> {
+    pub fn new(
+        config: &Stage3Config,
+        pixels: Vec<SurfacePixel>,
+        options: TrainOptions,
+    ) -> Result<Self> {
         if pixels.is_empty() {
             return Err(NeusError::Dataset(
                 "stage 3 needs surface pixels, but no training ray hits the stage-1 surface".into(),
@@ -142,12 +146,14 @@ impl Trainer {
 
     /// Writes the model and optimiser state to `path` (safetensors).
     pub fn save(&self, path: &Path) -> Result<()> {
-        nn::checkpoint::save(path, &self.model.params, &self.adam).map_err(|e| checkpoint_error(path, e))
+        nn::checkpoint::save(path, &self.model.params, &self.adam)
+            .map_err(|e| checkpoint_error(path, e))
     }
 
     /// Restores the model and optimiser state from `path`.
     pub fn load(&mut self, path: &Path) -> Result<()> {
-        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam).map_err(|e| checkpoint_error(path, e))
+        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam)
+            .map_err(|e| checkpoint_error(path, e))
     }
 
     /// Runs one optimisation step on a fresh batch under `transport`; fails (naming the step) if the loss or a
@@ -155,18 +161,32 @@ impl Trainer {
     pub fn step(&mut self, transport: &dyn LightTransport) -> Result<StepRecord> {
         let step = self.adam.step;
         let config = &self.model.config;
-        let (batch_size, cone_samples, sai) = (config.batch_pixels, config.cone_samples, config.sai_on_direct);
+        let (batch_size, cone_samples, sai) = (
+            config.batch_pixels,
+            config.cone_samples,
+            config.sai_on_direct,
+        );
         let (kl_weight, rho) = (config.kl_weight, config.kl_target);
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX));
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(
+            self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX),
+        );
         self.batch.clear();
         for _ in 0..batch_size {
-            self.batch.push(self.pixels[rng.random_range(0..self.pixels.len())]);
+            self.batch
+                .push(self.pixels[rng.random_range(0..self.pixels.len())]);
         }
         let raw = self.model.params[LIGHT_PARAM].data.clone();
         let lights = decode_lobes(&raw);
         let cones = ConeSamples::draw(&lights, cone_samples, &mut rng);
-        self.model
-            .forward_batch(&self.batch, &lights, &cones, transport, true, sai, &mut self.ws);
+        self.model.forward_batch(
+            &self.batch,
+            &lights,
+            &cones,
+            transport,
+            true,
+            sai,
+            &mut self.ws,
+        );
 
         let curve = self.curve();
         self.colours.clear();
@@ -195,7 +215,13 @@ impl Trainer {
         let n = self.batch.len();
         self.d_colour.clear();
         self.d_colour.resize(n, [0.0; 3]);
-        colour_l1_backward(&self.colours, &self.targets, &self.weights, 1.0, &mut self.d_colour);
+        colour_l1_backward(
+            &self.colours,
+            &self.targets,
+            &self.weights,
+            1.0,
+            &mut self.d_colour,
+        );
         self.d_linear.clear();
         self.d_linear.extend(
             self.d_colour
@@ -213,8 +239,16 @@ impl Trainer {
             &mut self.material_grads,
             &mut self.light_grads,
         );
-        decode_lobes_backward(&raw, &self.light_grads, &mut self.model.params[LIGHT_PARAM].grad);
-        let d_albedo: Vec<[f32; 3]> = self.material_grads.iter().map(|g| g.albedo.to_array()).collect();
+        decode_lobes_backward(
+            &raw,
+            &self.light_grads,
+            &mut self.model.params[LIGHT_PARAM].grad,
+        );
+        let d_albedo: Vec<[f32; 3]> = self
+            .material_grads
+            .iter()
+            .map(|g| g.albedo.to_array())
+            .collect();
         let d_roughness: Vec<f32> = self.material_grads.iter().map(|g| g.roughness).collect();
         let d_specular: Vec<f32> = self
             .material_grads
@@ -241,7 +275,12 @@ impl Trainer {
                 what: format!("the gradient of {}", bad.name),
             });
         }
-        let mean_visibility = self.ws.visibility.iter().map(|&v| f64::from(v)).sum::<f64>()
+        let mean_visibility = self
+            .ws
+            .visibility
+            .iter()
+            .map(|&v| f64::from(v))
+            .sum::<f64>()
             / self.ws.visibility.len().max(1) as f64;
         let lr_factor = self.adam.lr_factor();
         self.adam
@@ -262,5 +301,119 @@ fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
     NeusError::Checkpoint {
         path: path.to_path_buf(),
         message: e.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+    use crate::stage3::transport::{Unoccluded, doubles::GroundPlane};
+
+    /// Pixels on the upper half of a sphere of radius 0.5 with a view 30° off the normal and a flat grey target.
+    fn pixels(n: usize) -> Vec<SurfacePixel> {
+        (0..n)
+            .map(|i| {
+                let t = i as f32 / n as f32;
+                let (phi, theta) = (t * 40.0, 0.2 + 1.2 * t);
+                let normal = [
+                    theta.sin() * phi.cos(),
+                    theta.sin() * phi.sin(),
+                    theta.cos(),
+                ];
+                let tangent = [-phi.sin(), phi.cos(), 0.0];
+                let (s, c) = 0.5f32.sin_cos();
+                SurfacePixel {
+                    point: normal.map(|v| 0.5 * v),
+                    normal,
+                    view_dir: [0, 1, 2].map(|a| c * normal[a] + s * tangent[a]),
+                    target_rgb: [0.4, 0.3, 0.2],
+                    weight: 1.0,
+                }
+            })
+            .collect()
+    }
+
+    fn config() -> Stage3Config {
+        let mut c = Config::preset("fast").unwrap().stage3;
+        c.batch_pixels = 64;
+        c.light_lobes = 16;
+        c.cone_samples = 4;
+        c.iterations = 20;
+        c.warmup_iterations = 2;
+        c
+    }
+
+    fn options() -> TrainOptions {
+        TrainOptions {
+            seed: 9,
+            colour_space: ColourSpace::Srgb,
+        }
+    }
+
+    #[test]
+    fn resume_from_a_checkpoint_is_bit_exact() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("stage3.safetensors");
+        let ground = GroundPlane {
+            indirect: vec![Sg::new(V3::new(0.0, 0.0, 1.0), 4.0, V3::splat(0.05))],
+        };
+        let mut straight = Trainer::new(&config(), pixels(200), options()).unwrap();
+        for _ in 0..3 {
+            straight.step(&ground).unwrap();
+        }
+        straight.save(&path).unwrap();
+        let mut resumed = Trainer::new(&config(), pixels(200), options()).unwrap();
+        resumed.load(&path).unwrap();
+        assert_eq!(resumed.step_count(), 3);
+        for _ in 0..3 {
+            let (a, b) = (
+                straight.step(&ground).unwrap(),
+                resumed.step(&ground).unwrap(),
+            );
+            assert_eq!(a.loss.to_bits(), b.loss.to_bits());
+        }
+        for (p, q) in straight.model.params.iter().zip(&resumed.model.params) {
+            assert!(
+                p.data
+                    .iter()
+                    .zip(&q.data)
+                    .all(|(x, y)| x.to_bits() == y.to_bits()),
+                "{}",
+                p.name
+            );
+        }
+        let err = resumed
+            .load(&dir.path().join("missing.safetensors"))
+            .unwrap_err();
+        assert!(err.to_string().contains("missing.safetensors"), "{err}");
+    }
+
+    #[test]
+    fn loss_falls_and_a_nan_names_the_step() {
+        let mut t = Trainer::new(&config(), pixels(200), options()).unwrap();
+        let first = t.step(&Unoccluded).unwrap();
+        let mut last = first.clone();
+        for _ in 0..19 {
+            last = t.step(&Unoccluded).unwrap();
+        }
+        assert!(
+            last.loss < 0.7 * first.loss,
+            "{} → {}",
+            first.loss,
+            last.loss
+        );
+        assert!((first.mean_visibility - last.mean_visibility).abs() < 0.5);
+        t.model.params[LIGHT_PARAM].data[3] = f32::NAN;
+        let err = t.step(&Unoccluded).unwrap_err().to_string();
+        assert!(err.contains("step 20"), "{err}");
+        let mut bad = pixels(3);
+        bad[1].normal[0] = f32::INFINITY;
+        let err = Trainer::new(&config(), bad, options())
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(err.contains("pixel 1"), "{err}");
+        assert!(Trainer::new(&config(), Vec::new(), options()).is_err());
     }
 }

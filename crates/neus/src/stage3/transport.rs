@@ -67,7 +67,10 @@ pub mod doubles {
         }
 
         fn indirect_lobes(&self, points: &[[f32; 3]], out: &mut [Sg<f32>]) {
-            for chunk in out.chunks_exact_mut(self.indirect.len().max(1)).take(points.len()) {
+            for chunk in out
+                .chunks_exact_mut(self.indirect.len().max(1))
+                .take(points.len())
+            {
                 chunk.copy_from_slice(&self.indirect);
             }
         }
