@@ -47,12 +47,20 @@ pub struct ConeScratch {
 impl ConeSamples {
     /// Draws `per_lobe` (≥ 1) directions for every lobe of `lights` (decoded lobes).
     pub fn draw(lights: &[Sg<f32>], per_lobe: usize, rng: &mut impl Rng) -> Self {
+        let mut samples = Self::default();
+        samples.redraw(lights, per_lobe, rng);
+        samples
+    }
+
+    /// [`Self::draw`] into the existing buffers (the trainer redraws every step).
+    pub fn redraw(&mut self, lights: &[Sg<f32>], per_lobe: usize, rng: &mut impl Rng) {
         let lambda_min = lights
             .iter()
             .map(|l| f64::from(l.sharpness))
             .fold(f64::INFINITY, f64::min);
-        let mut dirs = Vec::with_capacity(lights.len() * per_lobe);
-        let mut weights = Vec::with_capacity(lights.len() * per_lobe);
+        self.per_lobe = per_lobe;
+        self.dirs.clear();
+        self.weights.clear();
         for light in lights {
             let lambda = f64::from(light.sharpness);
             let axis = [light.axis.x, light.axis.y, light.axis.z].map(f64::from);
@@ -60,23 +68,21 @@ impl ConeSamples {
             let cos_max =
                 (1.0 - CONE_SPREAD * lambda_min / lambda.max(f64::MIN_POSITIVE)).clamp(-1.0, 1.0);
             let phi_max = cos_max.acos();
-            let first = weights.len();
+            let first = self.weights.len();
+            let mut sum = WEIGHT_SUM_EPS;
             for _ in 0..per_lobe {
                 let phi = rng.random::<f64>() * phi_max;
                 let azimuth = rng.random::<f64>() * std::f64::consts::TAU;
                 let (sp, cp) = phi.sin_cos();
                 let (sa, ca) = azimuth.sin_cos();
                 let d = [0, 1, 2].map(|i| (u[i] * ca * sp + v[i] * sa * sp + axis[i] * cp) as f32);
-                dirs.push(d);
-                weights.push((lambda * (cp - 1.0)).exp());
+                self.dirs.push(d);
+                let w = (lambda * (cp - 1.0)).exp();
+                sum += w;
+                self.weights.push(w as f32);
             }
-            let sum: f64 = weights[first..].iter().sum::<f64>() + WEIGHT_SUM_EPS;
-            weights[first..].iter_mut().for_each(|w| *w /= sum);
-        }
-        Self {
-            per_lobe,
-            dirs,
-            weights: weights.into_iter().map(|w| w as f32).collect(),
+            let inv = (1.0 / sum) as f32;
+            self.weights[first..].iter_mut().for_each(|w| *w *= inv);
         }
     }
 

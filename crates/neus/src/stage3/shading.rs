@@ -435,4 +435,56 @@ mod tests {
         let (c, d) = output_colour(SurfaceCurve::Linear, V3::new(0.25, 0.5, 0.75));
         assert_eq!((c, d), ([0.25, 0.5, 0.75], [1.0; 3]));
     }
+
+    #[test]
+    #[ignore = "throughput figure: cargo test -p neus --release stage3 -- --ignored --nocapture"]
+    fn throughput_of_shading_under_128_lobes() {
+        let lights = decode_lobes(&init_light_raw(128, 1).expect("count"));
+        let n = 4096;
+        // The first pass warms the thread pool and caches up.
+        for k in [0, 0, crate::stage3::INDIRECT_LOBES] {
+            let points: Vec<SurfacePoint<f32>> = (0..n)
+                .map(|i| {
+                    let a = i as f32 / n as f32;
+                    SurfacePoint {
+                        normal: normalize(V3::new(a - 0.5, 0.3, 0.8)),
+                        view: normalize(V3::new(0.2, a - 0.4, 0.9)),
+                        albedo: V3::splat(0.5),
+                        roughness: 0.1 + 0.8 * a,
+                        specular_albedo: V3::splat(0.7),
+                    }
+                })
+                .collect();
+            let visibility = vec![0.8f32; n * 128];
+            let indirect = vec![Sg::new(V3::new(0.0, 0.0, 1.0), 8.0, V3::splat(0.02)); n * k];
+            let batch = RenderBatch {
+                points: &points,
+                lights: &lights,
+                visibility: &visibility,
+                indirect: &indirect,
+                indirect_per_point: k,
+                sai_on_direct: true,
+            };
+            let mut outs = vec![PointRender::default(); n];
+            let start = std::time::Instant::now();
+            batch.render(&mut outs);
+            let forward = start.elapsed().as_secs_f64();
+            let d = vec![V3::splat(0.1f32); n];
+            let mut mats = vec![MaterialGrad::default(); n];
+            let mut grads = vec![Sg::ZERO; 128];
+            let start = std::time::Instant::now();
+            batch.backward(&outs, &d, &mut mats, &mut grads);
+            let backward = start.elapsed().as_secs_f64();
+            eprintln!(
+                "{n} points × 128 lobes + {k} indirect on {} threads: forward {:.0} points/s, backward {:.0} points/s",
+                rayon::current_num_threads(),
+                n as f64 / forward,
+                n as f64 / backward
+            );
+            assert!(
+                outs.iter()
+                    .all(|o| o.linear.to_array().iter().all(|v| v.is_finite()))
+            );
+        }
+    }
 }

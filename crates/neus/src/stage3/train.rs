@@ -73,6 +73,10 @@ pub struct Trainer {
     d_linear: Vec<V3<f32>>,
     material_grads: Vec<MaterialGrad<f32>>,
     light_grads: Vec<Sg<f32>>,
+    cones: ConeSamples,
+    d_albedo: Vec<[f32; 3]>,
+    d_roughness: Vec<f32>,
+    d_specular: Vec<f32>,
 }
 
 impl Trainer {
@@ -123,6 +127,10 @@ impl Trainer {
             d_linear: Vec::new(),
             material_grads: Vec::new(),
             light_grads: Vec::new(),
+            cones: ConeSamples::default(),
+            d_albedo: Vec::new(),
+            d_roughness: Vec::new(),
+            d_specular: Vec::new(),
         })
     }
 
@@ -177,11 +185,11 @@ impl Trainer {
         }
         let raw = self.model.params[LIGHT_PARAM].data.clone();
         let lights = decode_lobes(&raw);
-        let cones = ConeSamples::draw(&lights, cone_samples, &mut rng);
+        self.cones.redraw(&lights, cone_samples, &mut rng);
         self.model.forward_batch(
             &self.batch,
             &lights,
-            &cones,
+            &self.cones,
             transport,
             true,
             sai,
@@ -244,22 +252,21 @@ impl Trainer {
             &self.light_grads,
             &mut self.model.params[LIGHT_PARAM].grad,
         );
-        let d_albedo: Vec<[f32; 3]> = self
-            .material_grads
-            .iter()
-            .map(|g| g.albedo.to_array())
-            .collect();
-        let d_roughness: Vec<f32> = self.material_grads.iter().map(|g| g.roughness).collect();
-        let d_specular: Vec<f32> = self
-            .material_grads
-            .iter()
-            .map(|g| g.specular_albedo.x + g.specular_albedo.y + g.specular_albedo.z)
-            .collect();
+        self.d_albedo.clear();
+        self.d_roughness.clear();
+        self.d_specular.clear();
+        for g in &self.material_grads {
+            self.d_albedo.push(g.albedo.to_array());
+            self.d_roughness.push(g.roughness);
+            // s is one channel replicated to RGB
+            self.d_specular
+                .push(g.specular_albedo.x + g.specular_albedo.y + g.specular_albedo.z);
+        }
         self.model.material.backward(
             &mut self.model.params,
-            &d_albedo,
-            &d_roughness,
-            &d_specular,
+            &self.d_albedo,
+            &self.d_roughness,
+            &self.d_specular,
             kl_weight,
             rho,
             &mut self.ws.material_ws,
@@ -415,5 +422,28 @@ mod tests {
             .to_string();
         assert!(err.contains("pixel 1"), "{err}");
         assert!(Trainer::new(&config(), Vec::new(), options()).is_err());
+    }
+
+    #[test]
+    #[ignore = "throughput figure: cargo test -p neus --release stage3 -- --ignored --nocapture"]
+    fn throughput_of_a_training_step() {
+        for preset in ["fast", "paper"] {
+            let config = Config::preset(preset).unwrap().stage3;
+            let mut t = Trainer::new(&config, pixels(2000), options()).unwrap();
+            t.step(&Unoccluded).unwrap();
+            let steps = 3;
+            let start = std::time::Instant::now();
+            for _ in 0..steps {
+                assert!(t.step(&Unoccluded).unwrap().loss.is_finite());
+            }
+            eprintln!(
+                "{preset}: {:.1} ms per step ({} pixels, {} lobes, {} cone samples, unoccluded) on {} threads",
+                start.elapsed().as_secs_f64() * 1e3 / steps as f64,
+                config.batch_pixels,
+                config.light_lobes,
+                config.cone_samples,
+                rayon::current_num_threads()
+            );
+        }
     }
 }
