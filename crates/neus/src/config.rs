@@ -454,4 +454,40 @@ mod tests {
         let again: Config = toml::from_str(&c.to_toml()).unwrap();
         assert_eq!(c, again);
     }
+
+    #[test]
+    fn stage3_presets_follow_the_paper_and_bad_stage3_keys_are_named() {
+        let paper = Config::preset("paper").unwrap().stage3;
+        assert_eq!((paper.iterations, paper.warmup_iterations), (40_000, 5000));
+        assert_eq!((paper.light_lobes, paper.cone_samples), (128, 32));
+        assert_eq!(
+            (paper.material.latent_dim, paper.material.brdf_hidden_width),
+            (32, 512)
+        );
+        assert!(paper.sai_on_direct && !paper.view_independent_specular_albedo);
+        assert_eq!(paper.kl_weight, 0.01);
+        let err = Config::from_toml(
+            "fast",
+            Some(("s3.toml", "[stage3]\nsai_on_directt = false\n")),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("s3.toml") && err.contains("sai_on_directt"),
+            "{err}"
+        );
+        let err = Config::from_toml("fast", Some(("s3.toml", "[stage3]\nlight_lobes = 7\n")))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("stage3.light_lobes"), "{err}");
+        let c = Config::from_toml(
+            "fast",
+            Some((
+                "s3.toml",
+                "[stage3]\nview_independent_specular_albedo = true\n",
+            )),
+        )
+        .unwrap();
+        assert!(c.stage3.view_independent_specular_albedo);
+    }
 }

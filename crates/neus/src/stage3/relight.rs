@@ -106,4 +106,45 @@ mod tests {
             .to_string();
         assert!(err.contains("sky.exr"), "{err}");
     }
+
+    #[test]
+    fn a_uniform_environment_gives_the_lambertian_irradiance() {
+        // Under a constant radiance L with no occluder the diffuse radiance of a Lambertian surface is a·L. The
+        // method's per-lobe visibility (METHOD.md §3.5) dims the lobes that straddle the horizon although the
+        // hemispherical integral has already cut them, so the closed form comes out about 13% darker (a hard cut
+        // by lobe axis gives 3% darker, signed cosines without visibility 1%); the bound below allows for that.
+        use crate::config::Config;
+        use crate::stage3::{SurfacePixel, Unoccluded};
+        let config = Config::preset("fast").unwrap().stage3;
+        let model = Stage3Model::new(&config, 4).unwrap();
+        let map = EnvMap::from_fn(64, 32, |_| [0.5, 0.5, 0.5]);
+        let lights = fit_environment(&map, 0.0, &FitOptions::default()).unwrap();
+        let pixels: Vec<SurfacePixel> = [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, -1.0, 0.0]]
+            .iter()
+            .map(|&n| SurfacePixel {
+                point: n.map(|c| 0.5 * c),
+                normal: n,
+                view_dir: n,
+                target_rgb: [0.0; 3],
+                weight: 1.0,
+            })
+            .collect();
+        let out = relight(
+            &model,
+            &pixels,
+            &lights,
+            &Unoccluded,
+            SurfaceCurve::Linear,
+            1,
+        );
+        for (i, (d, a)) in out.diffuse.iter().zip(&out.materials.albedo).enumerate() {
+            for (c, (&diffuse, &albedo)) in d.iter().zip(a).enumerate() {
+                let expected = 0.5 * albedo;
+                assert!(
+                    (0.8 * expected..expected).contains(&diffuse),
+                    "pixel {i} channel {c}: diffuse {diffuse} vs a·L = {expected}"
+                );
+            }
+        }
+    }
 }
