@@ -62,27 +62,36 @@ pub struct MaterialSamples {
     pub specular_albedo: Vec<f32>,
 }
 
-/// Buffers of one material pass, reused across steps.
+/// Buffers of one material pass, reused across steps; generic over the scalar so the gradient test runs in f64.
 #[derive(Debug, Default)]
-pub struct MaterialWorkspace {
-    points: Vec<f32>,
-    grid_out: Vec<f32>,
-    position: Vec<f32>,
-    direction: Vec<f32>,
-    specular_in: Vec<f32>,
-    latent: Vec<f32>,
-    brdf_out: Vec<f32>,
-    specular_out: Vec<f32>,
-    d_brdf_out: Vec<f32>,
-    d_latent: Vec<f32>,
-    d_specular_out: Vec<f32>,
-    d_position: Vec<f32>,
-    d_specular_in: Vec<f32>,
-    d_grid: Vec<f32>,
-    brdf_ws: MlpWorkspace<f32>,
-    decoder_ws: MlpWorkspace<f32>,
-    specular_ws: MlpWorkspace<f32>,
-    grid_ws: HashGridWorkspace<f32>,
+pub struct MaterialWorkspace<T = f32> {
+    points: Vec<T>,
+    grid_out: Vec<T>,
+    position: Vec<T>,
+    direction: Vec<T>,
+    specular_in: Vec<T>,
+    latent: Vec<T>,
+    brdf_out: Vec<T>,
+    specular_out: Vec<T>,
+    /// Decoded albedo (points × 3), roughness and specular albedo of the last forward.
+    albedo: Vec<T>,
+    roughness: Vec<T>,
+    d_brdf_out: Vec<T>,
+    d_latent: Vec<T>,
+    d_position: Vec<T>,
+    d_specular_in: Vec<T>,
+    d_grid: Vec<T>,
+    brdf_ws: MlpWorkspace<T>,
+    decoder_ws: MlpWorkspace<T>,
+    specular_ws: MlpWorkspace<T>,
+    grid_ws: HashGridWorkspace<T>,
+}
+
+/// One parameter's values, gradient and touched-row flags in scalar type T (an [`nn::param::ParamSplit`] for f32).
+struct TensorRefs<'a, T> {
+    data: &'a [T],
+    grad: &'a mut [T],
+    touched: Option<&'a mut [u8]>,
 }
 
 impl MaterialField {
@@ -221,21 +230,44 @@ impl MaterialField {
         out: &mut MaterialSamples,
         ws: &mut MaterialWorkspace,
     ) {
-        let n = points.len();
+        let data: Vec<&[f32]> = params.iter().map(|p| p.data.as_slice()).collect();
+        self.forward_generic(
+            &data,
+            points.as_flattened(),
+            reflect_dirs.as_flattened(),
+            ws,
+        );
+        out.albedo.clear();
+        out.albedo
+            .extend(ws.albedo.chunks_exact(3).map(|a| [a[0], a[1], a[2]]));
+        out.roughness.clone_from(&ws.roughness);
+        out.specular_albedo.clone_from(&ws.specular_out);
+    }
+
+    /// [`Self::forward`] on flat `n × 3` positions and directions, with the parameter values `data` (indexed as
+    /// the parameter list); the decoded materials stay in `ws`.
+    fn forward_generic<T: Real>(
+        &self,
+        data: &[&[T]],
+        points: &[T],
+        reflect_dirs: &[T],
+        ws: &mut MaterialWorkspace<T>,
+    ) {
+        let n = points.len() / 3;
         let position_dim = self.brdf.input_dim();
         ws.points.clear();
-        ws.points.extend(points.iter().flatten());
-        ws.position.resize(n * position_dim, 0.0);
+        ws.points.extend_from_slice(points);
+        ws.position.resize(n * position_dim, T::ZERO);
         match &self.position {
             PositionEncoding::Hash(grid) => {
                 let width = grid.output_dim();
-                ws.grid_out.resize(n * width, 0.0);
-                let table = &params[self.grid_param.expect("hash encoding has a table")].data;
+                ws.grid_out.resize(n * width, T::ZERO);
+                let table = data[self.grid_param.expect("hash encoding has a table")];
                 grid.forward(table, &ws.points, &mut ws.grid_out, &mut ws.grid_ws);
                 for ((row, p), g) in ws
                     .position
                     .chunks_exact_mut(position_dim)
-                    .zip(points)
+                    .zip(points.chunks_exact(3))
                     .zip(ws.grid_out.chunks_exact(width))
                 {
                     row[..RAW_DIMS].copy_from_slice(p);
@@ -246,11 +278,10 @@ impl MaterialField {
         }
         if let Some(enc) = &self.direction {
             let e = enc.output_dim();
-            let flat: &[f32] = reflect_dirs.as_flattened();
-            ws.direction.resize(n * e, 0.0);
-            enc.forward(flat, &mut ws.direction);
+            ws.direction.resize(n * e, T::ZERO);
+            enc.forward(reflect_dirs, &mut ws.direction);
             let width = position_dim + e;
-            ws.specular_in.resize(n * width, 0.0);
+            ws.specular_in.resize(n * width, T::ZERO);
             for ((row, p), d) in ws
                 .specular_in
                 .chunks_exact_mut(width)
@@ -261,54 +292,57 @@ impl MaterialField {
                 row[position_dim..].copy_from_slice(d);
             }
         }
-        ws.brdf_out.resize(n * BRDF_OUTPUTS, 0.0);
+        ws.brdf_out.resize(n * BRDF_OUTPUTS, T::ZERO);
         match &self.decoder {
             Some(decoder) => {
-                ws.latent.resize(n * decoder.input_dim(), 0.0);
+                ws.latent.resize(n * decoder.input_dim(), T::ZERO);
                 self.brdf.forward(
-                    &params[self.brdf_param].data,
+                    data[self.brdf_param],
                     &ws.position,
                     &mut ws.latent,
                     &mut ws.brdf_ws,
                 );
                 let decoder_param = self.decoder_param.expect("decoder has parameters");
                 decoder.forward(
-                    &params[decoder_param].data,
+                    data[decoder_param],
                     &ws.latent,
                     &mut ws.brdf_out,
                     &mut ws.decoder_ws,
                 );
             }
             None => self.brdf.forward(
-                &params[self.brdf_param].data,
+                data[self.brdf_param],
                 &ws.position,
                 &mut ws.brdf_out,
                 &mut ws.brdf_ws,
             ),
         }
-        ws.specular_out.resize(n, 0.0);
+        ws.specular_out.resize(n, T::ZERO);
         let specular_in = if self.direction.is_some() {
             &ws.specular_in
         } else {
             &ws.position
         };
         self.specular.forward(
-            &params[self.specular_param].data,
+            data[self.specular_param],
             specular_in,
             &mut ws.specular_out,
             &mut ws.specular_ws,
         );
-        out.albedo.clear();
-        out.roughness.clear();
+        ws.albedo.clear();
+        ws.roughness.clear();
+        let (scale, min) = (
+            T::from_f64(f64::from(ROUGHNESS_SCALE)),
+            T::from_f64(f64::from(ROUGHNESS_MIN)),
+        );
         for row in ws.brdf_out.chunks_exact(BRDF_OUTPUTS) {
-            out.albedo.push([row[0], row[1], row[2]]);
-            out.roughness.push(ROUGHNESS_SCALE * row[3] + ROUGHNESS_MIN);
+            ws.albedo.extend_from_slice(&row[..3]);
+            ws.roughness.push(scale * row[3] + min);
         }
-        out.specular_albedo.clone_from(&ws.specular_out);
     }
 
     /// The KL sparsity loss of the last forward's latent (0 without the auto-encoder, METHOD.md §3.6).
-    pub fn kl_loss(&self, rho: f64, ws: &MaterialWorkspace) -> f64 {
+    pub fn kl_loss<T: Real>(&self, rho: f64, ws: &MaterialWorkspace<T>) -> f64 {
         match self.latent_dim() {
             0 => 0.0,
             dim => kl_sparsity_loss(&ws.latent, dim, rho),
@@ -328,72 +362,103 @@ impl MaterialField {
         rho: f64,
         ws: &mut MaterialWorkspace,
     ) {
+        let mut tensors: Vec<TensorRefs<'_, f32>> = params
+            .iter_mut()
+            .map(|p| {
+                let split = p.split();
+                TensorRefs {
+                    data: split.data,
+                    grad: split.grad,
+                    touched: split.touched,
+                }
+            })
+            .collect();
+        self.backward_generic(
+            &mut tensors,
+            d_albedo.as_flattened(),
+            d_roughness,
+            d_specular,
+            kl_weight,
+            rho,
+            ws,
+        );
+    }
+
+    /// [`Self::backward`] with flat `n × 3` albedo gradients, on parameter tensors of scalar type T.
+    #[allow(clippy::too_many_arguments)]
+    fn backward_generic<T: Real>(
+        &self,
+        tensors: &mut [TensorRefs<'_, T>],
+        d_albedo: &[T],
+        d_roughness: &[T],
+        d_specular: &[T],
+        kl_weight: f64,
+        rho: f64,
+        ws: &mut MaterialWorkspace<T>,
+    ) {
         let n = d_roughness.len();
         let position_dim = self.brdf.input_dim();
         let hash = matches!(self.position, PositionEncoding::Hash(_));
+        let scale = T::from_f64(f64::from(ROUGHNESS_SCALE));
         ws.d_brdf_out.clear();
-        for (a, &r) in d_albedo.iter().zip(d_roughness) {
+        for (a, &r) in d_albedo.chunks_exact(3).zip(d_roughness) {
             ws.d_brdf_out
-                .extend_from_slice(&[a[0], a[1], a[2], ROUGHNESS_SCALE * r]);
+                .extend_from_slice(&[a[0], a[1], a[2], scale * r]);
         }
         ws.d_position
-            .resize(if hash { n * position_dim } else { 0 }, 0.0);
+            .resize(if hash { n * position_dim } else { 0 }, T::ZERO);
         let d_position = hash.then_some(ws.d_position.as_mut_slice());
         match &self.decoder {
             Some(decoder) => {
                 let dim = decoder.input_dim();
-                ws.d_latent.resize(n * dim, 0.0);
-                {
-                    let p = params[self.decoder_param.expect("decoder has parameters")].split();
-                    decoder.backward(
-                        p.data,
-                        &ws.latent,
-                        &ws.d_brdf_out,
-                        p.grad,
-                        Some(&mut ws.d_latent),
-                        &mut ws.decoder_ws,
-                    );
-                }
+                ws.d_latent.resize(n * dim, T::ZERO);
+                let t = &mut tensors[self.decoder_param.expect("decoder has parameters")];
+                decoder.backward(
+                    t.data,
+                    &ws.latent,
+                    &ws.d_brdf_out,
+                    t.grad,
+                    Some(&mut ws.d_latent),
+                    &mut ws.decoder_ws,
+                );
                 if kl_weight > 0.0 {
                     kl_sparsity_backward(&ws.latent, dim, rho, kl_weight, &mut ws.d_latent);
                 }
-                let p = params[self.brdf_param].split();
+                let t = &mut tensors[self.brdf_param];
                 self.brdf.backward(
-                    p.data,
+                    t.data,
                     &ws.position,
                     &ws.d_latent,
-                    p.grad,
+                    t.grad,
                     d_position,
                     &mut ws.brdf_ws,
                 );
             }
             None => {
-                let p = params[self.brdf_param].split();
+                let t = &mut tensors[self.brdf_param];
                 self.brdf.backward(
-                    p.data,
+                    t.data,
                     &ws.position,
                     &ws.d_brdf_out,
-                    p.grad,
+                    t.grad,
                     d_position,
                     &mut ws.brdf_ws,
                 );
             }
         }
-        ws.d_specular_out.clear();
-        ws.d_specular_out.extend_from_slice(d_specular);
         let (specular_in, specular_width) = match &self.direction {
             Some(enc) => (&ws.specular_in, position_dim + enc.output_dim()),
             None => (&ws.position, position_dim),
         };
         ws.d_specular_in
-            .resize(if hash { n * specular_width } else { 0 }, 0.0);
+            .resize(if hash { n * specular_width } else { 0 }, T::ZERO);
         {
-            let p = params[self.specular_param].split();
+            let t = &mut tensors[self.specular_param];
             self.specular.backward(
-                p.data,
+                t.data,
                 specular_in,
-                &ws.d_specular_out,
-                p.grad,
+                d_specular,
+                t.grad,
                 hash.then_some(ws.d_specular_in.as_mut_slice()),
                 &mut ws.specular_ws,
             );
@@ -401,6 +466,7 @@ impl MaterialField {
         if let PositionEncoding::Hash(grid) = &self.position {
             let width = grid.output_dim();
             ws.d_grid.clear();
+            // The grid features feed both networks: their input gradients add.
             for (a, b) in ws
                 .d_position
                 .chunks_exact(position_dim)
@@ -410,16 +476,16 @@ impl MaterialField {
                     a[RAW_DIMS..]
                         .iter()
                         .zip(&b[RAW_DIMS..RAW_DIMS + width])
-                        .map(|(x, y)| x + y),
+                        .map(|(x, y)| *x + *y),
                 );
             }
-            let table = params[self.grid_param.expect("hash encoding has a table")].split();
+            let t = &mut tensors[self.grid_param.expect("hash encoding has a table")];
             grid.backward(
-                table.data,
+                t.data,
                 &ws.points,
                 &ws.d_grid,
-                table.grad,
-                table.touched,
+                t.grad,
+                t.touched.as_deref_mut(),
                 None,
                 &mut ws.grid_ws,
             );
@@ -496,9 +562,11 @@ mod tests {
         let config = Config::preset(preset).unwrap();
         let mut material = config.stage3.material.clone();
         // Small networks keep the finite-difference test fast; the code paths are those of the preset.
-        material.brdf_hidden_width = 16;
-        material.specular_hidden_width = 16;
-        material.decoder_hidden_width = material.decoder_hidden_width.min(16);
+        material.brdf_hidden_width = 8;
+        material.specular_hidden_width = 8;
+        material.decoder_hidden_width = material.decoder_hidden_width.min(8);
+        material.latent_dim = material.latent_dim.min(6);
+        material.hash_log2_table = material.hash_log2_table.min(10);
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
         let field = MaterialField::new(
@@ -518,64 +586,119 @@ mod tests {
         (field, params)
     }
 
+    /// Σ w·output over the decoded materials plus 0.3·KL, in f64.
+    fn weighted_loss(field: &MaterialField, data: &[&[f64]], points: &[f64], dirs: &[f64]) -> f64 {
+        let mut ws = MaterialWorkspace::<f64>::default();
+        field.forward_generic(data, points, dirs, &mut ws);
+        let (wa, wr, wsp) = weights(points.len() / 3);
+        0.3 * field.kl_loss(0.05, &ws)
+            + ws.albedo.iter().zip(&wa).map(|(a, w)| a * w).sum::<f64>()
+            + ws.roughness
+                .iter()
+                .zip(&wr)
+                .map(|(a, w)| a * w)
+                .sum::<f64>()
+            + ws.specular_out
+                .iter()
+                .zip(&wsp)
+                .map(|(a, w)| a * w)
+                .sum::<f64>()
+    }
+
+    fn weights(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        (
+            (0..3 * n).map(|i| 0.7 - 0.3 * (i % 5) as f64).collect(),
+            (0..n).map(|i| 0.5 - 0.8 * (i % 3) as f64).collect(),
+            (0..n).map(|i| 0.9 - 0.6 * (i % 4) as f64).collect(),
+        )
+    }
+
     #[test]
-    fn outputs_are_in_range_and_backward_matches_finite_differences() {
-        let points = [[0.1f32, -0.3, 0.5], [-0.6, 0.2, 0.1], [0.3, 0.3, -0.7]];
-        let dirs = [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, -0.8, 0.6]];
-        let wa = [[0.7f32, -0.4, 0.2], [0.1, 0.5, -0.9], [0.3, 0.3, 0.3]];
-        let wr = [0.5f32, -1.2, 0.8];
-        let ws_ = [0.9f32, 0.4, -0.6];
+    fn backward_matches_finite_differences_in_f64() {
+        let points = [0.1, -0.3, 0.5, -0.6, 0.2, 0.1, 0.3, 0.3, -0.7];
+        let dirs = [0.0, 0.0, 1.0, 0.6, 0.0, 0.8, 0.0, -0.8, 0.6];
         for (preset, view_independent) in [("fast", false), ("fast", true), ("paper", false)] {
-            let (field, mut params) = field(preset, view_independent);
-            let loss = |params: &[Parameter]| {
-                let mut out = MaterialSamples::default();
-                let mut ws = MaterialWorkspace::default();
-                field.forward(params, &points, &dirs, &mut out, &mut ws);
-                let mut l = 0.3 * field.kl_loss(0.05, &ws);
-                for i in 0..3 {
-                    l += (0..3)
-                        .map(|c| f64::from(out.albedo[i][c] * wa[i][c]))
-                        .sum::<f64>()
-                        + f64::from(out.roughness[i] * wr[i])
-                        + f64::from(out.specular_albedo[i] * ws_[i]);
-                }
-                l
-            };
-            let mut ws = MaterialWorkspace::default();
-            let mut out = MaterialSamples::default();
-            field.forward(&params, &points, &dirs, &mut out, &mut ws);
+            let (field, params) = field(preset, view_independent);
+            let data64: Vec<Vec<f64>> = params
+                .iter()
+                .map(|p| p.data.iter().map(|&v| f64::from(v)).collect())
+                .collect();
+            let mut grads: Vec<Vec<f64>> = data64.iter().map(|d| vec![0.0; d.len()]).collect();
+            let data: Vec<&[f64]> = data64.iter().map(Vec::as_slice).collect();
+            let mut ws = MaterialWorkspace::<f64>::default();
+            field.forward_generic(&data, &points, &dirs, &mut ws);
             assert!(
-                out.roughness.iter().all(|r| (0.09..=0.99).contains(r)),
+                ws.roughness.iter().all(|r| (0.09..=0.99).contains(r)),
                 "{preset}"
             );
-            assert!(
-                out.albedo
+            let (wa, wr, wsp) = weights(3);
+            {
+                let mut tensors: Vec<TensorRefs<'_, f64>> = data64
                     .iter()
-                    .flatten()
-                    .chain(&out.specular_albedo)
-                    .all(|v| (0.0..1.0).contains(v))
-            );
-            field.backward(&mut params, &wa, &wr, &ws_, 0.3, 0.05, &mut ws);
-            for p in 0..params.len() {
-                let grad = params[p].grad.clone();
-                let biggest = (0..grad.len())
-                    .max_by(|&a, &b| grad[a].abs().total_cmp(&grad[b].abs()))
-                    .unwrap();
-                for idx in [biggest, grad.len() / 2, grad.len() - 1] {
-                    let h = 1e-2f32;
-                    let mut plus = params.clone();
-                    plus[p].data[idx] += h;
-                    let mut minus = params.clone();
-                    minus[p].data[idx] -= h;
-                    let numeric = (loss(&plus) - loss(&minus)) / (2.0 * f64::from(h));
-                    let analytic = f64::from(grad[idx]);
-                    assert!(
-                        (numeric - analytic).abs() < 2e-2 * (1.0 + analytic.abs()),
-                        "{preset} {}[{idx}]: analytic {analytic} numeric {numeric}",
-                        params[p].name
+                    .zip(grads.iter_mut())
+                    .map(|(d, g)| TensorRefs {
+                        data: d,
+                        grad: g,
+                        touched: None,
+                    })
+                    .collect();
+                field.backward_generic(&mut tensors, &wa, &wr, &wsp, 0.3, 0.05, &mut ws);
+            }
+            for (p, grad) in grads.iter().enumerate() {
+                // Check the largest few entries and some others: all of a hash table would be slow.
+                let mut order: Vec<usize> = (0..grad.len()).collect();
+                order.sort_by(|&a, &b| grad[b].abs().total_cmp(&grad[a].abs()));
+                let picked: Vec<usize> = order[..4.min(order.len())]
+                    .iter()
+                    .copied()
+                    .chain([grad.len() / 3, grad.len() - 1])
+                    .collect();
+                for &idx in &picked {
+                    let h = 1e-6 * data64[p][idx].abs().max(1.0);
+                    let eval = |delta: f64| {
+                        let mut moved = data64.clone();
+                        moved[p][idx] += delta;
+                        let refs: Vec<&[f64]> = moved.iter().map(Vec::as_slice).collect();
+                        weighted_loss(&field, &refs, &points, &dirs)
+                    };
+                    let numeric = (eval(h) - eval(-h)) / (2.0 * h);
+                    assert_grad_close(
+                        &[grad[idx]],
+                        &[numeric],
+                        1e-6,
+                        &format!("{preset} {}[{idx}]", params[p].name),
                     );
                 }
             }
+        }
+    }
+
+    #[test]
+    fn f32_forward_matches_the_generic_pass_and_stays_in_range() {
+        let (field, params) = field("fast", false);
+        let points = [[0.1f32, -0.3, 0.5], [-0.6, 0.2, 0.1]];
+        let dirs = [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8]];
+        let mut out = MaterialSamples::default();
+        let mut ws = MaterialWorkspace::default();
+        field.forward(&params, &points, &dirs, &mut out, &mut ws);
+        assert!(out.roughness.iter().all(|r| (0.09..=0.99).contains(r)));
+        assert!(
+            out.albedo
+                .iter()
+                .flatten()
+                .chain(&out.specular_albedo)
+                .all(|v| (0.0..1.0).contains(v))
+        );
+        for (i, r) in out.roughness.iter().enumerate() {
+            assert!((r - (0.9 * ws.brdf_out[4 * i + 3] + 0.09)).abs() < 1e-7);
+            assert_eq!(
+                out.albedo[i],
+                [
+                    ws.brdf_out[4 * i],
+                    ws.brdf_out[4 * i + 1],
+                    ws.brdf_out[4 * i + 2]
+                ]
+            );
         }
     }
 }
