@@ -1,7 +1,7 @@
 //! Stage 3 end to end on a synthetic problem: pixels on a sphere rendered with a known material under a known SG
 //! light by the closed-form renderer itself; training from the default initialisation must explain them.
 
-use neus::config::Config;
+use neus::config::{Config, Stage3Config};
 use neus::render::srgb::SurfaceCurve;
 use neus::sg::shade::SurfacePoint;
 use neus::sg::{Sg, V3};
@@ -81,21 +81,16 @@ fn pixels(n: usize) -> Vec<SurfacePixel> {
         .collect()
 }
 
-#[test]
-fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
-    let mut config = Config::preset("fast").unwrap().stage3;
-    // 32 lobes from the default initialisation keep the test at a few seconds; 128 lobes behave the same
-    // (aligned RMSE 0.067 / 0.042 / 0.023 after 300 steps).
-    config.iterations = 300;
-    config.light_lobes = 32;
-    config.batch_pixels = 256;
+/// Trains `config` on the sphere and returns the first step's L1, the mean L1 of the last 20 steps and the
+/// per-channel albedo RMSE after the least-squares scale alignment.
+fn train(config: &Stage3Config) -> (f64, f64, [f64; 3]) {
     let data = pixels(600);
     let options = TrainOptions {
         seed: 3,
         colour_space: ColourSpace::Linear,
     };
-    let mut trainer = Trainer::new(&config, data.clone(), options).unwrap();
-    let first = trainer.step(&Unoccluded).unwrap();
+    let mut trainer = Trainer::new(config, data.clone(), options).unwrap();
+    let first = trainer.step(&Unoccluded).unwrap().loss_rgb;
     let mut tail = Vec::new();
     for i in 1..config.iterations {
         let r = trainer.step(&Unoccluded).unwrap();
@@ -104,30 +99,53 @@ fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
         }
     }
     let last = tail.iter().sum::<f64>() / tail.len() as f64;
-    eprintln!("stage-3 sphere: L1 {:.4} → {:.4}", first.loss_rgb, last);
-    assert!(
-        last < 0.05 * first.loss_rgb,
-        "loss {} → {last}",
-        first.loss_rgb
-    );
-
+    eprintln!("stage-3 sphere: L1 {first:.4} → {last:.4}");
     // Light and albedo are only defined up to a per-channel scale (μ·a is what the diffuse term sees), so the
     // albedo is compared after the least-squares scale s_c = Σ gt·pred / Σ pred² (METHOD.md §4.1).
     let materials = trainer.model.materials(&data);
-    for c in 0..3 {
+    let rmse = [0, 1, 2].map(|c| {
         let pred: Vec<f64> = materials.albedo.iter().map(|a| f64::from(a[c])).collect();
-        let scale = pred.iter().map(|p| p * f64::from(ALBEDO[c])).sum::<f64>()
-            / pred.iter().map(|p| p * p).sum::<f64>();
-        let rmse = (pred
-            .iter()
-            .map(|p| (scale * p - f64::from(ALBEDO[c])).powi(2))
-            .sum::<f64>()
-            / pred.len() as f64)
-            .sqrt();
+        let gt = f64::from(ALBEDO[c]);
+        let scale =
+            pred.iter().map(|p| p * gt).sum::<f64>() / pred.iter().map(|p| p * p).sum::<f64>();
+        let rmse =
+            (pred.iter().map(|p| (scale * p - gt).powi(2)).sum::<f64>() / pred.len() as f64).sqrt();
         eprintln!("channel {c}: scale {scale:.3}, aligned RMSE {rmse:.4}");
+        rmse
+    });
+    (first, last, rmse)
+}
+
+#[test]
+fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
+    let mut config = Config::preset("fast").unwrap().stage3;
+    // 32 lobes from the default initialisation keep the test at a few seconds; 128 lobes behave the same
+    // (aligned RMSE 0.067 / 0.042 / 0.023 after 300 steps).
+    config.iterations = 300;
+    config.light_lobes = 32;
+    config.batch_pixels = 256;
+    let (first, last, rmse) = train(&config);
+    assert!(last < 0.05 * first, "loss {first} → {last}");
+    for c in 0..3 {
         assert!(
-            rmse < 0.12 * f64::from(ALBEDO[c]),
-            "channel {c}: aligned albedo RMSE {rmse}"
+            rmse[c] < 0.12 * f64::from(ALBEDO[c]),
+            "channel {c}: aligned albedo RMSE {}",
+            rmse[c]
+        );
+    }
+}
+
+#[test]
+#[ignore = "the full fast preset (minutes): cargo test -p neus --release --test stage3_sphere -- --ignored --nocapture"]
+fn the_full_fast_preset_explains_the_sphere() {
+    let config = Config::preset("fast").unwrap().stage3;
+    let (first, last, rmse) = train(&config);
+    assert!(last < 0.05 * first, "loss {first} → {last}");
+    for c in 0..3 {
+        assert!(
+            rmse[c] < 0.2 * f64::from(ALBEDO[c]),
+            "channel {c}: {}",
+            rmse[c]
         );
     }
 }

@@ -73,7 +73,7 @@ pub struct MaterialWorkspace<T = f32> {
     latent: Vec<T>,
     brdf_out: Vec<T>,
     specular_out: Vec<T>,
-    /// Decoded albedo (points × 3), roughness and specular albedo of the last forward.
+    /// Decoded albedo (points × 3) and roughness of the last forward; s is `specular_out`.
     albedo: Vec<T>,
     roughness: Vec<T>,
     d_brdf_out: Vec<T>,

@@ -141,8 +141,8 @@ impl Stage3Model {
         decode_lobes(self.light_raw())
     }
 
-    /// Forward pass of a batch: materials, visibility under `cones` (all ones without lights' occluders), the
-    /// indirect lobes (when `include_indirect`), and the shading of every pixel into `ws.renders`.
+    /// Forward pass of a batch: materials, the per-lobe visibility from the transport along `cones`, the indirect
+    /// lobes (when `include_indirect`), and the shading of every pixel into `ws.renders`.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn forward_batch(
         &self,
@@ -202,6 +202,23 @@ impl Stage3Model {
         renders.resize(n, PointRender::default());
         batch_of(ws, lights, sai_on_direct).render(&mut renders);
         ws.renders = renders;
+    }
+
+    /// Settings that render as training does: this model's cone samples and `sai_on_direct`, indirect light
+    /// included or not, output through `curve`.
+    pub fn render_settings(
+        &self,
+        curve: SurfaceCurve,
+        include_indirect: bool,
+        seed: u64,
+    ) -> RenderSettings {
+        RenderSettings {
+            curve,
+            cone_samples: self.config.cone_samples,
+            seed,
+            include_indirect,
+            sai_on_direct: self.config.sai_on_direct,
+        }
     }
 
     /// Materials at the given surface pixels (forward only, in chunks), e.g. for albedo/roughness maps.

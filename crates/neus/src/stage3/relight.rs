@@ -5,7 +5,7 @@ use std::path::Path;
 
 use scene::envmap::EnvMap;
 
-use super::model::{RenderSettings, RenderedPixels, Stage3Model};
+use super::model::{RenderedPixels, Stage3Model};
 use super::pixels::SurfacePixel;
 use super::transport::LightTransport;
 use crate::error::{NeusError, Result};
@@ -61,13 +61,7 @@ pub fn relight(
         pixels,
         lights,
         transport,
-        &RenderSettings {
-            curve,
-            cone_samples: model.config.cone_samples,
-            seed,
-            include_indirect: false,
-            sai_on_direct: model.config.sai_on_direct,
-        },
+        &model.render_settings(curve, false, seed),
     )
 }
 
