@@ -120,7 +120,7 @@ fn train(config: &Stage3Config) -> (f64, f64, [f64; 3]) {
 fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
     let mut config = Config::preset("fast").unwrap().stage3;
     // 32 lobes from the default initialisation keep the test at a few seconds; 128 lobes behave the same
-    // (aligned RMSE 0.067 / 0.042 / 0.023 after 300 steps).
+    // (aligned RMSE 0.050 / 0.033 / 0.017 after 300 steps).
     config.iterations = 300;
     config.light_lobes = 32;
     config.batch_pixels = 256;
@@ -138,7 +138,7 @@ fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
 #[test]
 #[ignore = "the full fast preset (minutes): cargo test -p neus --release --test stage3_sphere -- --ignored --nocapture"]
 fn the_full_fast_preset_explains_the_sphere() {
-    // Measured: L1 0.358 → 0.0018 and aligned RMSE 0.122 / 0.082 / 0.052 (17–21%): past a few hundred steps the
+    // Measured: L1 0.358 → 0.0019 and aligned RMSE 0.103 / 0.070 / 0.046 (15–18%): past a few hundred steps the
     // hash-grid albedo keeps absorbing shading the light could explain, so the error grows again.
     let config = Config::preset("fast").unwrap().stage3;
     let (first, last, rmse) = train(&config);
