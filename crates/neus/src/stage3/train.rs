@@ -427,7 +427,8 @@ mod tests {
     #[test]
     #[ignore = "throughput figure: cargo test -p neus --release stage3 -- --ignored --nocapture"]
     fn throughput_of_a_training_step() {
-        for preset in ["fast", "paper"] {
+        // Each preset twice: the first round warms the thread pool and the allocator up.
+        for preset in ["fast", "paper", "fast", "paper"] {
             let config = Config::preset(preset).unwrap().stage3;
             let mut t = Trainer::new(&config, pixels(2000), options()).unwrap();
             t.step(&Unoccluded).unwrap();
