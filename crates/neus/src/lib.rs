@@ -7,4 +7,6 @@ pub mod occupancy;
 pub mod render;
 pub mod sg;
 pub mod stage1;
+pub mod stage2;
 pub mod stencil;
+pub mod surface;

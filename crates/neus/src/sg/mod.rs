@@ -15,7 +15,7 @@ mod monte_carlo;
 pub mod product;
 pub mod shade;
 #[cfg(test)]
-mod testing;
+pub(crate) mod testing;
 pub mod vec3;
 
 pub use lobe::Sg;

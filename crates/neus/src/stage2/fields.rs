@@ -1,0 +1,504 @@
+//! The two stage-2 fields (METHOD.md §2.1), built from `nn` the way the stage-1 fields are:
+//!
+//! * visibility V(x, ω): [enc(x), γ(ω)] → ReLU MLP → 1 → sigmoid;
+//! * indirect I(x): enc(x) → ReLU MLP → 144 raw numbers, decoded into 24 SGs by `stage2::decode`.
+//!
+//! enc(x) is γ_L(x) (the paper: L = 10) or [x, multiresolution hash-grid features] (the `fast` preset). Both fields'
+//! parameters live in one list (one Adam, one checkpoint); each field remembers the indices of its parameters.
+
+use nn::{
+    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter,
+};
+use rand::{Rng, SeedableRng};
+
+use super::decode::INDIRECT_RAW;
+use crate::config::{FieldEncodingKind, Stage2Config, Stage2FieldConfig};
+use crate::error::{NeusError, Result};
+
+/// The hash grids cover [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
+const GRID_BOUND: f32 = 1.0;
+/// Raw position channels ahead of the hash-grid features.
+const RAW_DIMS: usize = 3;
+
+/// How a field encodes the position.
+#[derive(Clone, Debug)]
+enum PositionEncoding {
+    Hash { grid: HashGrid, param: usize },
+    Frequency(FrequencyEncoding),
+}
+
+/// Buffers of one field pass, reused across steps.
+#[derive(Debug, Default)]
+pub struct FieldWorkspace {
+    grid_out: Vec<f32>,
+    dir_enc: Vec<f32>,
+    mlp_in: Vec<f32>,
+    d_mlp_in: Vec<f32>,
+    d_grid: Vec<f32>,
+    mlp: MlpWorkspace<f32>,
+    grid: HashGridWorkspace<f32>,
+}
+
+impl PositionEncoding {
+    fn new(
+        config: &Stage2FieldConfig,
+        name: &str,
+        grid_lr: f32,
+        params: &mut Vec<Parameter>,
+        rng: &mut impl Rng,
+    ) -> Result<Self> {
+        let nn_err = |e: nn::NnError| NeusError::Config(format!("stage2.{name}: {e}"));
+        Ok(match config.encoding {
+            FieldEncodingKind::Frequency => PositionEncoding::Frequency(
+                FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?,
+            ),
+            FieldEncodingKind::Hash => {
+                let growth = if config.hash_levels > 1 {
+                    (config.hash_finest_resolution as f64 / config.hash_base_resolution as f64)
+                        .powf(1.0 / (config.hash_levels - 1) as f64)
+                } else {
+                    1.0
+                };
+                let grid = HashGrid::new(HashGridConfig {
+                    levels: config.hash_levels,
+                    features_per_level: config.hash_features,
+                    log2_table_size: config.hash_log2_table,
+                    base_resolution: config.hash_base_resolution,
+                    growth_factor: growth,
+                    bound: GRID_BOUND,
+                })
+                .map_err(nn_err)?;
+                params.push(Parameter::sparse_rows(
+                    format!("{name}.grid"),
+                    grid.init_table(rng),
+                    grid.tensor_views(),
+                    grid_lr,
+                    config.hash_features,
+                ));
+                PositionEncoding::Hash {
+                    grid,
+                    param: params.len() - 1,
+                }
+            }
+        })
+    }
+
+    fn output_dim(&self) -> usize {
+        match self {
+            PositionEncoding::Hash { grid, .. } => RAW_DIMS + grid.output_dim(),
+            PositionEncoding::Frequency(enc) => enc.output_dim(),
+        }
+    }
+
+    /// Writes enc(x) into the first `output_dim` columns of each `width`-wide row of `ws.mlp_in`.
+    fn forward(&self, params: &[Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
+        let n = x.len() / 3;
+        let dim = self.output_dim();
+        match self {
+            PositionEncoding::Hash { grid, param } => {
+                let g = grid.output_dim();
+                ws.grid_out.resize(n * g, 0.0);
+                grid.forward(&params[*param].data, x, &mut ws.grid_out, &mut ws.grid);
+                for ((row, p), f) in ws
+                    .mlp_in
+                    .chunks_exact_mut(width)
+                    .zip(x.chunks_exact(3))
+                    .zip(ws.grid_out.chunks_exact(g))
+                {
+                    row[..RAW_DIMS].copy_from_slice(p);
+                    row[RAW_DIMS..dim].copy_from_slice(f);
+                }
+            }
+            PositionEncoding::Frequency(enc) if width == dim => enc.forward(x, &mut ws.mlp_in),
+            PositionEncoding::Frequency(enc) => {
+                ws.grid_out.resize(n * dim, 0.0);
+                enc.forward(x, &mut ws.grid_out);
+                for (row, e) in ws
+                    .mlp_in
+                    .chunks_exact_mut(width)
+                    .zip(ws.grid_out.chunks_exact(dim))
+                {
+                    row[..dim].copy_from_slice(e);
+                }
+            }
+        }
+    }
+
+    /// Whether backward needs the MLP's input gradient (only the hash grid has parameters).
+    fn trainable(&self) -> bool {
+        matches!(self, PositionEncoding::Hash { .. })
+    }
+
+    /// Pushes the first `output_dim` columns of `ws.d_mlp_in` (rows `width` wide) into the hash table's gradient.
+    fn backward(&self, params: &mut [Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
+        let PositionEncoding::Hash { grid, param } = self else {
+            return;
+        };
+        let g = grid.output_dim();
+        let n = x.len() / 3;
+        ws.d_grid.resize(n * g, 0.0);
+        for (d, row) in ws
+            .d_grid
+            .chunks_exact_mut(g)
+            .zip(ws.d_mlp_in.chunks_exact(width))
+        {
+            d.copy_from_slice(&row[RAW_DIMS..RAW_DIMS + g]);
+        }
+        let table = params[*param].split();
+        grid.backward(
+            table.data,
+            x,
+            &ws.d_grid,
+            table.grad,
+            table.touched,
+            None,
+            &mut ws.grid,
+        );
+    }
+}
+
+/// A ReLU MLP with `config`'s hidden layers.
+fn field_mlp(
+    config: &Stage2FieldConfig,
+    name: &str,
+    input_dim: usize,
+    output_dim: usize,
+    output_activation: Activation,
+) -> Result<Mlp> {
+    let mut widths = vec![config.hidden_width; config.hidden_layers];
+    widths.push(output_dim);
+    Mlp::new(MlpConfig {
+        input_dim,
+        layer_widths: widths,
+        hidden_activation: Activation::Relu,
+        output_activation,
+        skip_layer: None,
+        weight_norm: false,
+    })
+    .map_err(|e| NeusError::Config(format!("stage2.{name}: {e}")))
+}
+
+/// Runs the MLP backward on `ws.mlp_in`, then the encoding's backward.
+fn mlp_backward(
+    mlp: &Mlp,
+    mlp_param: usize,
+    position: &PositionEncoding,
+    params: &mut [Parameter],
+    x: &[f32],
+    d_out: &[f32],
+    ws: &mut FieldWorkspace,
+) {
+    let width = mlp.input_dim();
+    let n = x.len() / 3;
+    let trainable = position.trainable();
+    ws.d_mlp_in
+        .resize(if trainable { n * width } else { 0 }, 0.0);
+    {
+        let p = params[mlp_param].split();
+        let d_in = trainable.then_some(ws.d_mlp_in.as_mut_slice());
+        mlp.backward(p.data, &ws.mlp_in, d_out, p.grad, d_in, &mut ws.mlp);
+    }
+    position.backward(params, x, width, ws);
+}
+
+/// V(x, ω) → (0, 1).
+#[derive(Clone, Debug)]
+pub struct VisibilityField {
+    position: PositionEncoding,
+    direction: FrequencyEncoding,
+    mlp: Mlp,
+    mlp_param: usize,
+}
+
+impl VisibilityField {
+    /// Builds the field and appends its parameters to `params`.
+    pub fn new(
+        config: &Stage2FieldConfig,
+        lr: f32,
+        grid_lr: f32,
+        params: &mut Vec<Parameter>,
+        rng: &mut impl Rng,
+    ) -> Result<Self> {
+        let position = PositionEncoding::new(config, "visibility", grid_lr, params, rng)?;
+        let direction = FrequencyEncoding::new(3, config.direction_levels)
+            .map_err(|e| NeusError::Config(format!("stage2.visibility: {e}")))?;
+        let input = position.output_dim() + direction.output_dim();
+        let mlp = field_mlp(config, "visibility", input, 1, Activation::Sigmoid)?;
+        let weights = mlp.init_params(MlpInit::Default, rng);
+        params.push(Parameter::dense(
+            "visibility.mlp",
+            weights,
+            mlp.tensor_views(),
+            lr,
+        ));
+        Ok(Self {
+            position,
+            direction,
+            mlp,
+            mlp_param: params.len() - 1,
+        })
+    }
+
+    /// V at `n` points `x` and directions `omega` (both `n × 3`) into `out` (`n`).
+    pub fn forward(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        omega: &[f32],
+        out: &mut [f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        let n = x.len() / 3;
+        let (p, e) = (self.position.output_dim(), self.direction.output_dim());
+        let width = p + e;
+        ws.mlp_in.resize(n * width, 0.0);
+        self.position.forward(params, x, width, ws);
+        ws.dir_enc.resize(n * e, 0.0);
+        self.direction.forward(omega, &mut ws.dir_enc);
+        for (row, d) in ws
+            .mlp_in
+            .chunks_exact_mut(width)
+            .zip(ws.dir_enc.chunks_exact(e))
+        {
+            row[p..].copy_from_slice(d);
+        }
+        self.mlp
+            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+    }
+
+    /// Accumulates parameter gradients for ∂L/∂V = `d_out` through the last [`Self::forward`] on the same `x`.
+    pub fn backward(
+        &self,
+        params: &mut [Parameter],
+        x: &[f32],
+        d_out: &[f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        mlp_backward(
+            &self.mlp,
+            self.mlp_param,
+            &self.position,
+            params,
+            x,
+            d_out,
+            ws,
+        );
+    }
+}
+
+/// I(x) → 144 raw lobe numbers.
+#[derive(Clone, Debug)]
+pub struct IndirectField {
+    position: PositionEncoding,
+    mlp: Mlp,
+    mlp_param: usize,
+}
+
+impl IndirectField {
+    /// Builds the field and appends its parameters to `params`.
+    pub fn new(
+        config: &Stage2FieldConfig,
+        lr: f32,
+        grid_lr: f32,
+        params: &mut Vec<Parameter>,
+        rng: &mut impl Rng,
+    ) -> Result<Self> {
+        let position = PositionEncoding::new(config, "indirect", grid_lr, params, rng)?;
+        let mlp = field_mlp(
+            config,
+            "indirect",
+            position.output_dim(),
+            INDIRECT_RAW,
+            Activation::None,
+        )?;
+        let weights = mlp.init_params(MlpInit::Default, rng);
+        params.push(Parameter::dense(
+            "indirect.mlp",
+            weights,
+            mlp.tensor_views(),
+            lr,
+        ));
+        Ok(Self {
+            position,
+            mlp,
+            mlp_param: params.len() - 1,
+        })
+    }
+
+    /// The raw outputs at `n` points `x` (`n × 3`) into `out` (`n × 144`).
+    pub fn forward(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        out: &mut [f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        let n = x.len() / 3;
+        let width = self.position.output_dim();
+        ws.mlp_in.resize(n * width, 0.0);
+        self.position.forward(params, x, width, ws);
+        self.mlp
+            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+    }
+
+    /// Accumulates parameter gradients for ∂L/∂raw = `d_out` through the last [`Self::forward`] on the same `x`.
+    pub fn backward(
+        &self,
+        params: &mut [Parameter],
+        x: &[f32],
+        d_out: &[f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        mlp_backward(
+            &self.mlp,
+            self.mlp_param,
+            &self.position,
+            params,
+            x,
+            d_out,
+            ws,
+        );
+    }
+}
+
+/// Everything stage 2 trains, with one parameter list (checkpoint and optimiser order).
+#[derive(Clone, Debug)]
+pub struct Stage2Fields {
+    /// V(x, ω).
+    pub visibility: VisibilityField,
+    /// I(x).
+    pub indirect: IndirectField,
+    /// All trainable values.
+    pub params: Vec<Parameter>,
+}
+
+impl Stage2Fields {
+    /// Freshly initialised fields (deterministic for `seed`).
+    pub fn new(config: &Stage2Config, seed: u64) -> Result<Self> {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+        let mut params = Vec::new();
+        let (lr, grid_lr) = (config.learning_rate, config.grid_learning_rate);
+        let visibility =
+            VisibilityField::new(&config.visibility, lr, grid_lr, &mut params, &mut rng)?;
+        let indirect = IndirectField::new(&config.indirect, lr, grid_lr, &mut params, &mut rng)?;
+        Ok(Self {
+            visibility,
+            indirect,
+            params,
+        })
+    }
+
+    /// Reads trained fields from a checkpoint written by `Stage2Trainer::save`; returns them with their step count.
+    pub fn load(config: &Stage2Config, path: &std::path::Path) -> Result<(Self, u64)> {
+        let mut fields = Self::new(config, 0)?;
+        let mut adam = nn::Adam::new(
+            nn::AdamConfig::default(),
+            nn::LrSchedule::constant(),
+            &fields.params,
+        );
+        nn::checkpoint::load(path, &mut fields.params, &mut adam).map_err(|e| {
+            NeusError::Checkpoint {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
+        })?;
+        Ok((fields, adam.step))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    /// Σ_i w_i·out_i in f64, the scalar whose parameter gradient the tests compare.
+    fn weighted(out: &[f32], w: &[f32]) -> f64 {
+        out.iter().zip(w).map(|(a, b)| *a as f64 * *b as f64).sum()
+    }
+
+    /// Central differences of `loss` with respect to a spread of entries of every parameter, against `grads`.
+    fn check_params(
+        fields: &Stage2Fields,
+        grads: &[Parameter],
+        loss: impl Fn(&[Parameter]) -> f64,
+        what: &str,
+    ) {
+        let h = 1e-2f32;
+        let mut checked = 0;
+        for (pi, p) in fields.params.iter().enumerate() {
+            let nonzero: Vec<usize> = (0..p.data.len())
+                .filter(|&i| grads[pi].grad[i] != 0.0)
+                .collect();
+            for &i in nonzero.iter().step_by((nonzero.len() / 12).max(1)) {
+                let mut plus = fields.params.clone();
+                plus[pi].data[i] += h;
+                let mut minus = fields.params.clone();
+                minus[pi].data[i] -= h;
+                let numeric = (loss(&plus) - loss(&minus)) / (2.0 * h as f64);
+                let analytic = grads[pi].grad[i] as f64;
+                assert!(
+                    (numeric - analytic).abs() < 2e-2 * (1.0 + numeric.abs()),
+                    "{what}: {}[{i}] analytic {analytic} vs numeric {numeric}",
+                    p.name
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 10, "{what}: only {checked} entries checked");
+    }
+
+    fn inputs(n: usize) -> (Vec<f32>, Vec<f32>) {
+        let x: Vec<f32> = (0..3 * n)
+            .map(|i| ((i * 7 % 13) as f32 / 13.0 - 0.5) * 1.2)
+            .collect();
+        let omega: Vec<f32> = (0..n)
+            .flat_map(|i| {
+                let a = i as f32 * 0.7;
+                [a.cos() * 0.6, a.sin() * 0.6, 0.8]
+            })
+            .collect();
+        (x, omega)
+    }
+
+    #[test]
+    fn both_presets_build_fields_of_the_documented_widths_whose_gradients_check() {
+        for preset in ["fast", "paper"] {
+            let mut config = Config::preset(preset).unwrap().stage2;
+            // Small widths keep the f32 central differences well conditioned and the test quick.
+            for f in [&mut config.visibility, &mut config.indirect] {
+                f.hidden_width = 16;
+                f.hidden_layers = 2;
+                f.hash_log2_table = 10;
+            }
+            let fields = Stage2Fields::new(&config, 4).unwrap();
+            let n = 5;
+            let (x, omega) = inputs(n);
+            let w_vis: Vec<f32> = (0..n).map(|i| 1.0 - 0.4 * i as f32).collect();
+            let w_ind: Vec<f32> = (0..n * INDIRECT_RAW)
+                .map(|i| ((i * 11 % 17) as f32 / 17.0 - 0.5) * 0.3)
+                .collect();
+            let loss = |params: &[Parameter]| {
+                let mut ws = FieldWorkspace::default();
+                let (mut v, mut r) = (vec![0.0; n], vec![0.0; n * INDIRECT_RAW]);
+                fields
+                    .visibility
+                    .forward(params, &x, &omega, &mut v, &mut ws);
+                fields.indirect.forward(params, &x, &mut r, &mut ws);
+                weighted(&v, &w_vis) + weighted(&r, &w_ind)
+            };
+            let mut grads = fields.params.clone();
+            let mut ws = FieldWorkspace::default();
+            let mut v = vec![0.0; n];
+            fields
+                .visibility
+                .forward(&grads, &x, &omega, &mut v, &mut ws);
+            assert!(v.iter().all(|&v| v > 0.0 && v < 1.0), "{v:?}");
+            fields.visibility.backward(&mut grads, &x, &w_vis, &mut ws);
+            let mut r = vec![0.0; n * INDIRECT_RAW];
+            fields.indirect.forward(&grads, &x, &mut r, &mut ws);
+            fields.indirect.backward(&mut grads, &x, &w_ind, &mut ws);
+            check_params(&fields, &grads, loss, preset);
+        }
+    }
+}

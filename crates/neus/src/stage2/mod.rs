@@ -1,0 +1,14 @@
+//! Stage 2 of Factored-NeuS: light visibility and indirect illumination distilled from the frozen stage-1 model
+//! (METHOD.md §2).
+
+pub mod decode;
+pub mod fields;
+pub mod march;
+pub mod sampler;
+pub mod targets;
+pub mod train;
+
+pub use fields::{FieldWorkspace, IndirectField, Stage2Fields, VisibilityField};
+pub use march::{MarchOutputs, march_secondary};
+pub use targets::{TargetPool, build_pool};
+pub use train::{Stage2StepRecord, Stage2Trainer};
