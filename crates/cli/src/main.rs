@@ -10,6 +10,8 @@ mod report;
 mod run_folder;
 mod run_meta;
 mod stage1_run;
+mod stage2_images;
+mod stage2_run;
 mod summary;
 mod trained;
 

@@ -19,7 +19,8 @@ pub struct Args {
     /// Which views: train, val or test.
     #[arg(long, default_value = "test")]
     pub split: String,
-    /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions.
+    /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions (and
+    /// `_visibility`, `_indirect` when the run has stage 2).
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -48,6 +49,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
+    let stage2 = crate::stage2_images::Stage2Renderer::open(&trained)?;
     for &index in &indices {
         let frame = &trained.dataset.frames[index];
         let view = render_view(
@@ -59,6 +61,9 @@ pub fn run(args: Args) -> Result<()> {
             u32::MAX,
         );
         write_view_set(&args.out, &frame.name, &view, &trained.dataset)?;
+        if let Some(stage2) = &stage2 {
+            stage2.write_view(&trained, index, &args.out, &frame.name)?;
+        }
         tracing::info!("rendered {}", frame.name);
     }
     println!("wrote {} views to {}", indices.len(), args.out.display());

@@ -21,7 +21,7 @@ pub struct Args {
     /// Run folder to create (or to continue with --resume).
     #[arg(long)]
     pub out: PathBuf,
-    /// Stage to run; only stage 1 exists so far.
+    /// Stage to run: 1, or 2 (continues the stage-1 run in --out).
     #[arg(long, default_value_t = 1)]
     pub stage: u32,
     /// Named configuration: fast (hash grid, minutes on a CPU) or paper (the original networks).
@@ -52,9 +52,20 @@ pub struct Args {
 
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
+    if args.stage == 2 {
+        return crate::stage2_run::run(&crate::stage2_run::Stage2Run {
+            root: &args.out,
+            dataset: &args.dataset,
+            iterations: args.iters,
+            resume: args.resume,
+            config: args.config.as_deref(),
+            time_budget: args.time_budget,
+            quiet,
+        });
+    }
     if args.stage != 1 {
         bail!(
-            "--stage {}: only stage 1 (surface reconstruction) is implemented so far",
+            "--stage {}: only stages 1 (surface reconstruction) and 2 (visibility and indirect light) are implemented so far",
             args.stage
         );
     }

@@ -1,0 +1,175 @@
+//! Running stage 2 in a stage-1 run folder: the target pool from the frozen stage-1 model, then the training loop
+//! with progress, `log_stage2.jsonl` and checkpoints.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use indicatif::{ProgressBar, ProgressStyle};
+use neus::config::Config;
+use neus::stage1::rays::TrainingRays;
+use neus::stage2::{Stage2StepRecord, Stage2Trainer, build_pool};
+use neus::surface::ModelProbe;
+
+use crate::dataset_args::DatasetArgs;
+use crate::run_meta::read_config;
+use crate::trained::Trained;
+
+/// Where stage 2 keeps its checkpoint inside the run folder.
+pub const CHECKPOINT: &str = "checkpoints/stage2.safetensors";
+/// The stage-2 training log inside the run folder.
+pub const LOG: &str = "log_stage2.jsonl";
+
+/// How to run stage 2.
+pub struct Stage2Run<'a> {
+    /// The stage-1 run folder to continue.
+    pub root: &'a Path,
+    /// Dataset options over the recorded ones.
+    pub dataset: &'a DatasetArgs,
+    /// Optimisation steps (overrides stage2.iterations).
+    pub iterations: Option<u64>,
+    /// Continue from the stage-2 checkpoint.
+    pub resume: bool,
+    /// A `--config` file given on the command line (refused: stage 2 uses the run's `config.toml`).
+    pub config: Option<&'a Path>,
+    /// A `--time-budget` given on the command line (refused: stage 2 runs its iteration count).
+    pub time_budget: Option<f64>,
+    /// Print nothing but errors.
+    pub quiet: bool,
+}
+
+/// The stage-2 fields of a run, if it has a stage-2 checkpoint.
+pub fn checkpoint_of(trained: &Trained) -> Option<PathBuf> {
+    let path = trained.run.path(CHECKPOINT);
+    path.is_file().then_some(path)
+}
+
+/// Opens the stage-1 run, refusing one made by another version of the program (its stage-1 model would not be
+/// the one this version's stage 2 expects), and returns it with its configuration.
+pub fn open_stage1(root: &Path, dataset: &DatasetArgs) -> Result<(Trained, Config)> {
+    let trained = Trained::open(root, dataset)?;
+    let version = env!("CARGO_PKG_VERSION");
+    if trained.meta.version != version {
+        bail!(
+            "{}: stage 1 was trained by factored-neus {}, this is {version}; retrain stage 1 with this version",
+            root.display(),
+            trained.meta.version
+        );
+    }
+    let config = read_config(&trained.run, &trained.meta)?;
+    Ok((trained, config))
+}
+
+/// `train --stage 2`: trains stage 2 in the run folder and prints what it did.
+pub fn run(options: &Stage2Run) -> Result<()> {
+    if let Some(path) = options.config {
+        bail!(
+            "--config {}: stage 2 continues the run with its own {}; edit its [stage2] section instead",
+            path.display(),
+            options.root.join(crate::run_meta::CONFIG).display()
+        );
+    }
+    if options.time_budget.is_some() {
+        bail!("--time-budget applies to stage 1 only; use --iters for stage 2");
+    }
+    let (steps, seconds, targets) = train(options)?;
+    println!(
+        "stage 2 done: {steps} steps in {seconds:.0} s after {targets:.0} s of targets; checkpoint in {}",
+        options.root.join(CHECKPOINT).display()
+    );
+    Ok(())
+}
+
+/// Trains stage 2; returns (steps, seconds of optimisation, seconds spent building targets).
+pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
+    let (trained, mut config) = open_stage1(options.root, options.dataset)?;
+    if let Some(iters) = options.iterations {
+        config.stage2.iterations = iters;
+    }
+    let stage = &config.stage2;
+    let checkpoint = trained.run.path(CHECKPOINT);
+    if checkpoint.exists() && !options.resume {
+        bail!(
+            "{} already has a stage-2 checkpoint ({}); pass --resume to continue it",
+            options.root.display(),
+            checkpoint.display()
+        );
+    }
+    let rays = TrainingRays::new(&trained.dataset, false)?;
+    let inv_s = trained.model.inv_s().value;
+    let targets_started = Instant::now();
+    let bar = progress_bar("targets", stage.pool_rays as u64, 0, options.quiet);
+    let pool = build_pool(
+        &mut ModelProbe::new(&trained.model),
+        trained.grid.as_ref(),
+        &rays,
+        stage,
+        inv_s,
+        trained.meta.seed,
+        |done, _| bar.set_position(done as u64),
+    );
+    bar.finish_and_clear();
+    let targets_seconds = targets_started.elapsed().as_secs_f64();
+    tracing::info!(
+        "stage 2: {} surface points from {} camera rays in {targets_seconds:.1} s",
+        pool.len(),
+        stage.pool_rays
+    );
+    let mut trainer = Stage2Trainer::new(stage, pool, trained.meta.seed)?;
+    if options.resume && checkpoint.exists() {
+        trainer
+            .load(&checkpoint)
+            .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
+        tracing::info!("resuming stage 2 from step {}", trainer.step_count());
+    }
+    if let Some(dir) = checkpoint.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    let mut log = trained.run.log(LOG)?;
+    let start_step = trainer.step_count();
+    let bar = progress_bar("stage 2", stage.iterations, start_step, options.quiet);
+    let started = Instant::now();
+    while trainer.step_count() < stage.iterations {
+        let record = trainer.step()?;
+        let elapsed = started.elapsed().as_secs_f64();
+        bar.set_position(record.step);
+        bar.set_message(format!(
+            "loss {:.4}  vis {:.4}  ind {:.4}",
+            record.loss, record.loss_visibility, record.loss_indirect
+        ));
+        if record.step % stage.log_every == 0 || record.step == stage.iterations {
+            log.append(&log_record(&record, elapsed))?;
+        }
+        if record.step % stage.checkpoint_every == 0 {
+            trainer.save(&checkpoint)?;
+        }
+    }
+    trainer.save(&checkpoint)?;
+    bar.finish_and_clear();
+    Ok((
+        trainer.step_count() - start_step,
+        started.elapsed().as_secs_f64(),
+        targets_seconds,
+    ))
+}
+
+fn progress_bar(what: &str, total: u64, position: u64, quiet: bool) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total).with_position(position);
+    bar.set_style(
+        ProgressStyle::with_template(&format!(
+            "{what} {{bar:30}} {{pos}}/{{len}} {{msg}} [{{elapsed_precise}} < {{eta_precise}}]"
+        ))
+        .expect("the template is valid"),
+    );
+    bar
+}
+
+fn log_record(record: &Stage2StepRecord, elapsed: f64) -> serde_json::Value {
+    let mut value = serde_json::to_value(record).expect("a step record serialises");
+    value["stage"] = 2.into();
+    value["elapsed_s"] = elapsed.into();
+    value
+}
