@@ -10,6 +10,7 @@ mod report;
 mod run_folder;
 mod run_meta;
 mod stage1_run;
+mod stage2_eval;
 mod stage2_images;
 mod stage2_run;
 mod summary;

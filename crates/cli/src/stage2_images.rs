@@ -4,9 +4,9 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use glam::DVec2;
-use neus::config::{IndirectSpace, Stage2Config};
+use neus::config::IndirectSpace;
 use neus::sg::V3;
 use neus::sg::hemisphere::{HorizonCosine, cosine_lobe_integral};
 use neus::stage2::decode::{INDIRECT_RAW, decode_lobes};
@@ -35,14 +35,10 @@ pub struct Stage2Renderer {
 impl Stage2Renderer {
     /// The run's stage-2 fields, or `None` when it has no stage-2 checkpoint.
     pub fn open(trained: &Trained) -> Result<Option<Self>> {
-        let Some(path) = crate::stage2_run::checkpoint_of(trained) else {
+        let Some((config, fields)) = crate::stage2_run::load_fields(trained)? else {
             return Ok(None);
         };
-        let config: Stage2Config =
-            crate::run_meta::read_config(&trained.run, &trained.meta)?.stage2;
-        let (fields, _) = Stage2Fields::load(&config, &path)
-            .with_context(|| format!("cannot load the stage-2 fields of {}", path.display()))?;
-        let indirect_linear = config.indirect_space == IndirectSpace::Linear
+        let indirect_linear = config.stage2.indirect_space == IndirectSpace::Linear
             || trained.dataset.colour_space == ColourSpace::Linear;
         Ok(Some(Self {
             fields,

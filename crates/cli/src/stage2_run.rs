@@ -1,14 +1,14 @@
 //! Running stage 2 in a stage-1 run folder: the target pool from the frozen stage-1 model, then the training loop
 //! with progress, `log_stage2.jsonl` and checkpoints.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use neus::config::Config;
 use neus::stage1::rays::TrainingRays;
-use neus::stage2::{Stage2StepRecord, Stage2Trainer, build_pool};
+use neus::stage2::{Stage2Fields, Stage2StepRecord, Stage2Trainer, build_pool};
 use neus::surface::ModelProbe;
 
 use crate::dataset_args::DatasetArgs;
@@ -38,10 +38,16 @@ pub struct Stage2Run<'a> {
     pub quiet: bool,
 }
 
-/// The stage-2 fields of a run, if it has a stage-2 checkpoint.
-pub fn checkpoint_of(trained: &Trained) -> Option<PathBuf> {
+/// The run's configuration and trained stage-2 fields, or `None` when it has no stage-2 checkpoint.
+pub fn load_fields(trained: &Trained) -> Result<Option<(Config, Stage2Fields)>> {
     let path = trained.run.path(CHECKPOINT);
-    path.is_file().then_some(path)
+    if !path.is_file() {
+        return Ok(None);
+    }
+    let config = read_config(&trained.run, &trained.meta)?;
+    let (fields, _) = Stage2Fields::load(&config.stage2, &path)
+        .with_context(|| format!("cannot load the stage-2 fields of {}", path.display()))?;
+    Ok(Some((config, fields)))
 }
 
 /// Opens the stage-1 run, refusing one made by another version of the program (its stage-1 model would not be

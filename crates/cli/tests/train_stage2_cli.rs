@@ -133,6 +133,18 @@ fn stage2_continues_a_stage1_run_resumes_renders_and_refuses_bad_runs() {
         assert!(lit > 0 && lit < 24 * 24, "{suffix}: {lit} lit pixels");
     }
 
+    // eval compares the learned and the marched visibility with ray casts against the ground-truth mesh.
+    let (ok, log) = run(&["eval", path(&run_dir)]);
+    assert!(ok, "{log}");
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("metrics.json")).unwrap())
+            .unwrap();
+    let vis = &metrics["visibility"];
+    assert_eq!(vis["pairs"].as_u64(), Some(100_000), "{metrics}");
+    for key in ["mae_learned", "mae_marched_targets", "occluded_fraction_gt"] {
+        let v = vis[key].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&v), "{key} = {v}");
+    }
     // A run made by another version is refused.
     let meta_path = run_dir.join("run.json");
     let mut meta: serde_json::Value =

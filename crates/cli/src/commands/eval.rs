@@ -4,7 +4,8 @@
 //!   space), over the whole image and over the mask;
 //! * mesh: Chamfer distance to a ground-truth mesh (`--gt-mesh`, or `DATA/gt/mesh.ply` as `synth` writes it),
 //!   10⁵ area-uniform samples each way, in world units and divided by the ground-truth bounding-sphere radius;
-//! * silhouettes: IoU between the rasterised mesh and each view's mask.
+//! * silhouettes: IoU between the rasterised mesh and each view's mask;
+//! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval).
 
 use std::path::PathBuf;
 
@@ -141,6 +142,10 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
                 "fraction_of_gt_radius": chamfer.normalised,
                 "gt_radius": chamfer.gt_bounding_sphere.radius,
             });
+            if let Some((config, fields)) = crate::stage2_run::load_fields(trained)? {
+                metrics["visibility"] =
+                    crate::stage2_eval::visibility_metrics(trained, &config, &fields, &gt)?;
+            }
         }
     }
     write_turntable(trained)?;

@@ -33,6 +33,8 @@ const POOL_CHUNK_RAYS: usize = 4096;
 pub struct TargetPool {
     /// Surface points.
     pub points: Vec<[f32; 3]>,
+    /// Their unit normals.
+    pub normals: Vec<[f32; 3]>,
     /// Secondary directions, `DIRECTIONS_PER_POINT` per point.
     pub dirs: Vec<[f32; 3]>,
     /// Visibility target per direction.
@@ -64,11 +66,12 @@ impl TargetPool {
         hits: &[SurfaceHit],
         rng: &mut impl rand::Rng,
     ) {
-        let offset = config.march.start_offset_widths / inv_s;
+        let offset = start_offset(config, inv_s);
         let first = self.dirs.len();
         let mut starts = Vec::with_capacity(hits.len() * DIRECTIONS_PER_POINT);
         for hit in hits {
             self.points.push(hit.point);
+            self.normals.push(hit.normal);
             sample_directions(hit.normal, DIRECTIONS_PER_POINT, rng, &mut self.dirs);
             let start = [0, 1, 2].map(|a| hit.point[a] + offset * hit.normal[a]);
             starts.extend(std::iter::repeat_n(start, DIRECTIONS_PER_POINT));
@@ -90,6 +93,11 @@ impl TargetPool {
                 .map(|c| if to_linear { c.map(srgb_to_linear) } else { *c }),
         );
     }
+}
+
+/// How far off the surface, along the normal, secondary rays start (normalised units).
+pub fn start_offset(config: &Stage2Config, inv_s: f32) -> f32 {
+    config.march.start_offset_widths / inv_s
 }
 
 /// Builds the pool from `config.pool_rays` camera rays drawn from the training images, calling `progress(done,
