@@ -43,6 +43,7 @@ pub struct Stage2StepRecord {
 /// Per-step buffers, kept between steps.
 #[derive(Default)]
 struct StepBuffers {
+    chosen: Vec<usize>,
     points: Vec<f32>,
     pair_points: Vec<f32>,
     omega: Vec<f32>,
@@ -126,10 +127,10 @@ impl Stage2Trainer {
         b.points.clear();
         b.pair_points.clear();
         b.omega.clear();
-        let mut chosen = Vec::with_capacity(count);
+        b.chosen.clear();
         for _ in 0..count {
             let i = rng.random_range(0..pool.len());
-            chosen.push(i);
+            b.chosen.push(i);
             b.points.extend_from_slice(&pool.points[i]);
             for j in 0..DIRECTIONS_PER_POINT {
                 b.pair_points.extend_from_slice(&pool.points[i]);
@@ -150,7 +151,7 @@ impl Stage2Trainer {
         b.d_visibility.resize(pairs, 0.0);
         let vis_scale = 1.0 / pairs as f64;
         for (k, (&v, d)) in b.visibility.iter().zip(&mut b.d_visibility).enumerate() {
-            let target = pool.visibility[chosen[k / DIRECTIONS_PER_POINT] * DIRECTIONS_PER_POINT
+            let target = pool.visibility[b.chosen[k / DIRECTIONS_PER_POINT] * DIRECTIONS_PER_POINT
                 + k % DIRECTIONS_PER_POINT];
             let diff = v as f64 - target as f64;
             loss_visibility += diff.abs() * vis_scale;
@@ -170,7 +171,7 @@ impl Stage2Trainer {
         b.d_raw.clear();
         b.d_raw.resize(count * INDIRECT_RAW, 0.0);
         let ind_scale = 1.0 / (pairs * CHANNELS) as f64;
-        for (p, &i) in chosen.iter().enumerate() {
+        for (p, &i) in b.chosen.iter().enumerate() {
             let raw = &b.raw[p * INDIRECT_RAW..(p + 1) * INDIRECT_RAW];
             let d_raw = &mut b.d_raw[p * INDIRECT_RAW..(p + 1) * INDIRECT_RAW];
             for j in 0..DIRECTIONS_PER_POINT {
