@@ -1,6 +1,11 @@
 //! The indirect-illumination output decoding (METHOD.md §2.1): 144 raw numbers = 24 lobes × (θ, φ, sharpness, RGB),
 //! θ = 2π·sigmoid(o₀), φ = 2π·sigmoid(o₁), ξ = (cosθ sinφ, sinθ sinφ, cosφ), λ = 30·sigmoid(o₂) + 0.1,
 //! μ = ReLU(o₃..₅); L_ind(ω) = Σ_k μ_k exp(λ_k(ω·ξ_k − 1)). Forward and backward, generic over the scalar.
+//!
+//! Initialisation (not in METHOD.md): with near-zero raw outputs every lobe decodes to θ = φ = π, the axis −z, so
+//! every upward-facing point starts with radiance ≈ e⁻³⁰ in all sampled directions and a vanishing gradient; the
+//! indirect field then never learns there. [`initial_output_bias`] sets the last layer's bias so the 24 axes start on
+//! a Fibonacci sphere (as the stage-3 light does) with a small positive amplitude.
 
 use nn::Real;
 
@@ -19,6 +24,36 @@ const SHARPNESS_SCALE: f64 = 30.0;
 const SHARPNESS_MIN: f64 = 0.1;
 /// θ and φ span [0, 2π].
 const ANGLE_SCALE: f64 = std::f64::consts::TAU;
+
+/// Amplitude of every lobe at initialisation (the ReLU passes it, so the amplitude gradient is live).
+const INITIAL_AMPLITUDE: f64 = 0.05;
+/// Keeps the initial sigmoid targets inside (0, 1) so their logits are finite.
+const LOGIT_MARGIN: f64 = 1e-3;
+
+/// The raw outputs whose lobes have Fibonacci-sphere axes, the middle sharpness (sigmoid(0)) and amplitude
+/// [`INITIAL_AMPLITUDE`]: the indirect MLP's last-layer bias at initialisation (module docs).
+pub fn initial_output_bias() -> Vec<f32> {
+    let logit = |p: f64| {
+        let p = p.clamp(LOGIT_MARGIN, 1.0 - LOGIT_MARGIN);
+        (p / (1.0 - p)).ln()
+    };
+    crate::sg::light::fibonacci_sphere(INDIRECT_LOBES)
+        .into_iter()
+        .flat_map(|axis| {
+            let theta = axis.y.atan2(axis.x).rem_euclid(ANGLE_SCALE);
+            let phi = axis.z.clamp(-1.0, 1.0).acos();
+            [
+                logit(theta / ANGLE_SCALE),
+                logit(phi / ANGLE_SCALE),
+                0.0,
+                INITIAL_AMPLITUDE,
+                INITIAL_AMPLITUDE,
+                INITIAL_AMPLITUDE,
+            ]
+            .map(|v| v as f32)
+        })
+        .collect()
+}
 
 /// One lobe from its six raw outputs.
 #[inline]
@@ -114,6 +149,22 @@ mod tests {
         assert!((lobe.axis.z + 1.0).abs() < 1e-12 && lobe.axis.x.abs() < 1e-12);
         assert!((lobe.sharpness - 15.1).abs() < 1e-12);
         assert_eq!(lobe.amplitude, V3::new(1.0, 0.0, 2.0));
+    }
+
+    #[test]
+    fn the_initial_bias_spreads_the_axes_over_the_sphere() {
+        let bias: Vec<f64> = initial_output_bias().iter().map(|&v| v as f64).collect();
+        let lobes = decode_lobes(&bias);
+        let fibonacci = crate::sg::light::fibonacci_sphere(INDIRECT_LOBES);
+        for (lobe, axis) in lobes.iter().zip(&fibonacci) {
+            // The logit margin moves the two polar lobes by at most ~2π·1e-3.
+            assert!(lobe.axis.dot(*axis) > 0.9999, "{lobe:?} vs {axis:?}");
+            assert!((lobe.amplitude.x - INITIAL_AMPLITUDE).abs() < 1e-7);
+        }
+        // Every direction now sees some radiance: the closest axis is never far.
+        for omega in crate::sg::light::fibonacci_sphere(500) {
+            assert!(indirect_radiance(&bias, omega).x > 1e-3, "{omega:?}");
+        }
     }
 
     #[test]

@@ -12,7 +12,7 @@ use nn::{
 };
 use rand::{Rng, SeedableRng};
 
-use super::decode::INDIRECT_RAW;
+use super::decode::{INDIRECT_RAW, initial_output_bias};
 use crate::config::{FieldEncodingKind, Stage2Config, Stage2FieldConfig};
 use crate::error::{NeusError, Result};
 
@@ -312,7 +312,14 @@ impl IndirectField {
             INDIRECT_RAW,
             Activation::None,
         )?;
-        let weights = mlp.init_params(MlpInit::Default, rng);
+        let mut weights = mlp.init_params(MlpInit::Default, rng);
+        let last_bias = mlp
+            .tensor_views()
+            .into_iter()
+            .rfind(|v| v.name.ends_with(".bias"))
+            .expect("an MLP has a bias per layer");
+        weights[last_bias.offset..last_bias.offset + INDIRECT_RAW]
+            .copy_from_slice(&initial_output_bias());
         params.push(Parameter::dense(
             "indirect.mlp",
             weights,

@@ -303,6 +303,14 @@ mod tests {
             .sum::<f64>()
             / 5.0;
         assert!(last < 0.7 * first, "loss {first} → {last}");
+        let indirect = |r: &[Stage2StepRecord]| {
+            r.iter().map(|r| r.loss_indirect).sum::<f64>() / r.len() as f64
+        };
+        let (first, last) = (
+            indirect(&records[..5]),
+            indirect(&records[records.len() - 5..]),
+        );
+        assert!(last < 0.8 * first, "indirect loss {first} → {last}");
 
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("stage2.safetensors");
