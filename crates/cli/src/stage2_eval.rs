@@ -4,11 +4,14 @@
 //!
 //! Points are the learned surface's (the first crossing of test-view camera rays) with the sampler's directions;
 //! the ground-truth ray starts where the march starts (the stage-2 offset along the normal) and is `length` long.
-//! Where the learned surface lies off the true one the pair measures that error too.
+//! Where the learned surface lies off the true one the pair measures that error too. The indirect SGs have no exact
+//! reference here; they are compared with the marched targets, beside the targets' mean (the error of predicting 0).
 
 use anyhow::{Result, bail};
 use glam::{DVec2, Vec3};
 use neus::config::Config;
+use neus::sg::V3;
+use neus::stage2::decode::{INDIRECT_RAW, indirect_radiance};
 use neus::stage2::sampler::DIRECTIONS_PER_POINT;
 use neus::stage2::targets::start_offset;
 use neus::stage2::{FieldWorkspace, Stage2Fields, TargetPool};
@@ -119,6 +122,26 @@ pub fn visibility_metrics(
         &mut learned,
         &mut FieldWorkspace::default(),
     );
+    let mut raw = vec![0.0; pool.len() * INDIRECT_RAW];
+    fields.indirect.forward(
+        &fields.params,
+        pool.points.as_flattened(),
+        &mut raw,
+        &mut FieldWorkspace::default(),
+    );
+    let (mut indirect_error, mut indirect_magnitude) = (0.0f64, 0.0f64);
+    for (k, (omega, target)) in pool.dirs.iter().zip(&pool.indirect).enumerate() {
+        let p = k / DIRECTIONS_PER_POINT;
+        let pred = indirect_radiance(
+            &raw[p * INDIRECT_RAW..(p + 1) * INDIRECT_RAW],
+            V3::from_array(*omega),
+        );
+        for (c, t) in pred.to_array().iter().zip(target) {
+            indirect_error += (c - t).abs() as f64;
+            indirect_magnitude += t.abs() as f64;
+        }
+    }
+    let channels = (3 * pool.dirs.len()) as f64;
     let mae = |a: &[f32]| {
         a.iter()
             .zip(&truth)
@@ -132,5 +155,7 @@ pub fn visibility_metrics(
         "mae_learned": mae(&learned),
         "mae_marched_targets": mae(&pool.visibility),
         "march": format!("{:?}", stage.march.kind).to_lowercase(),
+        "indirect_mae_learned_vs_marched": indirect_error / channels,
+        "indirect_mean_marched": indirect_magnitude / channels,
     }))
 }

@@ -141,7 +141,13 @@ fn stage2_continues_a_stage1_run_resumes_renders_and_refuses_bad_runs() {
             .unwrap();
     let vis = &metrics["visibility"];
     assert_eq!(vis["pairs"].as_u64(), Some(100_000), "{metrics}");
-    for key in ["mae_learned", "mae_marched_targets", "occluded_fraction_gt"] {
+    for key in [
+        "mae_learned",
+        "mae_marched_targets",
+        "occluded_fraction_gt",
+        "indirect_mae_learned_vs_marched",
+        "indirect_mean_marched",
+    ] {
         let v = vis[key].as_f64().unwrap();
         assert!((0.0..=1.0).contains(&v), "{key} = {v}");
     }
