@@ -189,8 +189,10 @@ pub struct Stage2Config {
     pub batch_points: usize,
     /// Camera rays drawn once to build the pool of (point, direction) targets.
     pub pool_rays: usize,
-    /// Base learning rate of the MLPs.
+    /// Base learning rate of the visibility MLP.
     pub learning_rate: f32,
+    /// Base learning rate of the indirect MLP.
+    pub indirect_learning_rate: f32,
     /// Base learning rate of the hash-grid tables.
     pub grid_learning_rate: f32,
     /// Linear warm-up steps of the learning-rate schedule.
@@ -365,6 +367,10 @@ impl Config {
             ("stage2.checkpoint_every", s.checkpoint_every as f64),
             ("stage2.log_every", s.log_every as f64),
             ("stage2.learning_rate", s.learning_rate as f64),
+            (
+                "stage2.indirect_learning_rate",
+                s.indirect_learning_rate as f64,
+            ),
             ("stage2.grid_learning_rate", s.grid_learning_rate as f64),
             ("stage2.march.length", m.length as f64),
             ("stage2.march.last_section", m.last_section as f64),

@@ -385,10 +385,21 @@ impl Stage2Fields {
     pub fn new(config: &Stage2Config, seed: u64) -> Result<Self> {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
         let mut params = Vec::new();
-        let (lr, grid_lr) = (config.learning_rate, config.grid_learning_rate);
-        let visibility =
-            VisibilityField::new(&config.visibility, lr, grid_lr, &mut params, &mut rng)?;
-        let indirect = IndirectField::new(&config.indirect, lr, grid_lr, &mut params, &mut rng)?;
+        let grid_lr = config.grid_learning_rate;
+        let visibility = VisibilityField::new(
+            &config.visibility,
+            config.learning_rate,
+            grid_lr,
+            &mut params,
+            &mut rng,
+        )?;
+        let indirect = IndirectField::new(
+            &config.indirect,
+            config.indirect_learning_rate,
+            grid_lr,
+            &mut params,
+            &mut rng,
+        )?;
         Ok(Self {
             visibility,
             indirect,

@@ -280,6 +280,8 @@ mod tests {
         c.batch_points = 32;
         c.iterations = 60;
         c.warmup_iterations = 5;
+        // Fast enough for the 60 steps of the tests to show both losses falling.
+        c.indirect_learning_rate = c.learning_rate;
         for f in [&mut c.visibility, &mut c.indirect] {
             f.hash_log2_table = 12;
             f.hidden_width = 32;
