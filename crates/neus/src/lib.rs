@@ -7,5 +7,7 @@ pub mod occupancy;
 pub mod render;
 pub mod sg;
 pub mod stage1;
+pub mod stage2;
 pub mod stage3;
 pub mod stencil;
+pub mod surface;
