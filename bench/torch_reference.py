@@ -5,6 +5,8 @@ Usage: python bench/torch_reference.py [--threads N] [--repeats R] [--json]
 Prints the same fields as `factored-neus bench nn --json` (the ceiling is torch's own sgemm and tensor copy).
 The hash grid is the usual pure-PyTorch formulation (corner indices by tensor ops, one embedding table with
 sparse gradients, SparseAdam for it and Adam for the MLP).
+The whole stage-1 training step of the `paper` preset in PyTorch (against `factored-neus bench stage1 --preset
+paper`) is bench/torch_neus_step.py.
 """
 import argparse
 import json
@@ -30,6 +32,17 @@ def median_seconds(repeats, f):
         f()
         times.append(time.perf_counter() - t)
     return statistics.median(times)
+
+
+def cpu_name():
+    """The CPU model (as `factored-neus bench` names it) with the torch version."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return f"{cpu} [torch {torch.__version__}]"
 
 
 def rate(points, flops_per_point, seconds):
@@ -192,14 +205,8 @@ def main():
     s = median_seconds(r, lambda: dst.copy_(src))
     copy = COPY_BYTES * args.threads / s / 1e9
 
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
     report = {
-        "cpu": f"{cpu} [torch {torch.__version__}]",
+        "cpu": cpu_name(),
         "threads": torch.get_num_threads(),
         "mlp": res_mlp,
         "grid": res_grid,
