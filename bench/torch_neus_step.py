@@ -3,7 +3,7 @@
 
 Usage: python bench/torch_neus_step.py [--threads N] [--repeats R] [--normals autograd|stencil|both] [--json]
 Prints, per normal variant, the same fields as `factored-neus bench stage1 --json` (one JSON object per line, with
-an extra "normals" field).
+extra "normals" and "cpu_s_per_step" fields).
 
 The networks, sampler and losses are those of the paper preset (METHOD.md §1.1–1.10): γ₆ → 8×256 Softplus(β=100)
 SDF with the skip at layer 4, weight norm and geometric init; the NeuS variance; c_vol 4×256 (weight norm) on
@@ -25,6 +25,8 @@ Normals, two ways:
 import argparse
 import json
 import math
+import statistics
+import time
 
 import torch
 
@@ -250,14 +252,16 @@ def lr_factor(step):
     return 0.5 * (1 + math.cos(math.pi * p)) * (1 - FINAL_LR_FACTOR) + FINAL_LR_FACTOR
 
 
-def make_step(model, normals, gen):
-    """One training step (sampling, forward, losses, backward, Adam) with normals by `normals`."""
+def make_step(model, normals, gen, cpu_seconds):
+    """One training step (sampling, forward, losses, backward, Adam) with normals by `normals`; appends the step's
+    process CPU seconds (all threads) to `cpu_seconds`."""
     opt = torch.optim.Adam(model.parameters(), lr=LEARNING_RATE)
     sched = torch.optim.lr_scheduler.LambdaLR(opt, lr_factor)
     counter = {"step": 0}
 
     def step():
         it = counter["step"]
+        cpu_started = time.process_time()
         o, d, target, mask, jitter = random_batch(gen)
         t = sample_depths(model.sdf, o, d, jitter)
         delta = torch.cat([t[:, 1:] - t[:, :-1], torch.full_like(t[:, :1], 2 / COARSE_SAMPLES)], -1)
@@ -302,6 +306,7 @@ def make_step(model, normals, gen):
         opt.step()
         sched.step()
         counter["step"] = it + 1
+        cpu_seconds.append(time.process_time() - cpu_started)
 
     return step
 
@@ -318,7 +323,8 @@ def main():
     for normals in variants:
         torch.manual_seed(0)
         gen = torch.Generator().manual_seed(0)
-        seconds = median_seconds(args.repeats, make_step(Stage1(), normals, gen))
+        cpu_seconds = []
+        seconds = median_seconds(args.repeats, make_step(Stage1(), normals, gen, cpu_seconds))
         rays_per_s = BATCH_RAYS / seconds
         report = {
             "cpu": cpu_name(),
@@ -331,6 +337,8 @@ def main():
             "samples_per_s": rays_per_s * SAMPLES,
             "evaluated_samples_per_s": rays_per_s * SAMPLES,
             "evaluated_per_ray": float(SAMPLES),
+            # CPU time is less sensitive than wall time to other jobs on the machine (the first step is untimed).
+            "cpu_s_per_step": statistics.median(cpu_seconds[1:]),
         }
         if args.json:
             print(json.dumps(report), flush=True)
