@@ -3,7 +3,9 @@
 
 Usage: python bench/torch_neus_step.py [--threads N] [--repeats R] [--normals autograd|stencil|both] [--json]
 Prints, per normal variant, the same fields as `factored-neus bench stage1 --json` (one JSON object per line, with
-extra "normals" and "cpu_s_per_step" fields).
+extra "normals" and "cpu_s_per_step" fields). On a machine other jobs load, run it with OMP_WAIT_POLICY=PASSIVE: by
+default torch's OpenMP threads spin at every barrier, and spinning threads whose partners are descheduled made the
+step up to several times slower and erratic there (on an idle machine the policy should not matter).
 
 The networks, sampler and losses are those of the paper preset (METHOD.md §1.1–1.10): γ₆ → 8×256 Softplus(β=100)
 SDF with the skip at layer 4, weight norm and geometric init; the NeuS variance; c_vol 4×256 (weight norm) on
