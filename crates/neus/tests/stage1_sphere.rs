@@ -95,6 +95,19 @@ fn small_config(iterations: u64) -> Config {
     Config::from_toml("fast", Some(("test overrides", &overrides))).unwrap()
 }
 
+/// The outermost radius along `dir` where the SDF turns from negative to non-negative (what a camera sees);
+/// NaN when there is none.
+fn outermost_zero_level(trainer: &Trainer, dir: [f32; 3]) -> f64 {
+    let radii: Vec<f32> = (0..=400).map(|i| i as f32 / 400.0).collect();
+    let points: Vec<[f32; 3]> = radii.iter().map(|r| dir.map(|c| c * r)).collect();
+    let sdf = trainer.model.sdf_values(&points);
+    let crossing = (1..sdf.len())
+        .rev()
+        .find(|&i| sdf[i - 1] < 0.0 && sdf[i] >= 0.0)
+        .map(|i| radii[i]);
+    f64::from(crossing.unwrap_or(f32::NAN))
+}
+
 fn options() -> TrainOptions {
     TrainOptions {
         seed: 11,
@@ -123,14 +136,7 @@ fn training_reduces_the_loss_and_finds_the_sphere() {
         [-0.577, 0.577, -0.577],
     ];
     for dir in dirs {
-        let radii: Vec<f32> = (0..=400).map(|i| i as f32 / 400.0).collect();
-        let points: Vec<[f32; 3]> = radii.iter().map(|r| dir.map(|c| c * r)).collect();
-        let sdf = trainer.model.sdf_values(&points);
-        let crossing = (1..sdf.len())
-            .rev()
-            .find(|&i| sdf[i - 1] < 0.0 && sdf[i] >= 0.0)
-            .map(|i| radii[i]);
-        let r = crossing.unwrap_or(f32::NAN) as f64;
+        let r = outermost_zero_level(&trainer, dir);
         assert!(
             (r - RADIUS).abs() < 0.04 * RADIUS,
             "zero level along {dir:?} at {r}, want {RADIUS}"
@@ -167,14 +173,7 @@ fn without_masks_the_background_field_takes_the_background_and_the_sphere_is_fou
     let late = psnr[psnr.len() - 20..].iter().sum::<f64>() / 20.0;
     assert!(late > 25.0, "whole-image batch PSNR {late} dB at the end");
     for dir in [[1.0f32, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.6, 0.8]] {
-        let radii: Vec<f32> = (0..=400).map(|i| i as f32 / 400.0).collect();
-        let points: Vec<[f32; 3]> = radii.iter().map(|r| dir.map(|c| c * r)).collect();
-        let sdf = trainer.model.sdf_values(&points);
-        let crossing = (1..sdf.len())
-            .rev()
-            .find(|&i| sdf[i - 1] < 0.0 && sdf[i] >= 0.0)
-            .map(|i| radii[i]);
-        let r = crossing.unwrap_or(f32::NAN) as f64;
+        let r = outermost_zero_level(&trainer, dir);
         assert!(
             (r - RADIUS).abs() < 0.06 * RADIUS,
             "zero level along {dir:?} at {r}, want {RADIUS}"

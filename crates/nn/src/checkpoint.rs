@@ -72,23 +72,29 @@ pub fn save(path: &Path, params: &[Parameter], adam: &Adam) -> Result<()> {
 /// The names of the tensors a checkpoint holds (parameters as `name.view`, optimiser state as `adam.*`), so a
 /// caller can tell which optional parts of a model were saved before building it.
 pub fn tensor_names(path: &Path) -> Result<Vec<String>> {
-    let bytes = std::fs::read(path).map_err(|source| NnError::Io {
+    let bytes = read_bytes(path)?;
+    let file = parse(path, &bytes)?;
+    Ok(file.names().into_iter().map(str::to_string).collect())
+}
+
+/// The whole file, or an error naming it.
+fn read_bytes(path: &Path) -> Result<Vec<u8>> {
+    std::fs::read(path).map_err(|source| NnError::Io {
         path: path.to_path_buf(),
         source,
-    })?;
-    let file = SafeTensors::deserialize(&bytes)
-        .map_err(|e| ck_err(path, format!("not a safetensors file: {e}")))?;
-    Ok(file.names().into_iter().map(str::to_string).collect())
+    })
+}
+
+/// The safetensors view of `bytes`, or an error naming `path`.
+fn parse<'a>(path: &Path, bytes: &'a [u8]) -> Result<SafeTensors<'a>> {
+    SafeTensors::deserialize(bytes)
+        .map_err(|e| ck_err(path, format!("not a safetensors file: {e}")))
 }
 
 /// Reads a checkpoint written by [`save`] into `params` and `adam`, which must have the same names and shapes.
 pub fn load(path: &Path, params: &mut [Parameter], adam: &mut Adam) -> Result<()> {
-    let bytes = std::fs::read(path).map_err(|source| NnError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let file = SafeTensors::deserialize(&bytes)
-        .map_err(|e| ck_err(path, format!("not a safetensors file: {e}")))?;
+    let bytes = read_bytes(path)?;
+    let file = parse(path, &bytes)?;
     let (_, meta) = SafeTensors::read_metadata(&bytes).map_err(|e| ck_err(path, e.to_string()))?;
     let step = meta
         .metadata()

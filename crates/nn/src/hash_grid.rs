@@ -43,6 +43,34 @@ pub struct HashGridConfig {
     pub bound: f32,
 }
 
+impl HashGridConfig {
+    /// The configuration whose levels grow geometrically from `base_resolution` to `finest_resolution` (the
+    /// Instant-NGP growth factor b = (N_max/N_min)^(1/(L−1)); 1 for a single level).
+    pub fn from_resolutions(
+        levels: usize,
+        features_per_level: usize,
+        log2_table_size: u32,
+        base_resolution: u32,
+        finest_resolution: u32,
+        bound: f32,
+    ) -> Self {
+        let growth_factor = if levels > 1 {
+            (f64::from(finest_resolution) / f64::from(base_resolution))
+                .powf(1.0 / (levels - 1) as f64)
+        } else {
+            1.0
+        };
+        Self {
+            levels,
+            features_per_level,
+            log2_table_size,
+            base_resolution,
+            growth_factor,
+            bound,
+        }
+    }
+}
+
 /// One level's place in the table.
 #[derive(Clone, Copy, Debug)]
 struct Level {

@@ -60,20 +60,14 @@ impl SdfField {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.sdf: {e}"));
         let (encoding, input_dim) = match config.encoding {
             SdfEncodingKind::Hash => {
-                let growth = if config.hash_levels > 1 {
-                    (config.hash_finest_resolution as f64 / config.hash_base_resolution as f64)
-                        .powf(1.0 / (config.hash_levels - 1) as f64)
-                } else {
-                    1.0
-                };
-                let mut grid = HashGrid::new(HashGridConfig {
-                    levels: config.hash_levels,
-                    features_per_level: config.hash_features,
-                    log2_table_size: config.hash_log2_table,
-                    base_resolution: config.hash_base_resolution,
-                    growth_factor: growth,
-                    bound: GRID_BOUND,
-                })
+                let mut grid = HashGrid::new(HashGridConfig::from_resolutions(
+                    config.hash_levels,
+                    config.hash_features,
+                    config.hash_log2_table,
+                    config.hash_base_resolution,
+                    config.hash_finest_resolution,
+                    GRID_BOUND,
+                ))
                 .map_err(nn_err)?;
                 grid.set_active_levels(config.hash_start_levels.min(config.hash_levels));
                 let dim = RAW_DIMS + grid.output_dim();

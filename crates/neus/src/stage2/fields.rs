@@ -54,20 +54,14 @@ impl PositionEncoding {
                 FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?,
             ),
             FieldEncodingKind::Hash => {
-                let growth = if config.hash_levels > 1 {
-                    (config.hash_finest_resolution as f64 / config.hash_base_resolution as f64)
-                        .powf(1.0 / (config.hash_levels - 1) as f64)
-                } else {
-                    1.0
-                };
-                let grid = HashGrid::new(HashGridConfig {
-                    levels: config.hash_levels,
-                    features_per_level: config.hash_features,
-                    log2_table_size: config.hash_log2_table,
-                    base_resolution: config.hash_base_resolution,
-                    growth_factor: growth,
-                    bound: GRID_BOUND,
-                })
+                let grid = HashGrid::new(HashGridConfig::from_resolutions(
+                    config.hash_levels,
+                    config.hash_features,
+                    config.hash_log2_table,
+                    config.hash_base_resolution,
+                    config.hash_finest_resolution,
+                    GRID_BOUND,
+                ))
                 .map_err(nn_err)?;
                 params.push(Parameter::sparse_rows(
                     format!("{name}.grid"),

@@ -108,21 +108,14 @@ impl MaterialField {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage3.material: {e}"));
         let (position, position_dim) = match config.encoding {
             SdfEncodingKind::Hash => {
-                let growth = if config.hash_levels > 1 {
-                    (f64::from(config.hash_finest_resolution)
-                        / f64::from(config.hash_base_resolution))
-                    .powf(1.0 / (config.hash_levels - 1) as f64)
-                } else {
-                    1.0
-                };
-                let grid = HashGrid::new(HashGridConfig {
-                    levels: config.hash_levels,
-                    features_per_level: config.hash_features,
-                    log2_table_size: config.hash_log2_table,
-                    base_resolution: config.hash_base_resolution,
-                    growth_factor: growth,
-                    bound: GRID_BOUND,
-                })
+                let grid = HashGrid::new(HashGridConfig::from_resolutions(
+                    config.hash_levels,
+                    config.hash_features,
+                    config.hash_log2_table,
+                    config.hash_base_resolution,
+                    config.hash_finest_resolution,
+                    GRID_BOUND,
+                ))
                 .map_err(nn_err)?;
                 let dim = RAW_DIMS + grid.output_dim();
                 (PositionEncoding::Hash(grid), dim)
