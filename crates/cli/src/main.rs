@@ -13,6 +13,9 @@ mod stage1_run;
 mod stage2_eval;
 mod stage2_images;
 mod stage2_run;
+mod stage3_images;
+mod stage3_pixels;
+mod stage3_run;
 mod summary;
 mod trained;
 
@@ -45,6 +48,8 @@ enum Command {
     Train(commands::train::Args),
     /// Render a run's views of a dataset split (colour, normal, diffuse, specular, opacity).
     Render(commands::render::Args),
+    /// Render a split's cameras with the trained materials under a new HDR environment map (needs stage 3).
+    Relight(commands::relight::Args),
     /// Write a trained run's asset files (mesh.ply and mesh.obj in world units).
     Export(commands::export::Args),
     /// Measure a run against ground truth (PSNR/SSIM, Chamfer, silhouette IoU) into metrics.json.
@@ -68,6 +73,7 @@ fn main() -> ExitCode {
         Command::Train(args) => commands::train::run(args, cli.quiet),
         Command::Render(args) => commands::render::run(args),
         Command::Eval(args) => commands::eval::run(args),
+        Command::Relight(args) => commands::relight::run(args),
         Command::Export(args) => commands::export::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),

@@ -159,7 +159,8 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
     ))
 }
 
-fn progress_bar(what: &str, total: u64, position: u64, quiet: bool) -> ProgressBar {
+/// A progress bar over `total` steps starting at `position` (hidden when `quiet`).
+pub(crate) fn progress_bar(what: &str, total: u64, position: u64, quiet: bool) -> ProgressBar {
     if quiet {
         return ProgressBar::hidden();
     }

@@ -20,7 +20,8 @@ pub struct Args {
     #[arg(long, default_value = "test")]
     pub split: String,
     /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions (and
-    /// `_visibility`, `_indirect` when the run has stage 2).
+    /// `_visibility`, `_indirect` when the run has stage 2; `_albedo`, `_roughness`, `_specular_albedo`,
+    /// `_diffuse_shading`, `_specular_shading`, `_rerender` when it has stage 3).
     #[arg(long)]
     pub out: PathBuf,
 }
@@ -50,6 +51,7 @@ pub fn run(args: Args) -> Result<()> {
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let stage2 = crate::stage2_images::Stage2Renderer::open(&trained)?;
+    let stage3 = crate::stage3_images::Stage3Renderer::open(&trained)?;
     for &index in &indices {
         let frame = &trained.dataset.frames[index];
         let view = render_view(
@@ -63,6 +65,9 @@ pub fn run(args: Args) -> Result<()> {
         write_view_set(&args.out, &frame.name, &view, &trained.dataset)?;
         if let Some(stage2) = &stage2 {
             stage2.write_view(&trained, index, &args.out, &frame.name)?;
+        }
+        if let Some(stage3) = &stage3 {
+            stage3.write_view(&trained, index, &args.out, &frame.name)?;
         }
         tracing::info!("rendered {}", frame.name);
     }

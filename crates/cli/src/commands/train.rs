@@ -21,7 +21,7 @@ pub struct Args {
     /// Run folder to create (or to continue with --resume).
     #[arg(long)]
     pub out: PathBuf,
-    /// Stage to run: 1, or 2 (continues the stage-1 run in --out).
+    /// Stage to run: 1, 2 (continues the stage-1 run in --out) or 3 (continues the stage-2 run in --out).
     #[arg(long, default_value_t = 1)]
     pub stage: u32,
     /// Named configuration: fast (hash grid, minutes on a CPU) or paper (the original networks).
@@ -69,9 +69,28 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
             quiet,
         });
     }
+    if args.stage == 3 {
+        if let Some(path) = &args.config {
+            bail!(
+                "--config {}: stage 3 continues the run with its own {}; edit its [stage3] section instead",
+                path.display(),
+                args.out.join(CONFIG).display()
+            );
+        }
+        if args.time_budget.is_some() {
+            bail!("--time-budget applies to stage 1 only; use --iters for stage 3");
+        }
+        return crate::stage3_run::run(&crate::stage3_run::Stage3Run {
+            root: &args.out,
+            dataset: &args.dataset,
+            iterations: args.iters,
+            resume: args.resume,
+            quiet,
+        });
+    }
     if args.stage != 1 {
         bail!(
-            "--stage {}: only stages 1 (surface reconstruction) and 2 (visibility and indirect light) are implemented so far",
+            "--stage {}: the stages are 1 (surface reconstruction), 2 (visibility and indirect light) and 3 (light and materials)",
             args.stage
         );
     }

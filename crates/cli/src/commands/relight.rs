@@ -1,0 +1,118 @@
+//! `factored-neus relight`: render a split's cameras with the trained materials under a new HDR environment.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use neus::sg::Sg;
+use neus::sg::fit::FitOptions;
+use neus::stage3::relight::fit_environment;
+use scene::envmap::EnvMap;
+use scene::image::write_png;
+
+use crate::commands::render::parse_split;
+use crate::dataset_args::DatasetArgs;
+use crate::stage3_images::Stage3Renderer;
+use crate::trained::Trained;
+
+/// The dataset file that names the relighting map of its relit test views (written by `synth`).
+pub const RELIGHT_TRANSFORMS: &str = "transforms_test_relight.json";
+
+/// Options of `relight`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The run folder (with stages 1 to 3).
+    pub run: PathBuf,
+    /// Lat-long HDR environment map (EXR or Radiance HDR, width = 2 × height); default: the `envmap` named by the
+    /// dataset's transforms_test_relight.json.
+    #[arg(long)]
+    pub envmap: Option<PathBuf>,
+    /// Turn the map about the up axis by this many degrees.
+    #[arg(long, default_value_t = 0.0)]
+    pub rotate: f32,
+    #[command(flatten)]
+    pub dataset: DatasetArgs,
+    /// Which cameras: train, val or test.
+    #[arg(long, default_value = "test")]
+    pub split: String,
+    /// Output folder for `<frame>.png`.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// The relighting map named by `<dataset>/transforms_test_relight.json` (relative to the dataset folder), if any.
+pub fn dataset_relight_map(dataset_root: &Path) -> Result<Option<PathBuf>> {
+    let path = dataset_root.join(RELIGHT_TRANSFORMS);
+    if !path.is_file() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("cannot read {}", path.display()))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .with_context(|| format!("{}: not valid JSON", path.display()))?;
+    Ok(json
+        .get("envmap")
+        .and_then(|v| v.as_str())
+        .map(|name| dataset_root.join(name)))
+}
+
+/// Reads a lat-long map and fits `lobes` SG lobes to it turned by `rotate` degrees; errors name the file.
+pub fn load_lights(path: &Path, rotate: f32, lobes: usize) -> Result<Vec<Sg<f32>>> {
+    let map = EnvMap::load(path)?;
+    if map.width != 2 * map.height {
+        bail!(
+            "{}: not a lat-long environment map: it is {}×{}, but the width must be twice the height",
+            path.display(),
+            map.width,
+            map.height
+        );
+    }
+    fit_environment(&map, rotate, &FitOptions::with_lobes(lobes))
+        .with_context(|| format!("cannot fit light lobes to {}", path.display()))
+}
+
+/// Runs `relight`.
+pub fn run(args: Args) -> Result<()> {
+    let split = parse_split(&args.split)?;
+    let trained = Trained::open(&args.run, &args.dataset)?;
+    let Some(renderer) = Stage3Renderer::open(&trained)? else {
+        bail!(
+            "{} has no stage-3 checkpoint ({}); run `train --stage 3 --out {}` first",
+            args.run.display(),
+            trained.run.path(crate::stage3_run::CHECKPOINT).display(),
+            args.run.display()
+        );
+    };
+    let envmap = match &args.envmap {
+        Some(path) => path.clone(),
+        None => dataset_relight_map(&trained.dataset.root)?.with_context(|| {
+            format!(
+                "no --envmap given and {} has no {RELIGHT_TRANSFORMS} naming one",
+                trained.dataset.root.display()
+            )
+        })?,
+    };
+    let lights = load_lights(&envmap, args.rotate, renderer.model.config.light_lobes)?;
+    let indices = trained.dataset.indices(split);
+    if indices.is_empty() {
+        bail!(
+            "{} has no {} frames",
+            trained.dataset.root.display(),
+            split.name()
+        );
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    for &index in &indices {
+        let frame = &trained.dataset.frames[index];
+        let image = renderer.relit_view(&trained, index, &lights);
+        write_png(&args.out.join(format!("{}.png", frame.name)), &image, None)?;
+        tracing::info!("relit {}", frame.name);
+    }
+    println!(
+        "wrote {} views lit by {} to {}",
+        indices.len(),
+        envmap.display(),
+        args.out.display()
+    );
+    Ok(())
+}

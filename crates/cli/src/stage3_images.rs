@@ -1,0 +1,149 @@
+//! The stage-3 companions of a rendered view, from the trained materials and light at the stage-1 surface:
+//! `_albedo.png` (diffuse albedo, linear, sRGB-encoded), `_roughness.png` (grey, value·255 as stored),
+//! `_specular_albedo.png` (s·F0, linear, sRGB-encoded), `_diffuse_shading.png` and `_specular_shading.png` (the
+//! diffuse and specular radiance, direct + indirect, linear, sRGB-encoded) and `_rerender.png` (the stage-3
+//! rendering equation's output, as the photos are stored). The background is black.
+
+use std::path::Path;
+
+use anyhow::Result;
+use neus::render::srgb::SurfaceCurve;
+use neus::sg::Sg;
+use neus::sg::ggx::FRESNEL_F0;
+use neus::stage2::Stage2Transport;
+use neus::stage3::Stage3Model;
+use neus::stage3::relight::relight;
+use scene::image::{ColourSpace, RgbImage, write_png};
+use scene::rays::PixelRays;
+
+use crate::images::display_image;
+use crate::stage3_pixels::ViewPixels;
+use crate::trained::Trained;
+
+/// Seed of the cone directions of the visibility (the same for every view, so images are reproducible).
+pub const RENDER_SEED: u64 = 0x5EED_C0DE;
+
+/// A run's trained stage-3 model with its light transport, ready to render.
+pub struct Stage3Renderer {
+    /// The materials and light.
+    pub model: Stage3Model,
+    /// The stage-2 fields.
+    pub transport: Stage2Transport,
+    /// Rays of every frame of the dataset.
+    pub rays: PixelRays,
+}
+
+/// The output curve of a dataset's colour space.
+pub fn curve_of(space: ColourSpace) -> SurfaceCurve {
+    match space {
+        ColourSpace::Srgb => SurfaceCurve::Srgb,
+        ColourSpace::Linear => SurfaceCurve::Linear,
+    }
+}
+
+/// A linear image from per-pixel values (clipped to [0, 1]); [`write_png`] sRGB-encodes it.
+pub fn linear_image(width: u32, height: u32, values: &[[f32; 3]]) -> RgbImage {
+    RgbImage {
+        width,
+        height,
+        data: values
+            .iter()
+            .flat_map(|c| c.map(|v| v.clamp(0.0, 1.0)))
+            .collect(),
+    }
+}
+
+impl Stage3Renderer {
+    /// The run's stage-3 model and its transport, or `None` when the run has no stage-3 checkpoint (or no stage 2).
+    pub fn open(trained: &Trained) -> Result<Option<Self>> {
+        let Some((config, fields)) = crate::stage2_run::load_fields(trained)? else {
+            return Ok(None);
+        };
+        let Some(model) = crate::stage3_run::load_model(trained, &config)? else {
+            return Ok(None);
+        };
+        Ok(Some(Self {
+            model,
+            transport: Stage2Transport::new(fields),
+            rays: PixelRays::new(&trained.dataset),
+        }))
+    }
+
+    /// Renders frame `index` at full resolution and writes the six stage-3 images `<stem>_*.png` into `dir`.
+    pub fn write_view(
+        &self,
+        trained: &Trained,
+        index: usize,
+        dir: &Path,
+        stem: &str,
+    ) -> Result<()> {
+        let view = ViewPixels::trace(trained, &self.rays, index);
+        let space = trained.dataset.colour_space;
+        let settings = self
+            .model
+            .render_settings(curve_of(space), true, RENDER_SEED);
+        let out = self.model.render(
+            &view.pixels,
+            &self.model.lights(),
+            &self.transport,
+            &settings,
+        );
+        let m = &out.materials;
+        let (w, h) = (view.width, view.height);
+        let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
+        let f0 = FRESNEL_F0 as f32;
+        let images = [
+            ("albedo", linear_image(w, h, &full(m.albedo.clone()))),
+            (
+                "roughness",
+                display_image(
+                    w,
+                    h,
+                    full(m.roughness.iter().map(|&r| [r; 3]).collect()).into_iter(),
+                ),
+            ),
+            (
+                "specular_albedo",
+                linear_image(
+                    w,
+                    h,
+                    &full(m.specular_albedo.iter().map(|&s| [s * f0; 3]).collect()),
+                ),
+            ),
+            ("diffuse_shading", linear_image(w, h, &full(out.diffuse))),
+            ("specular_shading", linear_image(w, h, &full(out.specular))),
+            (
+                "rerender",
+                match space {
+                    ColourSpace::Srgb => display_image(w, h, full(out.colour).into_iter()),
+                    ColourSpace::Linear => linear_image(w, h, &full(out.colour)),
+                },
+            ),
+        ];
+        for (suffix, image) in images {
+            write_png(&dir.join(format!("{stem}_{suffix}.png")), &image, None)?;
+        }
+        Ok(())
+    }
+}
+
+impl Stage3Renderer {
+    /// Frame `index` shaded with the trained materials under `lights` (no capture-time indirect light), as a
+    /// linear image with a black background.
+    pub fn relit_view(&self, trained: &Trained, index: usize, lights: &[Sg<f32>]) -> RgbImage {
+        let view = ViewPixels::trace(trained, &self.rays, index);
+        let out = relight(
+            &self.model,
+            &view.pixels,
+            lights,
+            &self.transport,
+            SurfaceCurve::Linear,
+            RENDER_SEED,
+        );
+        linear_image(
+            view.width,
+            view.height,
+            &view.scatter(out.colour.into_iter(), [0.0; 3]),
+        )
+    }
+}

@@ -1,0 +1,183 @@
+//! The stage-3 surface pixels of a run: camera rays traced to the frozen stage-1 surface, for training (the
+//! training views' pixels with their photo colours) and for rendering one view.
+
+use anyhow::{Result, bail};
+use neus::stage3::SurfacePixel;
+use neus::surface::surface_points;
+use rand::{RngExt, SeedableRng};
+use scene::colour::linear_to_srgb;
+use scene::dataset::Split;
+use scene::image::ColourSpace;
+use scene::rays::PixelRays;
+
+use crate::trained::Trained;
+
+/// Most training rays traced for stage 3. A run with more training pixels draws this many uniformly at random
+/// (seeded), which keeps the trace to seconds and the pixel set to ~14 MB while still covering every view.
+pub const MAX_TRAINING_RAYS: usize = 1 << 18;
+/// Rays per call of the surface tracer (bounds its memory).
+const TRACE_CHUNK: usize = 1 << 16;
+/// Mixed into the run's seed for the pixel draw.
+const PIXEL_SEED_MIX: u64 = 0x3A5F_17C3_0B2D_9E41;
+
+/// One pixel of a frame.
+#[derive(Clone, Copy)]
+struct PixelRef {
+    frame: usize,
+    x: u32,
+    y: u32,
+}
+
+/// Traces `pixels` of the run's dataset and keeps the hits, with `target_and_weight` giving each hit its photo
+/// colour and loss weight. Returns the indices (into `pixels`) of the hits and their surface pixels.
+fn trace(
+    trained: &Trained,
+    rays: &PixelRays,
+    pixels: &[PixelRef],
+    target_and_weight: impl Fn(&PixelRef) -> ([f32; 3], f32),
+) -> (Vec<usize>, Vec<SurfacePixel>) {
+    let (mut hit_index, mut out) = (Vec::new(), Vec::new());
+    let (mut origins, mut dirs) = (Vec::new(), Vec::new());
+    for (chunk_index, chunk) in pixels.chunks(TRACE_CHUNK).enumerate() {
+        origins.clear();
+        dirs.clear();
+        for p in chunk {
+            let ray = rays.ray(p.frame, p.x, p.y);
+            origins.push(ray.origin.as_vec3().to_array());
+            dirs.push(ray.direction.as_vec3().to_array());
+        }
+        let hits = surface_points(&trained.model, trained.grid.as_ref(), &origins, &dirs);
+        for (i, hit) in hits.iter().enumerate() {
+            let Some(hit) = hit else { continue };
+            let (target, weight) = target_and_weight(&chunk[i]);
+            if let Some(pixel) =
+                SurfacePixel::from_ray(hit.point, hit.normal, dirs[i], target, weight)
+            {
+                hit_index.push(chunk_index * TRACE_CHUNK + i);
+                out.push(pixel);
+            }
+        }
+    }
+    (hit_index, out)
+}
+
+/// The training pixels of stage 3: every training pixel (at most [`MAX_TRAINING_RAYS`], drawn at random beyond)
+/// whose ray hits the stage-1 surface, with its photo colour in the training colour space (sRGB values for sRGB
+/// photos, as stage 1 fits them and `stage3::TrainOptions::colour_space` expects; linear for EXR) and, with
+/// masks, the mask coverage as weight (pixels outside the mask are not traced).
+pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<SurfacePixel>> {
+    let dataset = &trained.dataset;
+    let frames = dataset.indices(Split::Train);
+    let mut sizes = Vec::with_capacity(frames.len());
+    for &f in &frames {
+        let frame = &dataset.frames[f];
+        let Some(image) = &frame.image else {
+            bail!("{}: pixels were not loaded", frame.image_path.display());
+        };
+        if use_masks && frame.mask.is_none() {
+            bail!(
+                "masks were requested but {} has none",
+                frame.image_path.display()
+            );
+        }
+        sizes.push((image.width, image.height));
+    }
+    let total: usize = sizes.iter().map(|&(w, h)| w as usize * h as usize).sum();
+    let at = |k: usize| {
+        let mut k = k;
+        for (&frame, &(w, h)) in frames.iter().zip(&sizes) {
+            let n = w as usize * h as usize;
+            if k < n {
+                return PixelRef {
+                    frame,
+                    x: (k % w as usize) as u32,
+                    y: (k / w as usize) as u32,
+                };
+            }
+            k -= n;
+        }
+        unreachable!("pixel {k} lies beyond the training pixels")
+    };
+    let mut chosen: Vec<usize> = if total <= MAX_TRAINING_RAYS {
+        (0..total).collect()
+    } else {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(trained.meta.seed ^ PIXEL_SEED_MIX);
+        (0..MAX_TRAINING_RAYS)
+            .map(|_| rng.random_range(0..total))
+            .collect()
+    };
+    chosen.sort_unstable();
+    chosen.dedup();
+    let coverage = |p: &PixelRef| {
+        let frame = &dataset.frames[p.frame];
+        let w = frame.image.as_ref().map_or(0, |i| i.width);
+        let i = (p.y * w + p.x) as usize;
+        match (&frame.mask, use_masks) {
+            (Some(mask), true) => mask.data[i],
+            _ => 1.0,
+        }
+    };
+    let pixels: Vec<PixelRef> = chosen
+        .into_iter()
+        .map(at)
+        .filter(|p| coverage(p) > 0.0)
+        .collect();
+    let encode = dataset.colour_space == ColourSpace::Srgb;
+    let rays = PixelRays::new(dataset);
+    let (_, out) = trace(trained, &rays, &pixels, |p| {
+        let frame = &dataset.frames[p.frame];
+        let image = frame.image.as_ref().expect("checked above");
+        let i = 3 * (p.y * image.width + p.x) as usize;
+        let rgb = [image.data[i], image.data[i + 1], image.data[i + 2]];
+        let target = if encode {
+            rgb.map(|v| linear_to_srgb(v).clamp(0.0, 1.0))
+        } else {
+            rgb
+        };
+        (target, coverage(p))
+    });
+    Ok(out)
+}
+
+/// The surface pixels of one view at full resolution (no photo: target 0, weight 1).
+pub struct ViewPixels {
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+    /// Row-major pixel index of each entry of `pixels`.
+    pub index: Vec<usize>,
+    /// The hit pixels.
+    pub pixels: Vec<SurfacePixel>,
+}
+
+impl ViewPixels {
+    /// Traces every pixel of frame `frame` (rays from `rays`, built once per dataset).
+    pub fn trace(trained: &Trained, rays: &PixelRays, frame: usize) -> Self {
+        let k = trained.dataset.normalized_camera(frame).intrinsics;
+        let (width, height) = (k.width, k.height);
+        let all: Vec<PixelRef> = (0..height)
+            .flat_map(|y| (0..width).map(move |x| PixelRef { frame, x, y }))
+            .collect();
+        let (index, pixels) = trace(trained, rays, &all, |_| ([0.0; 3], 1.0));
+        Self {
+            width,
+            height,
+            index,
+            pixels,
+        }
+    }
+
+    /// A full image with `values[i]` at the pixel of `pixels[i]` and `background` elsewhere.
+    pub fn scatter(
+        &self,
+        values: impl Iterator<Item = [f32; 3]>,
+        background: [f32; 3],
+    ) -> Vec<[f32; 3]> {
+        let mut image = vec![background; self.width as usize * self.height as usize];
+        for (&i, v) in self.index.iter().zip(values) {
+            image[i] = v;
+        }
+        image
+    }
+}
