@@ -13,6 +13,7 @@ mod stage1_run;
 mod stage2_eval;
 mod stage2_images;
 mod stage2_run;
+mod stage3_eval;
 mod stage3_images;
 mod stage3_pixels;
 mod stage3_run;

@@ -11,8 +11,8 @@ use neus::render::srgb::SurfaceCurve;
 use neus::sg::Sg;
 use neus::sg::ggx::FRESNEL_F0;
 use neus::stage2::Stage2Transport;
-use neus::stage3::Stage3Model;
 use neus::stage3::relight::relight;
+use neus::stage3::{RenderedPixels, Stage3Model};
 use scene::image::{ColourSpace, RgbImage, write_png};
 use scene::rays::PixelRays;
 
@@ -128,9 +128,14 @@ impl Stage3Renderer {
 }
 
 impl Stage3Renderer {
-    /// Frame `index` shaded with the trained materials under `lights` (no capture-time indirect light), as a
-    /// linear image with a black background.
-    pub fn relit_view(&self, trained: &Trained, index: usize, lights: &[Sg<f32>]) -> RgbImage {
+    /// Frame `index` shaded with the trained materials under `lights` (no capture-time indirect light): the
+    /// traced view and its per-pixel diffuse and specular radiance.
+    pub fn relit_view(
+        &self,
+        trained: &Trained,
+        index: usize,
+        lights: &[Sg<f32>],
+    ) -> (ViewPixels, RenderedPixels) {
         let view = ViewPixels::trace(trained, &self.rays, index);
         let out = relight(
             &self.model,
@@ -140,10 +145,18 @@ impl Stage3Renderer {
             SurfaceCurve::Linear,
             RENDER_SEED,
         );
-        linear_image(
-            view.width,
-            view.height,
-            &view.scatter(out.colour.into_iter(), [0.0; 3]),
-        )
+        (view, out)
     }
+}
+
+/// The linear image of a relit view with the diffuse radiance scaled per channel by `albedo_scale` (the diffuse
+/// term is linear in the albedo, so this is the rendering with a rescaled albedo): clip(s·diffuse + specular),
+/// black background.
+pub fn relit_image(view: &ViewPixels, out: &RenderedPixels, albedo_scale: [f32; 3]) -> RgbImage {
+    let colour = out
+        .diffuse
+        .iter()
+        .zip(&out.specular)
+        .map(|(d, s)| [0, 1, 2].map(|c| albedo_scale[c] * d[c] + s[c]));
+    linear_image(view.width, view.height, &view.scatter(colour, [0.0; 3]))
 }

@@ -5,7 +5,9 @@
 //! * mesh: Chamfer distance to a ground-truth mesh (`--gt-mesh`, or `DATA/gt/mesh.ply` as `synth` writes it),
 //!   10⁵ area-uniform samples each way, in world units and divided by the ground-truth bounding-sphere radius;
 //! * silhouettes: IoU between the rasterised mesh and each view's mask;
-//! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval).
+//! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval);
+//! * with a stage-3 checkpoint and `synth`'s ground-truth maps: albedo, roughness, light and relighting
+//!   (crate::stage3_eval).
 
 use std::path::PathBuf;
 
@@ -147,6 +149,11 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
                     crate::stage2_eval::visibility_metrics(trained, &config, &fields, &gt)?;
             }
         }
+    }
+    if let Some(renderer) = crate::stage3_images::Stage3Renderer::open(trained)?
+        && let Some(materials) = crate::stage3_eval::material_metrics(trained, &renderer)?
+    {
+        metrics["materials"] = materials;
     }
     write_turntable(trained)?;
     Ok(metrics)

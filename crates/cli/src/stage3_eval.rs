@@ -1,0 +1,244 @@
+//! Stage-3 metrics against the ground truth `synth` writes (docs/SYNTH.md), for `eval`'s `metrics.json`:
+//!
+//! * albedo: PSNR over the ground-truth masks of all test views together, unaligned and after one per-channel
+//!   scale (least squares and median ratio) for the whole test set, on **linear** albedo;
+//! * roughness: MSE over the masks (the BRDF parameter r, no encoding);
+//! * light: solid-angle-weighted error of the learned lat-long map against `gt/env_train.exr` after per-channel
+//!   scale alignment, linear radiance;
+//! * relighting: PSNR/SSIM of the test cameras relit under the map of `transforms_test_relight.json` against
+//!   `test_relight/`, sRGB-encoded, composited on black, with the raw albedo and with the least-squares albedo
+//!   scale applied (the diffuse radiance is linear in the albedo, so the scale multiplies it).
+//!
+//! Pixels the learned surface misses inside a mask count with zero albedo and radiance.
+
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+use eval::albedo::{albedo_metrics, roughness_mse};
+use eval::envmap::envmap_error;
+use eval::image_metrics::{ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics};
+use neus::stage3::export::light_image;
+use scene::colour::linear_to_srgb;
+use scene::dataset::Split;
+use scene::envmap::EnvMap;
+use scene::image::{RgbImage, read_image};
+use serde_json::json;
+
+use crate::commands::relight::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
+use crate::stage3_images::{Stage3Renderer, relit_image};
+use crate::stage3_pixels::ViewPixels;
+use crate::trained::Trained;
+
+/// Ground-truth mask values above this are foreground.
+const MASK_THRESHOLD: f32 = 0.5;
+
+/// The stage-3 entry of `metrics.json`, or `None` when the dataset has no `gt/test` maps.
+pub fn material_metrics(
+    trained: &Trained,
+    renderer: &Stage3Renderer,
+) -> Result<Option<serde_json::Value>> {
+    let root = &trained.dataset.root;
+    let gt = root.join("gt/test");
+    if !gt.is_dir() {
+        return Ok(None);
+    }
+    let tests = trained.dataset.indices(Split::Test);
+    let (mut albedo, mut albedo_gt, mut rough, mut rough_gt, mut mask) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut masks = Vec::with_capacity(tests.len());
+    for (k, &index) in tests.iter().enumerate() {
+        let read = |map: &str| read_sized(&gt.join(format!("{k:03}_{map}.exr")), trained, index);
+        let (a, r, m) = (read("diffuse_albedo")?, read("roughness")?, read("mask")?);
+        let view = ViewPixels::trace(trained, &renderer.rays, index);
+        let materials = renderer.model.materials(&view.pixels);
+        albedo.extend(view.scatter(materials.albedo.into_iter(), [0.0; 3]));
+        rough.extend(
+            view.scatter(materials.roughness.iter().map(|&r| [r; 3]), [0.0; 3])
+                .into_iter()
+                .map(|c| c[0]),
+        );
+        albedo_gt.extend(pixels_of(&a));
+        rough_gt.extend(a_channel(&r));
+        let view_mask: Vec<bool> = a_channel(&m).map(|v| v > MASK_THRESHOLD).collect();
+        mask.extend_from_slice(&view_mask);
+        masks.push(view_mask);
+    }
+    let report = albedo_metrics(&albedo, &albedo_gt, Some(&mask), MetricSpace::Linear)
+        .context("albedo metrics")?;
+    let mut metrics = json!({
+        "albedo": report,
+        "albedo_views": tests.len(),
+        "roughness_mse": roughness_mse(&rough, &rough_gt, Some(&mask)).context("roughness MSE")?,
+        "roughness_colour_space": "none (the BRDF roughness r)",
+    });
+    let env_gt = root.join("gt/env_train.exr");
+    if env_gt.is_file() {
+        let truth = EnvMap::load(&env_gt)?;
+        let (w, h) = (truth.width as usize, truth.height as usize);
+        let predicted = light_image(&renderer.model.lights(), w, h)?;
+        let predicted: Vec<[f32; 3]> = pixels_of(&predicted).collect();
+        let mut env = serde_json::to_value(envmap_error(
+            MetricImage::new(w, h, &predicted)?,
+            MetricImage::new(w, h, &truth.pixels)?,
+        )?)?;
+        env["colour_space"] = "linear".into();
+        env["gt"] = env_gt.display().to_string().into();
+        metrics["envmap"] = env;
+    }
+    if let Some(map) = dataset_relight_map(root)? {
+        let scale = report.least_squares_scale.map(|s| s as f32);
+        metrics["relit"] = relit_metrics(trained, renderer, &map, &tests, &masks, scale)?;
+    }
+    Ok(Some(metrics))
+}
+
+/// PSNR/SSIM of the relit test views against `test_relight/`, raw and with `scale` on the albedo.
+fn relit_metrics(
+    trained: &Trained,
+    renderer: &Stage3Renderer,
+    map: &Path,
+    tests: &[usize],
+    masks: &[Vec<bool>],
+    scale: [f32; 3],
+) -> Result<serde_json::Value> {
+    let root = &trained.dataset.root;
+    let lights = load_lights(map, 0.0, renderer.model.config.light_lobes)?;
+    let names = relit_frame_paths(&root.join(RELIGHT_TRANSFORMS))?;
+    if names.len() != tests.len() {
+        bail!(
+            "{}: {} frames, but the dataset has {} test views",
+            root.join(RELIGHT_TRANSFORMS).display(),
+            names.len(),
+            tests.len()
+        );
+    }
+    let mut views = Vec::new();
+    let mut sums = [0.0f64; 4];
+    for ((&index, name), mask) in tests.iter().zip(&names).zip(masks) {
+        let truth_path = relit_image_path(root, name, trained, index)?;
+        let decoded = read_image(&truth_path)?;
+        let truth = composite_on_black(&decoded.rgb, decoded.alpha.as_ref().map(|m| &m.data[..]));
+        let (view, out) = renderer.relit_view(trained, index, &lights);
+        let (w, h) = (view.width as usize, view.height as usize);
+        if decoded.rgb.width as usize != w || decoded.rgb.height as usize != h {
+            bail!(
+                "{}: {}×{}, but the view renders at {w}×{h}",
+                truth_path.display(),
+                decoded.rgb.width,
+                decoded.rgb.height
+            );
+        }
+        let mut entry = json!({ "name": name });
+        for (i, (key, s)) in [("raw", [1.0; 3]), ("albedo_aligned", scale)]
+            .into_iter()
+            .enumerate()
+        {
+            let predicted: Vec<[f32; 3]> = pixels_of(&relit_image(&view, &out, s))
+                .map(|c| c.map(encode))
+                .collect();
+            let m = image_metrics(
+                MetricImage::new(w, h, &predicted)?,
+                MetricImage::new(w, h, &truth)?,
+                Some(mask),
+                MetricSpace::Srgb,
+            )?;
+            sums[2 * i] += m.psnr;
+            sums[2 * i + 1] += m.ssim;
+            entry[key] = serde_json::to_value(m)?;
+        }
+        views.push(entry);
+    }
+    let n = views.len().max(1) as f64;
+    Ok(json!({
+        "colour_space": "srgb",
+        "envmap": map.display().to_string(),
+        "albedo_scale": scale,
+        "views": views,
+        "mean_psnr": sums[0] / n,
+        "mean_ssim": sums[1] / n,
+        "mean_psnr_albedo_aligned": sums[2] / n,
+        "mean_ssim_albedo_aligned": sums[3] / n,
+    }))
+}
+
+/// The `file_path` of every frame of a NeRF-style transforms file.
+fn relit_frame_paths(path: &Path) -> Result<Vec<String>> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let json: serde_json::Value = serde_json::from_str(&text)
+        .with_context(|| format!("{}: not valid JSON", path.display()))?;
+    json["frames"]
+        .as_array()
+        .with_context(|| format!("{}: no `frames` list", path.display()))?
+        .iter()
+        .map(|f| {
+            f["file_path"]
+                .as_str()
+                .map(str::to_owned)
+                .with_context(|| format!("{}: a frame without `file_path`", path.display()))
+        })
+        .collect()
+}
+
+/// The relit ground-truth image of `file_path` (no extension), with the extension of the test photo when that
+/// file exists, else the first of PNG and EXR that does.
+fn relit_image_path(
+    root: &Path,
+    file_path: &str,
+    trained: &Trained,
+    index: usize,
+) -> Result<std::path::PathBuf> {
+    let stem = root.join(file_path);
+    let own = trained.dataset.frames[index]
+        .image_path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("png")
+        .to_owned();
+    [own.as_str(), "png", "exr"]
+        .iter()
+        .map(|ext| stem.with_extension(ext))
+        .find(|p| p.is_file())
+        .with_context(|| format!("{}: no relit image (.png or .exr)", stem.display()))
+}
+
+/// Reads a ground-truth map and checks it has the size of test frame `index`.
+fn read_sized(path: &Path, trained: &Trained, index: usize) -> Result<RgbImage> {
+    let image = read_image(path)?.rgb;
+    let k = trained.dataset.normalized_camera(index).intrinsics;
+    if (image.width, image.height) != (k.width, k.height) {
+        bail!(
+            "{}: {}×{}, but the test view is {}×{}",
+            path.display(),
+            image.width,
+            image.height,
+            k.width,
+            k.height
+        );
+    }
+    Ok(image)
+}
+
+fn pixels_of(image: &RgbImage) -> impl Iterator<Item = [f32; 3]> + '_ {
+    image.data.chunks_exact(3).map(|c| [c[0], c[1], c[2]])
+}
+
+/// The first channel of each pixel (single-channel maps repeat their value in R, G, B).
+fn a_channel(image: &RgbImage) -> impl Iterator<Item = f32> + '_ {
+    image.data.chunks_exact(3).map(|c| c[0])
+}
+
+/// sRGB-encoded values of `rgb` multiplied by its coverage (the relit renders have a black background).
+fn composite_on_black(rgb: &RgbImage, alpha: Option<&[f32]>) -> Vec<[f32; 3]> {
+    pixels_of(rgb)
+        .enumerate()
+        .map(|(i, c)| {
+            let a = alpha.map_or(1.0, |a| a[i]);
+            c.map(|v| encode(v * a))
+        })
+        .collect()
+}
+
+fn encode(v: f32) -> f32 {
+    linear_to_srgb(v.clamp(0.0, 1.0)).clamp(0.0, 1.0)
+}
