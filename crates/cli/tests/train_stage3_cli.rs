@@ -1,0 +1,233 @@
+//! Stages 1 → 2 → 3 end to end on a tiny rendered scene: `train --stage 3`, the stage-3 render images, `relight`
+//! (and its refusal of a bad map) and the stage-3 entries of `eval`.
+
+use std::path::Path;
+use std::process::Command;
+
+fn run(args: &[&str]) -> (bool, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_factored-neus"))
+        .arg("--quiet")
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        ),
+    )
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+const RESOLUTION: u32 = 24;
+
+#[test]
+fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("data");
+    let (ok, log) = run(&[
+        "synth",
+        "--preset",
+        "glossy-sphere-blob",
+        "--views",
+        "4",
+        "--test-views",
+        "1",
+        "--resolution",
+        &RESOLUTION.to_string(),
+        "--spp",
+        "2",
+        "--out",
+        path(&data),
+    ]);
+    assert!(ok, "{log}");
+    let config = dir.path().join("small.toml");
+    std::fs::write(
+        &config,
+        "[stage1]\nbatch_rays = 64\ncheckpoint_every = 2\nvalidate_every = 0\nlog_every = 1\neikonal_random_points = 16\n\
+         [stage1.sdf]\nhash_levels = 4\nhash_log2_table = 12\nhash_finest_resolution = 64\n\
+         [stage1.sampler]\ncoarse_samples = 16\noccupancy_resolution = 16\noccupancy_update_every = 1\n\
+         [stage2]\npool_rays = 1024\nbatch_points = 32\ncheckpoint_every = 2\nlog_every = 1\n\
+         [stage2.visibility]\nhash_log2_table = 10\nhidden_width = 16\n\
+         [stage2.indirect]\nhash_log2_table = 10\nhidden_width = 16\n\
+         [stage3]\nbatch_pixels = 64\nlight_lobes = 16\ncone_samples = 2\nwarmup_iterations = 1\ncheckpoint_every = 2\nlog_every = 1\n\
+         [stage3.material]\nhash_levels = 4\nhash_log2_table = 10\nhash_finest_resolution = 64\nbrdf_hidden_width = 16\nspecular_hidden_width = 16\n",
+    )
+    .unwrap();
+    let run_dir = dir.path().join("run");
+    let train = |stage: &str, extra: &[&str]| {
+        run(&[
+            &["train", "--stage", stage, "--out", path(&run_dir)][..],
+            extra,
+        ]
+        .concat())
+    };
+    let (ok, log) = run(&[
+        "train",
+        "--data",
+        path(&data),
+        "--out",
+        path(&run_dir),
+        "--config",
+        path(&config),
+        "--mesh-resolution",
+        "16",
+        "--iters",
+        "4",
+    ]);
+    assert!(ok, "{log}");
+    // Stage 3 refuses a run without stage 2, naming the missing checkpoint.
+    let (ok, log) = train("3", &["--iters", "4"]);
+    assert!(
+        !ok && log.contains("no stage-2 checkpoint") && log.contains("stage2.safetensors"),
+        "{log}"
+    );
+    let (ok, log) = train("2", &["--iters", "2"]);
+    assert!(ok, "{log}");
+    let (ok, log) = train("3", &["--iters", "4"]);
+    assert!(ok, "{log}");
+    assert!(run_dir.join("checkpoints/stage3.safetensors").is_file());
+    let log_lines = |p: &Path| std::fs::read_to_string(p).unwrap().lines().count();
+    assert_eq!(log_lines(&run_dir.join("log_stage3.jsonl")), 4);
+    let (ok, log) = train("3", &["--iters", "4"]);
+    assert!(!ok && log.contains("--resume"), "{log}");
+    let (ok, log) = train("3", &["--resume", "--iters", "6"]);
+    assert!(ok, "{log}");
+    let records: Vec<serde_json::Value> = std::fs::read_to_string(run_dir.join("log_stage3.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(records.len(), 6);
+    assert_eq!(records[5]["stage"], 3);
+    assert_eq!(records[5]["step"], 6);
+    assert!(records[5]["loss"].as_f64().unwrap() > 0.0);
+
+    let env = image::open(run_dir.join("envmap.exr"))
+        .unwrap()
+        .into_rgb32f();
+    assert_eq!(env.dimensions(), (512, 256));
+    assert!(
+        env.pixels()
+            .all(|p| p.0.iter().all(|v| v.is_finite() && *v >= 0.0))
+    );
+    let lobes: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("envmap_lobes.json")).unwrap())
+            .unwrap();
+    assert_eq!(lobes["lobes"].as_array().unwrap().len(), 16);
+
+    let renders = dir.path().join("renders");
+    let (ok, log) = run(&["render", path(&run_dir), "--out", path(&renders)]);
+    assert!(ok, "{log}");
+    for suffix in [
+        "albedo",
+        "roughness",
+        "specular_albedo",
+        "diffuse_shading",
+        "specular_shading",
+        "rerender",
+    ] {
+        let image = image::open(renders.join(format!("r_0_{suffix}.png")))
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(image.dimensions(), (RESOLUTION, RESOLUTION), "{suffix}");
+        // The object covers some pixels and the background stays black.
+        let black = image.pixels().filter(|p| p.0 == [0, 0, 0]).count();
+        assert!(black > 0, "{suffix}: no background");
+    }
+    // Roughness lies in [0.09, 0.99]: every surface pixel is a grey of at least 0.09·255.
+    let roughness = image::open(renders.join("r_0_roughness.png"))
+        .unwrap()
+        .to_rgb8();
+    let lit: Vec<u8> = roughness
+        .pixels()
+        .filter(|p| p.0 != [0, 0, 0])
+        .map(|p| p.0[0])
+        .collect();
+    assert!(!lit.is_empty() && lit.iter().all(|&v| v >= 22), "{lit:?}");
+
+    // relight: under the dataset's relighting map (named by transforms_test_relight.json), and refusals.
+    let relit = dir.path().join("relit");
+    let (ok, log) = run(&["relight", path(&run_dir), "--out", path(&relit)]);
+    assert!(ok, "{log}");
+    let image = image::open(relit.join("r_0.png")).unwrap().to_rgb8();
+    assert_eq!(image.dimensions(), (RESOLUTION, RESOLUTION));
+    assert!(image.pixels().any(|p| p.0 != [0, 0, 0]));
+    let (ok, log) = run(&[
+        "relight",
+        path(&run_dir),
+        "--envmap",
+        path(&data.join("gt/env_relight.exr")),
+        "--rotate",
+        "90",
+        "--out",
+        path(&dir.path().join("turned")),
+    ]);
+    assert!(ok, "{log}");
+    let turned = image::open(dir.path().join("turned/r_0.png"))
+        .unwrap()
+        .to_rgb8();
+    assert_ne!(
+        turned.as_raw(),
+        image.as_raw(),
+        "turning the light changes the view"
+    );
+    let bad = dir.path().join("bad.exr");
+    std::fs::write(&bad, b"not an image").unwrap();
+    let square = dir.path().join("square.exr");
+    image::Rgb32FImage::from_pixel(8, 8, image::Rgb([1.0, 1.0, 1.0]))
+        .save(&square)
+        .unwrap();
+    for (map, what) in [(&bad, "bad.exr"), (&square, "width must be twice")] {
+        let out = dir.path().join("never");
+        let (ok, log) = run(&[
+            "relight",
+            path(&run_dir),
+            "--envmap",
+            path(map),
+            "--out",
+            path(&out),
+        ]);
+        assert!(
+            !ok && log.contains(what) && log.contains(path(map)),
+            "{log}"
+        );
+        assert!(!out.exists(), "nothing is written for a bad map");
+    }
+
+    let (ok, log) = run(&["eval", path(&run_dir)]);
+    assert!(ok, "{log}");
+    let metrics: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("metrics.json")).unwrap())
+            .unwrap();
+    let m = &metrics["materials"];
+    assert_eq!(m["albedo"]["colour_space"], "linear", "{metrics}");
+    assert_eq!(m["relit"]["colour_space"], "srgb", "{metrics}");
+    for value in [
+        &m["albedo"]["psnr_unaligned"],
+        &m["albedo"]["psnr_least_squares"],
+        &m["albedo"]["psnr_median_ratio"],
+        &m["roughness_mse"],
+        &m["envmap"]["mse_aligned"],
+        &m["envmap"]["psnr_aligned"],
+        &m["relit"]["mean_psnr"],
+        &m["relit"]["mean_ssim"],
+        &m["relit"]["mean_psnr_albedo_aligned"],
+    ] {
+        let v = value.as_f64().unwrap_or(f64::NAN);
+        assert!(v.is_finite(), "{value} in {m}");
+    }
+    // Least-squares alignment minimises the error it scores, so it cannot lose to the raw albedo.
+    assert!(
+        m["albedo"]["psnr_least_squares"].as_f64().unwrap()
+            >= m["albedo"]["psnr_unaligned"].as_f64().unwrap() - 1e-9,
+        "{m}"
+    );
+    let roughness = m["roughness_mse"].as_f64().unwrap();
+    assert!((0.0..1.0).contains(&roughness), "{roughness}");
+}
