@@ -113,7 +113,8 @@ fn relit_metrics(
         );
     }
     let mut views = Vec::new();
-    let mut sums = [0.0f64; 4];
+    // PSNR, SSIM, masked PSNR for the raw albedo, then the same for the aligned one.
+    let mut sums = [0.0f64; 6];
     for ((&index, name), mask) in tests.iter().zip(&names).zip(masks) {
         let truth_path = relit_image_path(root, name, trained, index)?;
         let decoded = read_image(&truth_path)?;
@@ -142,8 +143,9 @@ fn relit_metrics(
                 Some(mask),
                 MetricSpace::Srgb,
             )?;
-            sums[2 * i] += m.psnr;
-            sums[2 * i + 1] += m.ssim;
+            sums[3 * i] += m.psnr;
+            sums[3 * i + 1] += m.ssim;
+            sums[3 * i + 2] += m.masked_psnr.unwrap_or(f64::NAN);
             entry[key] = serde_json::to_value(m)?;
         }
         views.push(entry);
@@ -156,8 +158,10 @@ fn relit_metrics(
         "views": views,
         "mean_psnr": sums[0] / n,
         "mean_ssim": sums[1] / n,
-        "mean_psnr_albedo_aligned": sums[2] / n,
-        "mean_ssim_albedo_aligned": sums[3] / n,
+        "mean_masked_psnr": sums[2] / n,
+        "mean_psnr_albedo_aligned": sums[3] / n,
+        "mean_ssim_albedo_aligned": sums[4] / n,
+        "mean_masked_psnr_albedo_aligned": sums[5] / n,
     }))
 }
 

@@ -206,6 +206,7 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
         serde_json::from_str(&std::fs::read_to_string(run_dir.join("metrics.json")).unwrap())
             .unwrap();
     let m = &metrics["materials"];
+    eprintln!("stage-3 metrics: {m}");
     assert_eq!(m["albedo"]["colour_space"], "linear", "{metrics}");
     assert_eq!(m["relit"]["colour_space"], "srgb", "{metrics}");
     for value in [
@@ -230,4 +231,38 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     );
     let roughness = m["roughness_mse"].as_f64().unwrap();
     assert!((0.0..1.0).contains(&roughness), "{roughness}");
+
+    // `--stages all` runs 1, 2 and 3 into a new folder; a gap in the list is refused before anything runs.
+    let all_dir = dir.path().join("all");
+    let new_run = |stages: &str| {
+        run(&[
+            "train",
+            "--data",
+            path(&data),
+            "--out",
+            path(&all_dir),
+            "--config",
+            path(&config),
+            "--mesh-resolution",
+            "16",
+            "--iters",
+            "2",
+            "--stages",
+            stages,
+        ])
+    };
+    let (ok, log) = new_run("1,3");
+    assert!(!ok && log.contains("--stages 1,3"), "{log}");
+    assert!(!all_dir.exists());
+    let (ok, log) = new_run("all");
+    assert!(ok, "{log}");
+    for file in [
+        "checkpoints/stage1.safetensors",
+        "checkpoints/stage2.safetensors",
+        "checkpoints/stage3.safetensors",
+        "envmap.exr",
+    ] {
+        assert!(all_dir.join(file).is_file(), "{file}: {log}");
+    }
+    assert_eq!(log_lines(&all_dir.join("log_stage3.jsonl")), 2);
 }

@@ -24,6 +24,10 @@ pub struct Args {
     /// Stage to run: 1, 2 (continues the stage-1 run in --out) or 3 (continues the stage-2 run in --out).
     #[arg(long, default_value_t = 1)]
     pub stage: u32,
+    /// Stages to run one after the other, e.g. `1,2,3` (a new run through stage 3) or `2,3`; `all` is 1,2,3.
+    /// --iters then applies to every stage, --config and --time-budget to stage 1 only.
+    #[arg(long, conflicts_with = "stage")]
+    pub stages: Option<String>,
     /// Named configuration: fast (hash grid, minutes on a CPU) or paper (the original networks).
     #[arg(long, default_value = "fast")]
     pub preset: String,
@@ -56,28 +60,66 @@ pub struct Args {
     pub clean_with_masks: bool,
 }
 
+/// Parses `--stages`: `all`, or a comma-separated list of consecutive stages in ascending order.
+fn parse_stages(text: &str) -> Result<Vec<u32>> {
+    if text == "all" {
+        return Ok(vec![1, 2, 3]);
+    }
+    let stages: Vec<u32> = text
+        .split(',')
+        .map(|s| s.trim().parse::<u32>())
+        .collect::<std::result::Result<_, _>>()
+        .with_context(|| format!("--stages {text}: expected `all` or a list such as 1,2,3"))?;
+    let consecutive = stages.windows(2).all(|w| w[1] == w[0] + 1);
+    if stages.is_empty() || !consecutive || stages.iter().any(|s| !(1..=3).contains(s)) {
+        bail!(
+            "--stages {text}: give consecutive stages from 1 to 3 in order, such as 1,2,3 or 2,3"
+        );
+    }
+    Ok(stages)
+}
+
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
-    if args.stage == 2 {
+    let stages = match &args.stages {
+        Some(text) => parse_stages(text)?,
+        None => vec![args.stage],
+    };
+    let first = stages[0];
+    for stage in stages {
+        run_stage(&args, stage, stage == first, quiet)?;
+    }
+    Ok(())
+}
+
+/// Runs one stage; `first` says whether it is the first of the command (later stages continue what the
+/// earlier ones made, so stage 1's --config and --time-budget are not theirs).
+fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
+    let (config, time_budget) = if first {
+        (args.config.as_deref(), args.time_budget)
+    } else {
+        (None, None)
+    };
+    if stage == 2 {
         return crate::stage2_run::run(&crate::stage2_run::Stage2Run {
             root: &args.out,
             dataset: &args.dataset,
             iterations: args.iters,
             resume: args.resume,
-            config: args.config.as_deref(),
-            time_budget: args.time_budget,
+            config,
+            time_budget,
             quiet,
         });
     }
-    if args.stage == 3 {
-        if let Some(path) = &args.config {
+    if stage == 3 {
+        if let Some(path) = config {
             bail!(
                 "--config {}: stage 3 continues the run with its own {}; edit its [stage3] section instead",
                 path.display(),
                 args.out.join(CONFIG).display()
             );
         }
-        if args.time_budget.is_some() {
+        if time_budget.is_some() {
             bail!("--time-budget applies to stage 1 only; use --iters for stage 3");
         }
         return crate::stage3_run::run(&crate::stage3_run::Stage3Run {
@@ -88,10 +130,9 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
             quiet,
         });
     }
-    if args.stage != 1 {
+    if stage != 1 {
         bail!(
-            "--stage {}: the stages are 1 (surface reconstruction), 2 (visibility and indirect light) and 3 (light and materials)",
-            args.stage
+            "--stage {stage}: the stages are 1 (surface reconstruction), 2 (visibility and indirect light) and 3 (light and materials)"
         );
     }
     let (run, meta, config) = if args.resume {
