@@ -45,9 +45,11 @@ enum Command {
     Synth(commands::synth::Args),
     /// Load a dataset and print its cameras, region of interest and warnings.
     Inspect(commands::inspect::Args),
-    /// Reconstruct a dataset into a run folder (stage 1: mesh with a diffuse/specular split).
+    /// Reconstruct a dataset into a run folder (stage 1: mesh with a diffuse/specular split; 2: visibility and
+    /// indirect light; 3: environment light and materials).
     Train(commands::train::Args),
-    /// Render a run's views of a dataset split (colour, normal, diffuse, specular, opacity).
+    /// Render a run's views of a dataset split (colour, normal, diffuse, specular, opacity; stage-2 and stage-3
+    /// maps when the run has them).
     Render(commands::render::Args),
     /// Render a split's cameras with the trained materials under a new HDR environment map (needs stage 3).
     Relight(commands::relight::Args),

@@ -52,11 +52,7 @@ pub fn material_metrics(
         let view = ViewPixels::trace(trained, &renderer.rays, index);
         let materials = renderer.model.materials(&view.pixels);
         albedo.extend(view.scatter(materials.albedo.into_iter(), [0.0; 3]));
-        rough.extend(
-            view.scatter(materials.roughness.iter().map(|&r| [r; 3]), [0.0; 3])
-                .into_iter()
-                .map(|c| c[0]),
-        );
+        rough.extend(view.scatter(materials.roughness.into_iter(), 0.0));
         albedo_gt.extend(pixels_of(&a));
         rough_gt.extend(a_channel(&r));
         let view_mask: Vec<bool> = a_channel(&m).map(|v| v > MASK_THRESHOLD).collect();

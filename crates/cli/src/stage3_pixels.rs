@@ -169,11 +169,7 @@ impl ViewPixels {
     }
 
     /// A full image with `values[i]` at the pixel of `pixels[i]` and `background` elsewhere.
-    pub fn scatter(
-        &self,
-        values: impl Iterator<Item = [f32; 3]>,
-        background: [f32; 3],
-    ) -> Vec<[f32; 3]> {
+    pub fn scatter<T: Copy>(&self, values: impl Iterator<Item = T>, background: T) -> Vec<T> {
         let mut image = vec![background; self.width as usize * self.height as usize];
         for (&i, v) in self.index.iter().zip(values) {
             image[i] = v;

@@ -1,4 +1,4 @@
-//! `factored-neus train`: reconstruct from a dataset into a run folder (stage 1 for now).
+//! `factored-neus train`: reconstruct from a dataset into a run folder, one stage or several in order.
 
 use std::path::PathBuf;
 
