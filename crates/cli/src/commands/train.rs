@@ -208,3 +208,19 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     );
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::parse_stages;
+
+    #[test]
+    fn stage_lists_must_be_consecutive_stages_in_order() {
+        assert_eq!(parse_stages("all").unwrap(), [1, 2, 3]);
+        assert_eq!(parse_stages("2, 3").unwrap(), [2, 3]);
+        assert_eq!(parse_stages("3").unwrap(), [3]);
+        for bad in ["1,3", "2,1", "0,1", "1,2,3,4", "one", ""] {
+            let err = parse_stages(bad).unwrap_err().to_string();
+            assert!(err.contains(&format!("--stages {bad}")), "{bad}: {err}");
+        }
+    }
+}
