@@ -34,6 +34,30 @@ pub struct MeshCleaning {
     pub masks: bool,
 }
 
+/// The mesh options `train` and `export` share.
+#[derive(clap::Args, Clone, Debug)]
+pub struct MeshArgs {
+    /// Marching-cubes resolution over the region of interest's bounding cube.
+    #[arg(long, default_value_t = 256)]
+    pub mesh_resolution: usize,
+    /// Keep the hidden inner surfaces that no training view sees (they are filled by default).
+    #[arg(long)]
+    pub no_mesh_cleaning: bool,
+    /// Also remove surface that a training view sees over background in its (slightly dilated) mask.
+    #[arg(long)]
+    pub clean_with_masks: bool,
+}
+
+impl MeshArgs {
+    /// The clean-ups these options ask for.
+    pub fn cleaning(&self) -> MeshCleaning {
+        MeshCleaning {
+            carve: !self.no_mesh_cleaning,
+            masks: self.clean_with_masks,
+        }
+    }
+}
+
 /// Extracts the zero level set at `resolution`³ over the normalised cube [−1, 1]³ (the ROI's bounding cube) and
 /// maps it back to the dataset's world units. Closed cavities are filled first (`asset::cavities`). With `clean_with_masks`, surface that a training view sees over
 /// background (in its slightly dilated mask) is removed first — floaters and walls outside the object that the

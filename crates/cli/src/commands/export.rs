@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{MeshCleaning, extract_mesh, write_mesh};
+use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
 use crate::trained::Trained;
 
 /// Options of `export`.
@@ -18,15 +18,8 @@ pub struct Args {
     /// Output folder for mesh.ply and mesh.obj (default: the run folder).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Marching-cubes resolution over the region of interest's bounding cube.
-    #[arg(long, default_value_t = 256)]
-    pub mesh_resolution: usize,
-    /// Keep the hidden inner surfaces that no training view sees (they are filled by default).
-    #[arg(long)]
-    pub no_mesh_cleaning: bool,
-    /// Also remove surface that a training view sees over background in its (slightly dilated) mask.
-    #[arg(long)]
-    pub clean_with_masks: bool,
+    #[command(flatten)]
+    pub mesh: MeshArgs,
 }
 
 /// Runs `export`.
@@ -34,15 +27,11 @@ pub fn run(args: Args) -> Result<()> {
     let trained = Trained::open(&args.run, &args.dataset)?;
     let out = args.out.unwrap_or_else(|| args.run.clone());
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let cleaning = MeshCleaning {
-        carve: !args.no_mesh_cleaning,
-        masks: args.clean_with_masks,
-    };
     let mesh = extract_mesh(
         &trained.model,
         &trained.dataset,
-        args.mesh_resolution,
-        cleaning,
+        args.mesh.mesh_resolution,
+        args.mesh.cleaning(),
     )?;
     write_mesh(&out, &mesh)?;
     println!(

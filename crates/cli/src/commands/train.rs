@@ -7,7 +7,7 @@ use neus::config::Config;
 use neus::stage1::TrainOptions;
 
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{MeshCleaning, extract_mesh, write_mesh};
+use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta, read_config};
 use crate::stage1_run::{self, Stage1Run};
@@ -49,15 +49,8 @@ pub struct Args {
     /// Plain NeuS colour only (no diffuse/specular surface branch), for the ablation.
     #[arg(long)]
     pub no_surface_branch: bool,
-    /// Marching-cubes resolution of the exported mesh.
-    #[arg(long, default_value_t = 256)]
-    pub mesh_resolution: usize,
-    /// Keep the hidden inner surfaces that no training view sees (they are filled by default).
-    #[arg(long)]
-    pub no_mesh_cleaning: bool,
-    /// Also remove surface that a training view sees over background in its (slightly dilated) mask.
-    #[arg(long)]
-    pub clean_with_masks: bool,
+    #[command(flatten)]
+    pub mesh: MeshArgs,
 }
 
 /// Parses `--stages`: `all`, or a comma-separated list of consecutive stages in ascending order.
@@ -191,11 +184,8 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     let mesh = extract_mesh(
         &outcome.trainer.model,
         &dataset,
-        args.mesh_resolution,
-        MeshCleaning {
-            carve: !args.no_mesh_cleaning,
-            masks: args.clean_with_masks,
-        },
+        args.mesh.mesh_resolution,
+        args.mesh.cleaning(),
     )?;
     write_mesh(run.root(), &mesh)?;
     summary::write_report(&run, &dataset)?;
