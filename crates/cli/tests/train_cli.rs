@@ -1,27 +1,8 @@
 //! `train`, `render` and `eval` end to end on a tiny rendered scene, and their refusals of bad input.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn run(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_factored-neus"))
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ),
-    )
-}
-
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use common::{path, run};
 
 #[test]
 fn train_render_eval_write_a_complete_run_folder_and_refuse_bad_input() {

@@ -2,27 +2,9 @@
 //! (and its refusal of a bad map) and the stage-3 entries of `eval`.
 
 use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn run(args: &[&str]) -> (bool, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_factored-neus"))
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.success(),
-        format!(
-            "{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        ),
-    )
-}
-
-fn path(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
+use common::{path, run};
 
 const RESOLUTION: u32 = 24;
 
