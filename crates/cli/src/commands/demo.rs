@@ -128,7 +128,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         get(&["silhouette_iou", "min"])
     );
     println!(
-        "demo: stages 2 and 3 (lighting and materials) are not built yet; the report covers stage 1"
+        "demo: the report covers stage 1; `factored-neus train --stages all` adds lighting and materials (stages 2 and 3)"
     );
     println!("report: {}", run.path("report.html").display());
     Ok(())
