@@ -2,28 +2,13 @@
 
 mod common;
 
-use common::{path, run};
+use common::{path, run, synth_scene};
 
 #[test]
 fn train_render_eval_write_a_complete_run_folder_and_refuse_bad_input() {
     let dir = tempfile::tempdir().unwrap();
     let data = dir.path().join("data");
-    let (ok, log) = run(&[
-        "synth",
-        "--preset",
-        "glossy-sphere-blob",
-        "--views",
-        "6",
-        "--test-views",
-        "1",
-        "--resolution",
-        "24",
-        "--spp",
-        "2",
-        "--out",
-        path(&data),
-    ]);
-    assert!(ok, "{log}");
+    synth_scene(&data, 6, 24);
     let config = dir.path().join("small.toml");
     std::fs::write(
         &config,

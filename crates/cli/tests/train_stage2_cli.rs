@@ -3,7 +3,7 @@
 use std::path::Path;
 mod common;
 
-use common::{path, run};
+use common::{path, run, synth_scene};
 
 fn lines(p: &Path) -> usize {
     std::fs::read_to_string(p).unwrap().lines().count()
@@ -13,22 +13,7 @@ fn lines(p: &Path) -> usize {
 fn stage2_continues_a_stage1_run_resumes_renders_and_refuses_bad_runs() {
     let dir = tempfile::tempdir().unwrap();
     let data = dir.path().join("data");
-    let (ok, log) = run(&[
-        "synth",
-        "--preset",
-        "glossy-sphere-blob",
-        "--views",
-        "4",
-        "--test-views",
-        "1",
-        "--resolution",
-        "24",
-        "--spp",
-        "2",
-        "--out",
-        path(&data),
-    ]);
-    assert!(ok, "{log}");
+    synth_scene(&data, 4, 24);
     let config = dir.path().join("small.toml");
     std::fs::write(
         &config,

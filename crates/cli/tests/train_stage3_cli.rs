@@ -4,7 +4,7 @@
 use std::path::Path;
 mod common;
 
-use common::{path, run};
+use common::{path, run, synth_scene};
 
 const RESOLUTION: u32 = 24;
 
@@ -12,22 +12,7 @@ const RESOLUTION: u32 = 24;
 fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     let dir = tempfile::tempdir().unwrap();
     let data = dir.path().join("data");
-    let (ok, log) = run(&[
-        "synth",
-        "--preset",
-        "glossy-sphere-blob",
-        "--views",
-        "4",
-        "--test-views",
-        "1",
-        "--resolution",
-        &RESOLUTION.to_string(),
-        "--spp",
-        "2",
-        "--out",
-        path(&data),
-    ]);
-    assert!(ok, "{log}");
+    synth_scene(&data, 4, RESOLUTION);
     let config = dir.path().join("small.toml");
     std::fs::write(
         &config,
