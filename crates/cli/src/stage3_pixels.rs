@@ -61,10 +61,10 @@ fn trace(
     (hit_index, out)
 }
 
-/// The training pixels of stage 3: every training pixel (at most [`MAX_TRAINING_RAYS`], drawn at random beyond)
-/// whose ray hits the stage-1 surface, with its photo colour in the training colour space (sRGB values for sRGB
-/// photos, as stage 1 fits them and `stage3::TrainOptions::colour_space` expects; linear for EXR) and, with
-/// masks, the mask coverage as weight (pixels outside the mask are not traced).
+/// The training pixels of stage 3: every training pixel inside the mask (every pixel without masks; at most
+/// [`MAX_TRAINING_RAYS`] of them, drawn at random beyond) whose ray hits the stage-1 surface, with its photo colour
+/// in the training colour space (sRGB values for sRGB photos, as stage 1 fits them and
+/// `stage3::TrainOptions::colour_space` expects; linear for EXR) and, with masks, the mask coverage as weight.
 pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<SurfacePixel>> {
     let dataset = &trained.dataset;
     let frames = dataset.indices(Split::Train);
@@ -82,32 +82,6 @@ pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<Surface
         }
         sizes.push((image.width, image.height));
     }
-    let total: usize = sizes.iter().map(|&(w, h)| w as usize * h as usize).sum();
-    let at = |k: usize| {
-        let mut k = k;
-        for (&frame, &(w, h)) in frames.iter().zip(&sizes) {
-            let n = w as usize * h as usize;
-            if k < n {
-                return PixelRef {
-                    frame,
-                    x: (k % w as usize) as u32,
-                    y: (k / w as usize) as u32,
-                };
-            }
-            k -= n;
-        }
-        unreachable!("pixel {k} lies beyond the training pixels")
-    };
-    let mut chosen: Vec<usize> = if total <= MAX_TRAINING_RAYS {
-        (0..total).collect()
-    } else {
-        let mut rng = rand_pcg::Pcg64::seed_from_u64(trained.meta.seed ^ PIXEL_SEED_MIX);
-        (0..MAX_TRAINING_RAYS)
-            .map(|_| rng.random_range(0..total))
-            .collect()
-    };
-    chosen.sort_unstable();
-    chosen.dedup();
     let coverage = |p: &PixelRef| {
         let frame = &dataset.frames[p.frame];
         let w = frame.image.as_ref().map_or(0, |i| i.width);
@@ -117,11 +91,26 @@ pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<Surface
             _ => 1.0,
         }
     };
-    let pixels: Vec<PixelRef> = chosen
-        .into_iter()
-        .map(at)
+    // With masks only covered pixels are candidates, so the whole ray budget lands on the object.
+    let candidates: Vec<PixelRef> = frames
+        .iter()
+        .zip(&sizes)
+        .flat_map(|(&frame, &(w, h))| {
+            (0..h).flat_map(move |y| (0..w).map(move |x| PixelRef { frame, x, y }))
+        })
         .filter(|p| coverage(p) > 0.0)
         .collect();
+    let mut chosen: Vec<usize> = if candidates.len() <= MAX_TRAINING_RAYS {
+        (0..candidates.len()).collect()
+    } else {
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(trained.meta.seed ^ PIXEL_SEED_MIX);
+        (0..MAX_TRAINING_RAYS)
+            .map(|_| rng.random_range(0..candidates.len()))
+            .collect()
+    };
+    chosen.sort_unstable();
+    chosen.dedup();
+    let pixels: Vec<PixelRef> = chosen.into_iter().map(|i| candidates[i]).collect();
     let encode = dataset.colour_space == ColourSpace::Srgb;
     let rays = PixelRays::new(dataset);
     let (_, out) = trace(trained, &rays, &pixels, |p| {

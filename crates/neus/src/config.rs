@@ -427,6 +427,10 @@ pub struct Stage3Config {
     pub kl_weight: f64,
     /// Target activation ρ of the KL sparsity loss.
     pub kl_target: f64,
+    /// Weight of the material smoothness loss (`stage3::smoothness`; 0 turns it off, as in the paper).
+    pub smoothness_weight: f64,
+    /// Standard deviation σ of the jitter of that loss, in normalised units (the ROI radius is 1).
+    pub smoothness_offset: f64,
     /// Steps between checkpoints.
     pub checkpoint_every: u64,
     /// Steps between log records.
@@ -517,6 +521,14 @@ impl Stage3Config {
         }
         if self.kl_weight.is_nan() || self.kl_weight < 0.0 {
             return Err("stage3.kl_weight must be non-negative".into());
+        }
+        if self.smoothness_weight.is_nan() || self.smoothness_weight < 0.0 {
+            return Err("stage3.smoothness_weight must be non-negative".into());
+        }
+        if self.smoothness_weight > 0.0 && !(self.smoothness_offset > 0.0) {
+            return Err(
+                "stage3.smoothness_offset must be positive when the smoothness loss is on".into(),
+            );
         }
         if m.latent_dim > 0 && m.decoder_hidden_width == 0 {
             return Err(

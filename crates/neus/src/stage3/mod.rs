@@ -3,8 +3,8 @@
 //!
 //! The caller supplies the training data as [`SurfacePixel`]s (the stage-1 surface points of the hit rays) and the
 //! stage-2 fields through the [`LightTransport`] seam. Modules: [`transport`] (the seam), [`pixels`] (the data),
-//! [`cone`] (per-lobe visibility), [`material`] (the networks), [`shading`] (the rendering equation), [`model`],
-//! [`train`], [`export`] (env map and lobes) and [`relight`].
+//! [`cone`] (per-lobe visibility), [`material`] (the networks), [`shading`] (the rendering equation),
+//! [`smoothness`] (the material prior), [`model`], [`train`], [`export`] (env map and lobes) and [`relight`].
 
 pub mod cone;
 pub mod export;
@@ -13,6 +13,7 @@ pub mod model;
 pub mod pixels;
 pub mod relight;
 pub mod shading;
+pub mod smoothness;
 pub mod train;
 pub mod transport;
 

@@ -1,9 +1,10 @@
 //! The stage-3 optimisation step (METHOD.md §3.6) and its bookkeeping: batch sampling, loss, NaN guard, schedule
 //! and checkpoints.
 //!
-//! L = Σ_hit Σ_rgb |C − C_gt|·M / (Σ_hit M + 1e-5) + w_KL·KL. Determinism: every random draw of step k (the batch
+//! L = Σ_hit Σ_rgb |C − C_gt|·M / (Σ_hit M + 1e-5) + w_KL·KL + w_smooth·L_smooth (the last is the `fast`
+//! preset's material prior, `stage3::smoothness`). Determinism: every random draw of step k (the batch
 //! and the cone directions) comes from a generator seeded by (seed, k), so a run resumed from a checkpoint at step
-//! k continues exactly as the uninterrupted run.
+//! k continues exactly as the uninterrupted run (the smoothness jitter is drawn from the same stream).
 
 use std::path::Path;
 
@@ -13,9 +14,11 @@ use scene::image::ColourSpace;
 use serde::Serialize;
 
 use super::cone::ConeSamples;
+use super::material::{MaterialSamples, MaterialWorkspace};
 use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
-use super::pixels::SurfacePixel;
+use super::pixels::{SurfacePixel, reflect};
 use super::shading::output_colour;
+use super::smoothness::{SmoothnessGrad, smoothness_loss};
 use super::transport::LightTransport;
 use crate::config::Stage3Config;
 use crate::error::{NeusError, Result};
@@ -39,6 +42,8 @@ pub struct StepRecord {
     pub loss_rgb: f64,
     /// KL sparsity loss of the BRDF latent (0 without the auto-encoder), before its weight.
     pub loss_kl: f64,
+    /// Material smoothness loss (0 when it is off), before its weight.
+    pub loss_smooth: f64,
     /// Learning-rate factor of this step.
     pub lr_factor: f64,
     /// Mean per-lobe visibility over the batch.
@@ -77,6 +82,17 @@ pub struct Trainer {
     d_albedo: Vec<[f32; 3]>,
     d_roughness: Vec<f32>,
     d_specular: Vec<f32>,
+    jitter: JitterPass,
+}
+
+/// The second material pass of the smoothness loss: the batch's points jittered, with their own buffers.
+#[derive(Default)]
+struct JitterPass {
+    points: Vec<[f32; 3]>,
+    reflect: Vec<[f32; 3]>,
+    materials: MaterialSamples,
+    ws: MaterialWorkspace,
+    grad: SmoothnessGrad,
 }
 
 impl Trainer {
@@ -131,6 +147,7 @@ impl Trainer {
             d_albedo: Vec::new(),
             d_roughness: Vec::new(),
             d_specular: Vec::new(),
+            jitter: JitterPass::default(),
         })
     }
 
@@ -210,8 +227,40 @@ impl Trainer {
         self.weights.extend(self.batch.iter().map(|p| p.weight));
         let loss_rgb = colour_l1_loss(&self.colours, &self.targets, &self.weights);
         let loss_kl = self.model.material.kl_loss(rho, &self.ws.material_ws);
-        let loss = loss_rgb + kl_weight * loss_kl;
-        for (what, value) in [("the colour loss", loss_rgb), ("the KL loss", loss_kl)] {
+        let (smooth_weight, smooth_offset) = (config.smoothness_weight, config.smoothness_offset);
+        let loss_smooth = if smooth_weight > 0.0 {
+            let j = &mut self.jitter;
+            j.points.clear();
+            j.reflect.clear();
+            for p in &self.batch {
+                j.points.push(
+                    p.point
+                        .map(|c| c + nn::normal(&mut rng, 0.0, smooth_offset) as f32),
+                );
+                j.reflect.push(reflect(p.view_dir, p.normal));
+            }
+            self.model.material.forward(
+                &self.model.params,
+                &j.points,
+                &j.reflect,
+                &mut j.materials,
+                &mut j.ws,
+            );
+            smoothness_loss(
+                &self.ws.materials,
+                &j.materials,
+                smooth_weight as f32,
+                &mut j.grad,
+            )
+        } else {
+            0.0
+        };
+        let loss = loss_rgb + kl_weight * loss_kl + smooth_weight * loss_smooth;
+        for (what, value) in [
+            ("the colour loss", loss_rgb),
+            ("the KL loss", loss_kl),
+            ("the smoothness loss", loss_smooth),
+        ] {
             if !value.is_finite() {
                 return Err(NeusError::NonFinite {
                     step,
@@ -262,6 +311,20 @@ impl Trainer {
             self.d_specular
                 .push(g.specular_albedo.x + g.specular_albedo.y + g.specular_albedo.z);
         }
+        if smooth_weight > 0.0 {
+            let g = &self.jitter.grad;
+            for (i, d) in self.d_albedo.iter_mut().enumerate() {
+                *d = [0, 1, 2].map(|c| d[c] + g.albedo[i][c]);
+            }
+            self.d_roughness
+                .iter_mut()
+                .zip(&g.roughness)
+                .for_each(|(d, s)| *d += s);
+            self.d_specular
+                .iter_mut()
+                .zip(&g.specular)
+                .for_each(|(d, s)| *d += s);
+        }
         self.model.material.backward(
             &mut self.model.params,
             &self.d_albedo,
@@ -271,6 +334,18 @@ impl Trainer {
             rho,
             &mut self.ws.material_ws,
         );
+        if smooth_weight > 0.0 {
+            let j = &mut self.jitter;
+            self.model.material.backward(
+                &mut self.model.params,
+                &j.grad.albedo_jittered,
+                &j.grad.roughness_jittered,
+                &j.grad.specular_jittered,
+                0.0,
+                rho,
+                &mut j.ws,
+            );
+        }
         if let Some(bad) = self
             .model
             .params
@@ -298,6 +373,7 @@ impl Trainer {
             loss,
             loss_rgb,
             loss_kl,
+            loss_smooth,
             lr_factor,
             mean_visibility,
         })

@@ -23,8 +23,8 @@ pub enum MlpInit {
 /// Standard deviation of the last layer's weights under geometric init.
 const GEOMETRIC_LAST_STD: f64 = 1e-4;
 
-/// One draw of N(mean, std) by the Box–Muller transform.
-fn normal(rng: &mut impl Rng, mean: f64, std: f64) -> f64 {
+/// One draw of N(mean, std) by the Box–Muller transform (initialisations and jitter).
+pub fn normal(rng: &mut impl Rng, mean: f64, std: f64) -> f64 {
     let u1: f64 = 1.0 - rng.random::<f64>();
     let u2: f64 = rng.random::<f64>();
     mean + std * (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()

@@ -10,7 +10,7 @@ mod init;
 mod kernels;
 mod workspace;
 
-pub use init::MlpInit;
+pub use init::{MlpInit, normal};
 pub use workspace::MlpWorkspace;
 pub(crate) use workspace::ensure_len;
 
