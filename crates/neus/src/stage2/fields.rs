@@ -38,6 +38,10 @@ pub struct FieldWorkspace {
     d_grid: Vec<f32>,
     mlp: MlpWorkspace<f32>,
     grid: HashGridWorkspace<f32>,
+    /// Position features of the points of a fan query.
+    fan_position: Vec<f32>,
+    /// V of the kept pairs of a fan query.
+    fan_values: Vec<f32>,
 }
 
 impl PositionEncoding {
@@ -261,6 +265,62 @@ impl VisibilityField {
             .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
     }
 
+    /// V at every kept pair of `n` points `x` (`n × 3`) and `m` directions `omega` (`m × 3`): for
+    /// `keep[i·m + j]`, `out[i·m + j]` = V(x_i, ω_j); the other entries are left as they are. Same values as
+    /// [`Self::forward`] on the gathered pairs, but enc(x) is computed once per point and γ(ω) once per direction
+    /// instead of once per pair (stage 3 asks for hundreds of directions per point).
+    pub fn forward_fan(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        omega: &[f32],
+        keep: &[bool],
+        out: &mut [f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        let (n, m) = (x.len() / 3, omega.len() / 3);
+        debug_assert_eq!(keep.len(), n * m);
+        debug_assert_eq!(out.len(), n * m);
+        let (p, e) = (self.position.output_dim(), self.direction.output_dim());
+        let width = p + e;
+        ws.mlp_in.resize(n * p, 0.0);
+        self.position.forward(params, x, p, ws);
+        std::mem::swap(&mut ws.mlp_in, &mut ws.fan_position);
+        ws.dir_enc.resize(m * e, 0.0);
+        self.direction.forward(omega, &mut ws.dir_enc);
+        ws.mlp_in.clear();
+        for (i, position) in ws.fan_position.chunks_exact(p).enumerate().take(n) {
+            for (direction, _) in ws
+                .dir_enc
+                .chunks_exact(e)
+                .zip(&keep[i * m..(i + 1) * m])
+                .filter(|(_, k)| **k)
+            {
+                ws.mlp_in.extend_from_slice(position);
+                ws.mlp_in.extend_from_slice(direction);
+            }
+        }
+        let kept = ws.mlp_in.len() / width;
+        if kept == 0 {
+            return;
+        }
+        ws.fan_values.resize(kept, 0.0);
+        self.mlp.forward(
+            &params[self.mlp_param].data,
+            &ws.mlp_in,
+            &mut ws.fan_values,
+            &mut ws.mlp,
+        );
+        for ((o, _), &v) in out
+            .iter_mut()
+            .zip(keep)
+            .filter(|(_, k)| **k)
+            .zip(&ws.fan_values)
+        {
+            *o = v;
+        }
+    }
+
     /// Accumulates parameter gradients for ∂L/∂V = `d_out` through the last [`Self::forward`] on the same `x`.
     pub fn backward(
         &self,
@@ -471,6 +531,46 @@ mod tests {
             })
             .collect();
         (x, omega)
+    }
+
+    #[test]
+    fn a_fan_query_gives_the_values_of_the_gathered_pairs() {
+        for preset in ["fast", "paper"] {
+            let mut config = Config::preset(preset).unwrap().stage2;
+            config.visibility.hash_log2_table = 10;
+            let fields = Stage2Fields::new(&config, 3).unwrap();
+            let (n, m) = (4, 7);
+            let (x, _) = inputs(n);
+            let (_, omega) = inputs(m);
+            let keep: Vec<bool> = (0..n * m).map(|k| k % 3 != 1).collect();
+            let mut fan = vec![-1.0; n * m];
+            let mut ws = FieldWorkspace::default();
+            fields
+                .visibility
+                .forward_fan(&fields.params, &x, &omega, &keep, &mut fan, &mut ws);
+            let (mut px, mut pd) = (Vec::new(), Vec::new());
+            for k in (0..n * m).filter(|&k| keep[k]) {
+                px.extend_from_slice(&x[3 * (k / m)..3 * (k / m) + 3]);
+                pd.extend_from_slice(&omega[3 * (k % m)..3 * (k % m) + 3]);
+            }
+            let mut pairs = vec![0.0; px.len() / 3];
+            fields
+                .visibility
+                .forward(&fields.params, &px, &pd, &mut pairs, &mut ws);
+            let mut pairs = pairs.into_iter();
+            for k in 0..n * m {
+                if keep[k] {
+                    let v = pairs.next().unwrap();
+                    assert!(
+                        (fan[k] - v).abs() < 1e-6,
+                        "{preset} pair {k}: {} vs {v}",
+                        fan[k]
+                    );
+                } else {
+                    assert_eq!(fan[k], -1.0, "{preset}: dropped pair {k} was written");
+                }
+            }
+        }
     }
 
     #[test]

@@ -61,6 +61,27 @@ impl LightTransport for Stage2Transport {
         );
     }
 
+    fn visibility_fan(
+        &self,
+        points: &[[f32; 3]],
+        dirs: &[[f32; 3]],
+        keep: &[bool],
+        out: &mut [f32],
+    ) {
+        if points.is_empty() || dirs.is_empty() {
+            return;
+        }
+        let mut scratch = self.scratch();
+        self.fields.visibility.forward_fan(
+            &self.fields.params,
+            points.as_flattened(),
+            dirs.as_flattened(),
+            keep,
+            out,
+            &mut scratch.field,
+        );
+    }
+
     fn indirect_lobes_per_point(&self) -> usize {
         INDIRECT_LOBES
     }

@@ -37,11 +37,9 @@ pub struct ConeSamples {
 /// Reused buffers of [`ConeSamples::visibility`].
 #[derive(Debug, Default)]
 pub struct ConeScratch {
-    points: Vec<[f32; 3]>,
-    dirs: Vec<[f32; 3]>,
+    /// Whether each (point, sample) pair lies above the point's horizon.
+    keep: Vec<bool>,
     values: Vec<f32>,
-    /// (output slot, normalised weight) of each query.
-    slots: Vec<(usize, f32)>,
 }
 
 impl ConeSamples {
@@ -109,25 +107,28 @@ impl ConeSamples {
         debug_assert_eq!(points.len(), normals.len());
         debug_assert_eq!(out.len(), points.len() * m);
         out.iter_mut().for_each(|v| *v = 0.0);
-        for first in (0..points.len()).step_by(POINTS_PER_QUERY) {
-            let last = (first + POINTS_PER_QUERY).min(points.len());
-            scratch.points.clear();
-            scratch.dirs.clear();
-            scratch.slots.clear();
-            for i in first..last {
-                let n = normals[i];
-                for (j, (d, &w)) in self.dirs.iter().zip(&self.weights).enumerate() {
-                    if n[0] * d[0] + n[1] * d[1] + n[2] * d[2] > HORIZON_EPS {
-                        scratch.points.push(points[i]);
-                        scratch.dirs.push(*d);
-                        scratch.slots.push((i * m + j / self.per_lobe, w));
-                    }
-                }
+        let samples = self.dirs.len();
+        for (first, chunk) in (0..points.len())
+            .step_by(POINTS_PER_QUERY)
+            .zip(points.chunks(POINTS_PER_QUERY))
+        {
+            scratch.keep.clear();
+            for n in &normals[first..first + chunk.len()] {
+                scratch.keep.extend(
+                    self.dirs
+                        .iter()
+                        .map(|d| n[0] * d[0] + n[1] * d[1] + n[2] * d[2] > HORIZON_EPS),
+                );
             }
-            scratch.values.resize(scratch.points.len(), 0.0);
-            transport.visibility(&scratch.points, &scratch.dirs, &mut scratch.values);
-            for (&(slot, w), &v) in scratch.slots.iter().zip(&scratch.values) {
-                out[slot] += v * w;
+            // below the horizon v_kj = 0
+            scratch.values.clear();
+            scratch.values.resize(chunk.len() * samples, 0.0);
+            transport.visibility_fan(chunk, &self.dirs, &scratch.keep, &mut scratch.values);
+            for (i, values) in scratch.values.chunks_exact(samples).enumerate() {
+                let row = &mut out[(first + i) * m..(first + i + 1) * m];
+                for (j, (&v, &w)) in values.iter().zip(&self.weights).enumerate() {
+                    row[j / self.per_lobe] += v * w;
+                }
             }
         }
     }

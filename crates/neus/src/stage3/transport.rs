@@ -14,6 +14,29 @@ pub trait LightTransport: Sync {
     /// surface outwards (METHOD.md §2.1). The three slices have equal length.
     fn visibility(&self, points: &[[f32; 3]], dirs: &[[f32; 3]], out: &mut [f32]);
 
+    /// Visibility of every point against a shared set of directions: for `keep[i·m + j]` (m = `dirs.len()`),
+    /// `out[i·m + j]` = V(`points[i]`, `dirs[j]`); other entries are left as they are. The default gathers the
+    /// kept pairs into one [`Self::visibility`] call; a field whose cost is mostly per point overrides it.
+    fn visibility_fan(
+        &self,
+        points: &[[f32; 3]],
+        dirs: &[[f32; 3]],
+        keep: &[bool],
+        out: &mut [f32],
+    ) {
+        let m = dirs.len();
+        let (mut pair_points, mut pair_dirs) = (Vec::new(), Vec::new());
+        for (k, _) in keep.iter().enumerate().filter(|(_, k)| **k) {
+            pair_points.push(points[k / m]);
+            pair_dirs.push(dirs[k % m]);
+        }
+        let mut values = vec![0.0; pair_points.len()];
+        self.visibility(&pair_points, &pair_dirs, &mut values);
+        for ((o, _), v) in out.iter_mut().zip(keep).filter(|(_, k)| **k).zip(values) {
+            *o = v;
+        }
+    }
+
     /// Indirect lobes per point: [`INDIRECT_LOBES`] for the stage-2 field, 0 for none.
     fn indirect_lobes_per_point(&self) -> usize;
 
