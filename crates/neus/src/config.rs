@@ -525,7 +525,9 @@ impl Stage3Config {
         if self.smoothness_weight.is_nan() || self.smoothness_weight < 0.0 {
             return Err("stage3.smoothness_weight must be non-negative".into());
         }
-        if self.smoothness_weight > 0.0 && !(self.smoothness_offset > 0.0) {
+        if self.smoothness_weight > 0.0
+            && (self.smoothness_offset.is_nan() || self.smoothness_offset <= 0.0)
+        {
             return Err(
                 "stage3.smoothness_offset must be positive when the smoothness loss is on".into(),
             );
