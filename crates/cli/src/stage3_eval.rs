@@ -49,7 +49,12 @@ pub fn material_metrics(
     for (k, &index) in tests.iter().enumerate() {
         let read = |map: &str| read_sized(&gt.join(format!("{k:03}_{map}.exr")), trained, index);
         let (a, r, m) = (read("diffuse_albedo")?, read("roughness")?, read("mask")?);
-        let view = ViewPixels::trace(trained, &renderer.rays, index);
+        let view = ViewPixels::trace(
+            trained,
+            &renderer.rays,
+            index,
+            renderer.model.config.shading_normal_scale,
+        );
         let materials = renderer.model.materials(&view.pixels);
         albedo.extend(view.scatter(materials.albedo.into_iter(), [0.0; 3]));
         rough.extend(view.scatter(materials.roughness.into_iter(), 0.0));

@@ -77,7 +77,12 @@ impl Stage3Renderer {
         dir: &Path,
         stem: &str,
     ) -> Result<()> {
-        let view = ViewPixels::trace(trained, &self.rays, index);
+        let view = ViewPixels::trace(
+            trained,
+            &self.rays,
+            index,
+            self.model.config.shading_normal_scale,
+        );
         let space = trained.dataset.colour_space;
         let settings = self
             .model
@@ -136,7 +141,12 @@ impl Stage3Renderer {
         index: usize,
         lights: &[Sg<f32>],
     ) -> (ViewPixels, RenderedPixels) {
-        let view = ViewPixels::trace(trained, &self.rays, index);
+        let view = ViewPixels::trace(
+            trained,
+            &self.rays,
+            index,
+            self.model.config.shading_normal_scale,
+        );
         let out = relight(
             &self.model,
             &view.pixels,

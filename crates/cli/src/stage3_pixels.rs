@@ -3,7 +3,7 @@
 
 use anyhow::{Result, bail};
 use neus::stage3::SurfacePixel;
-use neus::surface::surface_points;
+use neus::surface::{ModelProbe, TraceSettings, surface_points_of};
 use rand::{RngExt, SeedableRng};
 use scene::colour::linear_to_srgb;
 use scene::dataset::Split;
@@ -29,13 +29,20 @@ struct PixelRef {
 }
 
 /// Traces `pixels` of the run's dataset and keeps the hits, with `target_and_weight` giving each hit its photo
-/// colour and loss weight. Returns the indices (into `pixels`) of the hits and their surface pixels.
+/// colour and loss weight and normals from `normal_scale` × stage 1's normal step (`stage3.shading_normal_scale`).
+/// Returns the indices (into `pixels`) of the hits and their surface pixels.
 fn trace(
     trained: &Trained,
     rays: &PixelRays,
     pixels: &[PixelRef],
+    normal_scale: f32,
     target_and_weight: impl Fn(&PixelRef) -> ([f32; 3], f32),
 ) -> (Vec<usize>, Vec<SurfacePixel>) {
+    let settings = TraceSettings {
+        normal_step_scale: normal_scale,
+        ..TraceSettings::default()
+    };
+    let mut probe = ModelProbe::new(&trained.model);
     let (mut hit_index, mut out) = (Vec::new(), Vec::new());
     let (mut origins, mut dirs) = (Vec::new(), Vec::new());
     for (chunk_index, chunk) in pixels.chunks(TRACE_CHUNK).enumerate() {
@@ -46,7 +53,13 @@ fn trace(
             origins.push(ray.origin.as_vec3().to_array());
             dirs.push(ray.direction.as_vec3().to_array());
         }
-        let hits = surface_points(&trained.model, trained.grid.as_ref(), &origins, &dirs);
+        let hits = surface_points_of(
+            &mut probe,
+            trained.grid.as_ref(),
+            &origins,
+            &dirs,
+            &settings,
+        );
         for (i, hit) in hits.iter().enumerate() {
             let Some(hit) = hit else { continue };
             let (target, weight) = target_and_weight(&chunk[i]);
@@ -65,7 +78,11 @@ fn trace(
 /// [`MAX_TRAINING_RAYS`] of them, drawn at random beyond) whose ray hits the stage-1 surface, with its photo colour
 /// in the training colour space (sRGB values for sRGB photos, as stage 1 fits them and
 /// `stage3::TrainOptions::colour_space` expects; linear for EXR) and, with masks, the mask coverage as weight.
-pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<SurfacePixel>> {
+pub fn training_pixels(
+    trained: &Trained,
+    use_masks: bool,
+    normal_scale: f32,
+) -> Result<Vec<SurfacePixel>> {
     let dataset = &trained.dataset;
     let frames = dataset.indices(Split::Train);
     let mut sizes = Vec::with_capacity(frames.len());
@@ -113,7 +130,7 @@ pub fn training_pixels(trained: &Trained, use_masks: bool) -> Result<Vec<Surface
     let pixels: Vec<PixelRef> = chosen.into_iter().map(|i| candidates[i]).collect();
     let encode = dataset.colour_space == ColourSpace::Srgb;
     let rays = PixelRays::new(dataset);
-    let (_, out) = trace(trained, &rays, &pixels, |p| {
+    let (_, out) = trace(trained, &rays, &pixels, normal_scale, |p| {
         let frame = &dataset.frames[p.frame];
         let image = frame.image.as_ref().expect("checked above");
         let i = 3 * (p.y * image.width + p.x) as usize;
@@ -141,14 +158,15 @@ pub struct ViewPixels {
 }
 
 impl ViewPixels {
-    /// Traces every pixel of frame `frame` (rays from `rays`, built once per dataset).
-    pub fn trace(trained: &Trained, rays: &PixelRays, frame: usize) -> Self {
+    /// Traces every pixel of frame `frame` (rays from `rays`, built once per dataset; normals as in
+    /// [`training_pixels`]).
+    pub fn trace(trained: &Trained, rays: &PixelRays, frame: usize, normal_scale: f32) -> Self {
         let k = trained.dataset.normalized_camera(frame).intrinsics;
         let (width, height) = (k.width, k.height);
         let all: Vec<PixelRef> = (0..height)
             .flat_map(|y| (0..width).map(move |x| PixelRef { frame, x, y }))
             .collect();
-        let (index, pixels) = trace(trained, rays, &all, |_| ([0.0; 3], 1.0));
+        let (index, pixels) = trace(trained, rays, &all, normal_scale, |_| ([0.0; 3], 1.0));
         Self {
             width,
             height,

@@ -97,7 +97,7 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
         );
     }
     let use_masks = trained.meta.dataset.use_masks(&trained.dataset);
-    let pixels = training_pixels(&trained, use_masks)?;
+    let pixels = training_pixels(&trained, use_masks, stage.shading_normal_scale)?;
     let pixel_count = pixels.len();
     tracing::info!("stage 3: {pixel_count} training pixels hit the surface");
     let train_options = TrainOptions {

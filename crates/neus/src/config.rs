@@ -431,6 +431,10 @@ pub struct Stage3Config {
     pub smoothness_weight: f64,
     /// Standard deviation σ of the jitter of that loss, in normalised units (the ROI radius is 1).
     pub smoothness_offset: f64,
+    /// Finite-difference step of the surface normals stage 3 shades with, as a multiple of stage 1's normal
+    /// step (1: the stage-1 normals; larger values average the SDF over a wider stencil, smoothing the finest
+    /// hash levels' noise, which otherwise reads as rough, speckled materials).
+    pub shading_normal_scale: f32,
     /// Steps between checkpoints.
     pub checkpoint_every: u64,
     /// Steps between log records.
@@ -495,6 +499,10 @@ impl Stage3Config {
             (
                 "stage3.light_learning_rate",
                 f64::from(self.light_learning_rate),
+            ),
+            (
+                "stage3.shading_normal_scale",
+                f64::from(self.shading_normal_scale),
             ),
             (
                 "stage3.material.brdf_hidden_width",

@@ -169,6 +169,10 @@ pub struct TraceSettings {
     pub max_iterations: usize,
     /// Bracket refinement steps.
     pub refine_steps: usize,
+    /// The finite-difference step of the hit normals as a multiple of the model's own normal step. Above 1 the
+    /// normals average the SDF over a wider stencil, which smooths the finest hash levels' noise out of the
+    /// shading normals (stage 3's `shading_normal_scale`).
+    pub normal_step_scale: f32,
 }
 
 impl Default for TraceSettings {
@@ -180,6 +184,7 @@ impl Default for TraceSettings {
             max_step: 0.05,
             max_iterations: 1024,
             refine_steps: 6,
+            normal_step_scale: 1.0,
         }
     }
 }
@@ -360,9 +365,14 @@ pub fn at(o: [f32; 3], d: [f32; 3], t: f32) -> [f32; 3] {
     [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]]
 }
 
-/// Unit normals ∇f/|∇f| at `points` from the tetrahedral stencil (one batched SDF call of 4 points each).
-pub fn unit_normals<P: SdfProbe + ?Sized>(probe: &mut P, points: &[[f32; 3]]) -> Vec<[f32; 3]> {
-    let eps = probe.normal_step();
+/// Unit normals ∇f/|∇f| at `points` from the tetrahedral stencil of `step_scale` × the probe's normal step (one
+/// batched SDF call of 4 points each).
+pub fn unit_normals<P: SdfProbe + ?Sized>(
+    probe: &mut P,
+    points: &[[f32; 3]],
+    step_scale: f32,
+) -> Vec<[f32; 3]> {
+    let eps = probe.normal_step() * step_scale;
     let stencil: Vec<[f32; 3]> = points
         .iter()
         .flat_map(|p| stencil_points(*p, eps))
@@ -416,7 +426,7 @@ pub fn surface_points_of<P: SdfProbe + ?Sized>(
         .iter()
         .map(|&i| at(origins[i], dirs[i], crossings[i].t.unwrap_or_default()))
         .collect();
-    let normals = unit_normals(probe, &points);
+    let normals = unit_normals(probe, &points, settings.normal_step_scale);
     let mut hits = vec![None; origins.len()];
     for ((&i, point), normal) in hit_rays.iter().zip(points).zip(normals) {
         hits[i] = crossings[i].t.map(|t| SurfaceHit { t, point, normal });
@@ -527,6 +537,45 @@ mod tests {
             assert!((plane.normal[2] - 1.0).abs() < 1e-4, "{plane:?}");
             assert_eq!(hits[2], None);
         }
+    }
+
+    /// The plane z = 0 with a ripple of amplitude `AMPLITUDE` and a period of 3 normal steps along x, standing in for
+    /// the finest hash levels' noise on a smooth surface.
+    struct RippledPlane;
+
+    impl RippledPlane {
+        const AMPLITUDE: f32 = 2e-4;
+        const STEP: f32 = 1e-3;
+    }
+
+    impl SdfProbe for RippledPlane {
+        fn sdf(&mut self, points: &[[f32; 3]], out: &mut [f32]) {
+            let k = std::f32::consts::TAU / (3.0 * Self::STEP);
+            for (o, p) in out.iter_mut().zip(points) {
+                *o = p[2] - Self::AMPLITUDE * (k * p[0]).sin();
+            }
+        }
+
+        fn normal_step(&self) -> f32 {
+            Self::STEP
+        }
+    }
+
+    #[test]
+    fn a_wider_normal_stencil_smooths_fine_ripples_out_of_the_normals() {
+        let points: Vec<[f32; 3]> = (0..200).map(|i| [i as f32 * 1.3e-4, 0.2, 0.0]).collect();
+        let mean_tilt = |scale: f32| {
+            let normals = unit_normals(&mut RippledPlane, &points, scale);
+            normals
+                .iter()
+                .map(|n| n[2].clamp(-1.0, 1.0).acos())
+                .sum::<f32>()
+                / normals.len() as f32
+        };
+        let (own, wide) = (mean_tilt(1.0), mean_tilt(4.0));
+        // The stencil's slope estimate is the true slope times sin(kε)/(kε): 0.41 at the own step, 0.10 at 4×.
+        assert!(own > 0.05, "own step tilt {own}");
+        assert!(wide < 0.35 * own, "4× step tilt {wide} against {own}");
     }
 
     #[test]
