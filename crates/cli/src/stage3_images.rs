@@ -9,7 +9,6 @@ use std::path::Path;
 use anyhow::Result;
 use neus::render::srgb::SurfaceCurve;
 use neus::sg::Sg;
-use neus::sg::ggx::FRESNEL_F0;
 use neus::stage2::Stage2Transport;
 use neus::stage3::relight::relight;
 use neus::stage3::{RenderedPixels, Stage3Model};
@@ -96,7 +95,7 @@ impl Stage3Renderer {
         let m = &out.materials;
         let (w, h) = (view.width, view.height);
         let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
-        let f0 = FRESNEL_F0 as f32;
+        let f0 = self.model.config.fresnel_f0 as f32;
         let images = [
             ("albedo", linear_image(w, h, &full(m.albedo.clone()))),
             (

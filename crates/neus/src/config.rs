@@ -421,6 +421,9 @@ pub struct Stage3Config {
     pub cone_samples: usize,
     /// Multiply the direct specular lobe by s too (the released code), not only the indirect one (METHOD.md §5.1).
     pub sai_on_direct: bool,
+    /// Fresnel reflectance at normal incidence of the specular lobe, white (the paper fixes it at 0.02; s scales
+    /// the lobe below it, so a larger F₀ lets shinier materials, metals and glazes, be represented).
+    pub fresnel_f0: f64,
     /// s depends on x only instead of (x, ω_r) (METHOD.md §5.1).
     pub view_independent_specular_albedo: bool,
     /// Weight of the KL sparsity loss on the BRDF latent (used only with `material.latent_dim` > 0).
@@ -529,6 +532,12 @@ impl Stage3Config {
         }
         if self.kl_weight.is_nan() || self.kl_weight < 0.0 {
             return Err("stage3.kl_weight must be non-negative".into());
+        }
+        if !(self.fresnel_f0 > 0.0 && self.fresnel_f0 <= 1.0) {
+            return Err(format!(
+                "stage3.fresnel_f0 must lie in (0, 1], got {}",
+                self.fresnel_f0
+            ));
         }
         if self.smoothness_weight.is_nan() || self.smoothness_weight < 0.0 {
             return Err("stage3.smoothness_weight must be non-negative".into());

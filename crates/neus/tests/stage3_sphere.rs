@@ -6,7 +6,7 @@ use neus::render::srgb::SurfaceCurve;
 use neus::sg::shade::SurfacePoint;
 use neus::sg::{Sg, V3};
 use neus::stage3::cone::{ConeSamples, ConeScratch};
-use neus::stage3::shading::{output_colour, render_point};
+use neus::stage3::shading::{ShadingModel, output_colour, render_point};
 use neus::stage3::{SurfacePixel, TrainOptions, Trainer, Unoccluded};
 use rand::SeedableRng;
 use scene::image::ColourSpace;
@@ -69,7 +69,7 @@ fn pixels(n: usize) -> Vec<SurfacePixel> {
                 specular_albedo: V3::splat(SPECULAR_ALBEDO),
             };
             let vis = &visibility[i * light.len()..(i + 1) * light.len()];
-            let out = render_point(&p, &light, vis, &[], &[], true);
+            let out = render_point(&p, &light, vis, &[], &[], ShadingModel::default());
             SurfacePixel {
                 point: points[i],
                 normal: normals[i],

@@ -9,7 +9,7 @@ use nn::Real;
 use super::lobe::Sg;
 use super::vec3::{V3, normalize};
 
-/// Fresnel reflectance at normal incidence, fixed and white (METHOD.md §3.3).
+/// Fresnel reflectance at normal incidence of the paper, fixed and white (METHOD.md §3.3).
 pub const FRESNEL_F0: f64 = 0.02;
 /// Spherical-Gaussian Schlick exponent 2^{(−A·(v·h) − B)·(v·h)} (METHOD.md §3.4).
 const FRESNEL_EXP_A: f64 = 5.55473;
@@ -40,6 +40,25 @@ impl NdfAmplitude {
     }
 }
 
+/// The fixed parts of the specular lobe: NDF amplitude convention and the white Fresnel F₀.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LobeModel {
+    /// NDF amplitude convention (METHOD.md §5 item 4).
+    pub ndf: NdfAmplitude,
+    /// Fresnel reflectance at normal incidence (the paper: [`FRESNEL_F0`]).
+    pub fresnel_f0: f64,
+}
+
+impl Default for LobeModel {
+    /// The released code's lobe: μ_D = 2/(π r⁴) and F₀ = 0.02.
+    fn default() -> Self {
+        Self {
+            ndf: NdfAmplitude::Code,
+            fresnel_f0: FRESNEL_F0,
+        }
+    }
+}
+
 /// The NDF lobe about the normal: λ_D = 2/r⁴, μ_D = c/(π r⁴) (grey).
 #[inline]
 pub fn ndf_lobe<T: Real>(normal: V3<T>, roughness: T, ndf: NdfAmplitude) -> Sg<T> {
@@ -55,8 +74,8 @@ pub fn ndf_lobe<T: Real>(normal: V3<T>, roughness: T, ndf: NdfAmplitude) -> Sg<T
 
 /// Schlick Fresnel with the spherical-Gaussian exponent: F = F₀ + (1 − F₀)·2^{(−5.55473(v·h) − 6.8316)(v·h)}.
 #[inline]
-pub fn fresnel_schlick_sg<T: Real>(v_dot_h: T) -> T {
-    let f0 = T::from_f64(FRESNEL_F0);
+pub fn fresnel_schlick_sg<T: Real>(v_dot_h: T, fresnel_f0: f64) -> T {
+    let f0 = T::from_f64(fresnel_f0);
     let exponent = (-T::from_f64(FRESNEL_EXP_A) * v_dot_h - T::from_f64(FRESNEL_EXP_B)) * v_dot_h;
     f0 + (T::ONE - f0) * exponent.exp2()
 }
@@ -92,7 +111,13 @@ pub fn ggx_ndf<T: Real>(n_dot_h: T, roughness: T) -> T {
 /// The reference microfacet specular BRDF D·F·G/(4(n·l)(n·v)) with the real GGX D and the same Fresnel and
 /// shadowing as the SG lobe (specular albedo not applied); zero below either horizon.
 #[inline]
-pub fn microfacet_specular<T: Real>(normal: V3<T>, view: V3<T>, light: V3<T>, roughness: T) -> T {
+pub fn microfacet_specular<T: Real>(
+    normal: V3<T>,
+    view: V3<T>,
+    light: V3<T>,
+    roughness: T,
+    fresnel_f0: f64,
+) -> T {
     let (nl, nv) = (normal.dot(light), normal.dot(view));
     if nl <= T::ZERO || nv <= T::ZERO {
         return T::ZERO;
@@ -100,7 +125,7 @@ pub fn microfacet_specular<T: Real>(normal: V3<T>, view: V3<T>, light: V3<T>, ro
     let h = normalize(light + view);
     let k = smith_schlick_k(roughness);
     let g = smith_schlick_g1(nl, k) * smith_schlick_g1(nv, k);
-    let f = fresnel_schlick_sg(view.dot(h).max(T::ZERO));
+    let f = fresnel_schlick_sg(view.dot(h).max(T::ZERO), fresnel_f0);
     ggx_ndf(normal.dot(h).max(T::ZERO), roughness) * f * g / (T::from_f64(4.0) * nl * nv)
 }
 
@@ -113,11 +138,11 @@ struct Warp<T> {
 }
 
 #[inline]
-fn warp<T: Real>(normal: V3<T>, view: V3<T>) -> Warp<T> {
+fn warp<T: Real>(normal: V3<T>, view: V3<T>, fresnel_f0: f64) -> Warp<T> {
     let n_dot_v = view.dot(normal).max(T::ZERO);
     let axis = normalize(normal * (T::from_f64(2.0) * n_dot_v) - view);
     let half = normalize(axis + view);
-    let fresnel = fresnel_schlick_sg(view.dot(half).max(T::ZERO));
+    let fresnel = fresnel_schlick_sg(view.dot(half).max(T::ZERO), fresnel_f0);
     Warp {
         axis,
         n_dot_v,
@@ -136,10 +161,10 @@ pub fn specular_lobe<T: Real>(
     view: V3<T>,
     roughness: T,
     specular_albedo: V3<T>,
-    ndf: NdfAmplitude,
+    lobe: LobeModel,
 ) -> Sg<T> {
-    let w = warp(normal, view);
-    let d = ndf_lobe(normal, roughness, ndf);
+    let w = warp(normal, view, lobe.fresnel_f0);
+    let d = ndf_lobe(normal, roughness, lobe.ndf);
     let k = smith_schlick_k(roughness);
     let g = smith_schlick_g1(w.n_dot_axis, k) * smith_schlick_g1(w.n_dot_v, k);
     let m_o = w.fresnel * g / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
@@ -155,11 +180,11 @@ pub fn specular_lobe_backward<T: Real>(
     view: V3<T>,
     roughness: T,
     specular_albedo: V3<T>,
-    ndf: NdfAmplitude,
+    lobe: LobeModel,
     d_lobe: &Sg<T>,
 ) -> (T, V3<T>) {
-    let w = warp(normal, view);
-    let d = ndf_lobe(normal, roughness, ndf);
+    let w = warp(normal, view, lobe.fresnel_f0);
+    let d = ndf_lobe(normal, roughness, lobe.ndf);
     let mu_d = d.amplitude.x;
     let k = smith_schlick_k(roughness);
     let (g1_l, g1_v) = (
@@ -200,14 +225,19 @@ mod tests {
         let (n, v) = setup();
         let w = Sg::new(V3::ZERO, 0.01, V3::new(0.6, -0.3, 0.9));
         let loss = |l: Sg<f64>| l.sharpness * w.sharpness + l.amplitude.dot(w.amplitude);
-        for ndf in [NdfAmplitude::Code, NdfAmplitude::Textbook] {
+        for (ndf, fresnel_f0) in [
+            (NdfAmplitude::Code, FRESNEL_F0),
+            (NdfAmplitude::Textbook, FRESNEL_F0),
+            (NdfAmplitude::Code, 0.6),
+        ] {
+            let lobe = LobeModel { ndf, fresnel_f0 };
             for r in [0.09, 0.3, 0.7, 0.99] {
                 let s = V3::new(0.4, 0.5, 0.6);
-                let (dr, ds) = specular_lobe_backward(n, v, r, s, ndf, &w);
+                let (dr, ds) = specular_lobe_backward(n, v, r, s, lobe, &w);
                 let mut x = vec![r];
                 x.extend(s.to_array());
                 let numeric = central_diff(&x, |p| {
-                    loss(specular_lobe(n, v, p[0], V3::new(p[1], p[2], p[3]), ndf))
+                    loss(specular_lobe(n, v, p[0], V3::new(p[1], p[2], p[3]), lobe))
                 });
                 let analytic = [dr, ds.x, ds.y, ds.z];
                 assert_grad_close(&analytic, &numeric, 1e-6, "specular_lobe");
@@ -218,7 +248,7 @@ mod tests {
     #[test]
     fn warped_axis_is_the_mirror_direction() {
         let (n, v) = setup();
-        let lobe = specular_lobe(n, v, 0.5, V3::splat(1.0), NdfAmplitude::Code);
+        let lobe = specular_lobe(n, v, 0.5, V3::splat(1.0), LobeModel::default());
         let mirror = normalize(n * (2.0 * n.dot(v)) - v);
         assert!((lobe.axis - mirror).length() < 1e-6);
         assert!((lobe.sharpness - 2.0 / 0.0625 / (4.0 * n.dot(v) + 1e-6)).abs() < 1e-9);
@@ -235,10 +265,13 @@ mod tests {
 
     #[test]
     fn fresnel_goes_from_f0_to_one() {
-        assert!(
-            (fresnel_schlick_sg(1.0f64) - (FRESNEL_F0 + 0.98 * 2f64.powf(-12.38633))).abs() < 1e-12
-        );
-        assert!((fresnel_schlick_sg(0.0f64) - 1.0).abs() < 1e-12);
+        for f0 in [FRESNEL_F0, 0.6] {
+            let at_normal = f0 + (1.0 - f0) * 2f64.powf(-12.38633);
+            assert!((fresnel_schlick_sg(1.0f64, f0) - at_normal).abs() < 1e-12);
+            assert!((fresnel_schlick_sg(0.0f64, f0) - 1.0).abs() < 1e-12);
+        }
+        // F₀ = 1 is a constant mirror reflectance.
+        assert!((fresnel_schlick_sg(0.3f64, 1.0) - 1.0).abs() < 1e-12);
     }
 
     #[test]

@@ -5,7 +5,9 @@ use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 use rayon::prelude::*;
 
-use super::ggx::{NdfAmplitude, ggx_ndf, microfacet_specular, specular_lobe};
+use super::ggx::{
+    FRESNEL_F0, LobeModel, NdfAmplitude, ggx_ndf, microfacet_specular, specular_lobe,
+};
 use super::hemisphere::HorizonCosine;
 use super::light::{NUM_LIGHT_LOBES, decode_lobes, init_light_raw};
 use super::lobe::{Sg, eval_sum};
@@ -67,7 +69,7 @@ fn specular_reference(p: &SurfacePoint<f64>, lights: &[Sg<f64>], seed: u64) -> V
             return V3::ZERO;
         }
         let pdf = ggx_ndf(cos_h, p.roughness) * cos_h / (4.0 * v_dot_h);
-        let f = microfacet_specular(p.normal, p.view, l, p.roughness);
+        let f = microfacet_specular(p.normal, p.view, l, p.roughness, FRESNEL_F0);
         eval_sum(lights, l).mul_elem(p.specular_albedo) * (f * n_dot_l / pdf)
     })
 }
@@ -140,7 +142,10 @@ fn closed_form_shading_matches_monte_carlo() {
     // The textbook amplitude 1/(πr⁴) is the SG fit of the normalised GGX D; the code value is exactly twice it.
     let signed = ShadeOptions {
         apply_specular_albedo: true,
-        ndf: NdfAmplitude::Textbook,
+        lobe: LobeModel {
+            ndf: NdfAmplitude::Textbook,
+            fresnel_f0: FRESNEL_F0,
+        },
         horizon: HorizonCosine::Signed,
     };
     let clamped = ShadeOptions {
@@ -174,7 +179,7 @@ fn closed_form_shading_matches_monte_carlo() {
             let seed = 1000 + 3 * (vi * ROUGHNESSES.len() + ri) as u64;
             let spec_ref = specular_reference(&p, &lights, seed);
             let diff_ref = diffuse_reference(&p, &lights, seed + 1);
-            let brdf = specular_lobe(normal, view, roughness, p.specular_albedo, signed.ndf);
+            let brdf = specular_lobe(normal, view, roughness, p.specular_albedo, signed.lobe);
             let lobe_ref = sg_lobe_reference(&p, &brdf, &lights, seed + 2);
             let total = relative_error(closed_signed.total, spec_ref + diff_ref);
             let spec = relative_error(closed_signed.specular, spec_ref);

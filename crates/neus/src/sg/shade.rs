@@ -1,7 +1,7 @@
 //! Closed-form SG shading of one surface point under a set of light lobes (METHOD.md §3.5 without the networks):
 //! direct diffuse and specular terms, each an [`integrate_rgb`](super::hemisphere::integrate_rgb) over the lights.
 
-use super::ggx::{NdfAmplitude, specular_lobe, specular_lobe_backward};
+use super::ggx::{LobeModel, specular_lobe, specular_lobe_backward};
 use super::hemisphere::{HorizonCosine, cosine_lobe_integral, cosine_lobe_integral_backward};
 use super::lobe::Sg;
 use super::product::{product, product_backward};
@@ -29,14 +29,14 @@ pub struct SurfacePoint<T> {
 }
 
 /// Switches of the shading model.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShadeOptions {
     /// Multiply the specular lobe by s. The direct term sets this from the config key `sai_on_direct` (default
     /// true, the code's behaviour; the ICLR text applies s only to the indirect term, METHOD.md §5 item 1); the
     /// indirect term always sets it.
     pub apply_specular_albedo: bool,
-    /// NDF amplitude convention (METHOD.md §5 item 4).
-    pub ndf: NdfAmplitude,
+    /// NDF amplitude convention (METHOD.md §5 item 4) and Fresnel F₀.
+    pub lobe: LobeModel,
     /// Cosine handling at the horizon in the hemispherical integrals (default: the code's clamp).
     pub horizon: HorizonCosine,
 }
@@ -45,7 +45,7 @@ impl Default for ShadeOptions {
     fn default() -> Self {
         Self {
             apply_specular_albedo: true,
-            ndf: NdfAmplitude::Code,
+            lobe: LobeModel::default(),
             horizon: HorizonCosine::Clamped,
         }
     }
@@ -98,7 +98,7 @@ pub fn shade<T: Real>(
         p.view,
         p.roughness,
         applied_specular_albedo(p, opts),
-        opts.ndf,
+        opts.lobe,
     );
     let diffuse_scale = p.albedo * T::from_f64(INV_PI);
     let (mut diffuse, mut specular) = (V3::ZERO, V3::ZERO);
@@ -136,7 +136,7 @@ pub fn shade_backward<T: Real>(
     debug_assert_eq!(lights.len(), visibility.len());
     debug_assert_eq!(lights.len(), light_grads.len());
     let s = applied_specular_albedo(p, opts);
-    let brdf = specular_lobe(p.normal, p.view, p.roughness, s, opts.ndf);
+    let brdf = specular_lobe(p.normal, p.view, p.roughness, s, opts.lobe);
     let diffuse_scale = p.albedo * T::from_f64(INV_PI);
     let d_sum = out.total.clamp_unit_backward(d_total);
     let d_diffuse = out.diffuse.clamp_unit_backward(d_sum);
@@ -174,7 +174,7 @@ pub fn shade_backward<T: Real>(
         grad.accumulate(&Sg::new(d_lit.axis, d_lit.sharpness, d_lit.amplitude * vis));
     }
     let (d_roughness, d_s) =
-        specular_lobe_backward(p.normal, p.view, p.roughness, s, opts.ndf, &d_brdf);
+        specular_lobe_backward(p.normal, p.view, p.roughness, s, opts.lobe, &d_brdf);
     MaterialGrad {
         albedo: d_albedo,
         roughness: d_roughness,
@@ -333,7 +333,7 @@ mod tests {
         for (apply, horizon) in modes {
             let opts = ShadeOptions {
                 apply_specular_albedo: apply,
-                ndf: NdfAmplitude::Code,
+                lobe: LobeModel::default(),
                 horizon,
             };
             let ls = lights();

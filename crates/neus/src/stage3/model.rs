@@ -9,7 +9,7 @@ use rand::SeedableRng;
 use super::cone::{ConeSamples, ConeScratch};
 use super::material::{MaterialField, MaterialSamples, MaterialWorkspace};
 use super::pixels::{SurfacePixel, reflect};
-use super::shading::{PointRender, RenderBatch, output_colour};
+use super::shading::{PointRender, RenderBatch, ShadingModel, output_colour};
 use super::transport::LightTransport;
 use crate::config::Stage3Config;
 use crate::error::{NeusError, Result};
@@ -65,8 +65,8 @@ pub struct RenderSettings {
     pub seed: u64,
     /// Add the transport's indirect lobes (they belong to the capture's lighting, so relighting leaves them out).
     pub include_indirect: bool,
-    /// The `sai_on_direct` switch (METHOD.md §5 item 1).
-    pub sai_on_direct: bool,
+    /// The shading model's switches (`sai_on_direct`, F₀).
+    pub shading: ShadingModel,
 }
 
 /// Per-pixel outputs of [`Stage3Model::render`].
@@ -151,7 +151,7 @@ impl Stage3Model {
         cones: &ConeSamples,
         transport: &dyn LightTransport,
         include_indirect: bool,
-        sai_on_direct: bool,
+        shading: ShadingModel,
         ws: &mut BatchWorkspace,
     ) {
         let n = pixels.len();
@@ -200,11 +200,19 @@ impl Stage3Model {
         }
         let mut renders = std::mem::take(&mut ws.renders);
         renders.resize(n, PointRender::default());
-        batch_of(ws, lights, sai_on_direct).render(&mut renders);
+        batch_of(ws, lights, shading).render(&mut renders);
         ws.renders = renders;
     }
 
-    /// Settings that render as training does: this model's cone samples and `sai_on_direct`, indirect light
+    /// The shading switches of this model's configuration.
+    pub fn shading_model(&self) -> ShadingModel {
+        ShadingModel {
+            sai_on_direct: self.config.sai_on_direct,
+            fresnel_f0: self.config.fresnel_f0,
+        }
+    }
+
+    /// Settings that render as training does: this model's cone samples and shading model, indirect light
     /// included or not, output through `curve`.
     pub fn render_settings(
         &self,
@@ -217,7 +225,7 @@ impl Stage3Model {
             cone_samples: self.config.cone_samples,
             seed,
             include_indirect,
-            sai_on_direct: self.config.sai_on_direct,
+            shading: self.shading_model(),
         }
     }
 
@@ -261,7 +269,7 @@ impl Stage3Model {
                 &cones,
                 transport,
                 settings.include_indirect,
-                settings.sai_on_direct,
+                settings.shading,
                 &mut ws,
             );
             for r in &ws.renders {
@@ -286,7 +294,7 @@ impl Stage3Model {
 pub(crate) fn batch_of<'a>(
     ws: &'a BatchWorkspace,
     lights: &'a [Sg<f32>],
-    sai_on_direct: bool,
+    shading: ShadingModel,
 ) -> RenderBatch<'a> {
     RenderBatch {
         points: &ws.surface,
@@ -294,6 +302,6 @@ pub(crate) fn batch_of<'a>(
         visibility: &ws.visibility,
         indirect: &ws.indirect,
         indirect_per_point: ws.indirect_per_point,
-        sai_on_direct,
+        model: shading,
     }
 }

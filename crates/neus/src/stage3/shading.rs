@@ -10,6 +10,7 @@ use nn::Real;
 use rayon::prelude::*;
 
 use crate::render::srgb::SurfaceCurve;
+use crate::sg::ggx::LobeModel;
 use crate::sg::shade::{MaterialGrad, ShadeOptions, Shading, SurfacePoint, shade, shade_backward};
 use crate::sg::{Sg, V3};
 
@@ -27,10 +28,47 @@ pub struct PointRender<T> {
     pub linear: V3<T>,
 }
 
-fn direct_options(sai_on_direct: bool) -> ShadeOptions {
-    ShadeOptions {
-        apply_specular_albedo: sai_on_direct,
-        ..ShadeOptions::default()
+/// The configurable parts of the stage-3 shading model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadingModel {
+    /// s multiplies the direct specular lobe too (the released code), not only the indirect one (METHOD.md §5
+    /// item 1).
+    pub sai_on_direct: bool,
+    /// Fresnel reflectance at normal incidence of the specular lobe (the paper: 0.02).
+    pub fresnel_f0: f64,
+}
+
+impl Default for ShadingModel {
+    /// The released code: s on both terms, F₀ = 0.02.
+    fn default() -> Self {
+        Self {
+            sai_on_direct: true,
+            fresnel_f0: crate::sg::ggx::FRESNEL_F0,
+        }
+    }
+}
+
+impl ShadingModel {
+    fn lobe(&self) -> LobeModel {
+        LobeModel {
+            fresnel_f0: self.fresnel_f0,
+            ..LobeModel::default()
+        }
+    }
+
+    fn direct_options(&self) -> ShadeOptions {
+        ShadeOptions {
+            apply_specular_albedo: self.sai_on_direct,
+            lobe: self.lobe(),
+            ..ShadeOptions::default()
+        }
+    }
+
+    fn indirect_options(&self) -> ShadeOptions {
+        ShadeOptions {
+            lobe: self.lobe(),
+            ..ShadeOptions::default()
+        }
     }
 }
 
@@ -43,14 +81,14 @@ pub fn render_point<T: Real>(
     visibility: &[T],
     indirect: &[Sg<T>],
     ones: &[T],
-    sai_on_direct: bool,
+    model: ShadingModel,
 ) -> PointRender<T> {
-    let direct = shade(p, lights, visibility, &direct_options(sai_on_direct));
+    let direct = shade(p, lights, visibility, &model.direct_options());
     let indirect = shade(
         p,
         indirect,
         &ones[..indirect.len()],
-        &ShadeOptions::default(),
+        &model.indirect_options(),
     );
     PointRender {
         direct,
@@ -70,7 +108,7 @@ pub fn render_point_backward<T: Real>(
     visibility: &[T],
     indirect: &[Sg<T>],
     ones: &[T],
-    sai_on_direct: bool,
+    model: ShadingModel,
     out: &PointRender<T>,
     d_linear: V3<T>,
     light_grads: &mut [Sg<T>],
@@ -81,7 +119,7 @@ pub fn render_point_backward<T: Real>(
         p,
         lights,
         visibility,
-        &direct_options(sai_on_direct),
+        &model.direct_options(),
         &out.direct,
         d_linear,
         light_grads,
@@ -90,7 +128,7 @@ pub fn render_point_backward<T: Real>(
         p,
         indirect,
         &ones[..k],
-        &ShadeOptions::default(),
+        &model.indirect_options(),
         &out.indirect,
         d_linear,
         &mut indirect_scratch[..k],
@@ -122,8 +160,8 @@ pub struct RenderBatch<'a> {
     pub indirect: &'a [Sg<f32>],
     /// Indirect lobes per point (0: none).
     pub indirect_per_point: usize,
-    /// The `sai_on_direct` switch (METHOD.md §5 item 1).
-    pub sai_on_direct: bool,
+    /// The shading model's switches.
+    pub model: ShadingModel,
 }
 
 impl RenderBatch<'_> {
@@ -159,14 +197,7 @@ impl RenderBatch<'_> {
                 for (j, o) in outs.iter_mut().enumerate() {
                     let i = chunk * POINTS_PER_TASK + j;
                     let (vis, ind) = self.rows(i);
-                    *o = render_point(
-                        &self.points[i],
-                        self.lights,
-                        vis,
-                        ind,
-                        &ones,
-                        self.sai_on_direct,
-                    );
+                    *o = render_point(&self.points[i], self.lights, vis, ind, &ones, self.model);
                 }
             });
     }
@@ -199,7 +230,7 @@ impl RenderBatch<'_> {
                         vis,
                         ind,
                         &ones,
-                        self.sai_on_direct,
+                        self.model,
                         &outs[i],
                         d_linear[i],
                         &mut local,
@@ -273,7 +304,18 @@ mod tests {
         let ind = indirect();
         let ones = [1.0; 2];
         let w = V3::new(0.8, -0.5, 0.6);
-        for sai in [true, false] {
+        let models = [
+            ShadingModel::default(),
+            ShadingModel {
+                sai_on_direct: false,
+                ..ShadingModel::default()
+            },
+            ShadingModel {
+                fresnel_f0: 0.4,
+                ..ShadingModel::default()
+            },
+        ];
+        for sai in models {
             let lights = decode_lobes(&raw);
             let out = render_point(&point(&material), &lights, &visibility, &ind, &ones, sai);
             for c in [
@@ -339,7 +381,13 @@ mod tests {
         let ind = indirect();
         let half = [0.3, 0.5, 0.2, 0.35, 0.5];
         let full = [0.3, 0.5, 0.2, 0.35, 1.0];
-        let r = |m: &[f64], sai| render_point(&point(m), &lights, &vis, &ind, &[1.0; 2], sai);
+        let r = |m: &[f64], sai_on_direct| {
+            let model = ShadingModel {
+                sai_on_direct,
+                ..ShadingModel::default()
+            };
+            render_point(&point(m), &lights, &vis, &ind, &[1.0; 2], model)
+        };
         let (a, b) = (r(&half, false), r(&full, false));
         assert_eq!(a.direct, b.direct);
         assert!((a.indirect.specular.x / b.indirect.specular.x - 0.5).abs() < 1e-9);
@@ -381,7 +429,7 @@ mod tests {
             visibility: &visibility,
             indirect: &indirect,
             indirect_per_point: k,
-            sai_on_direct: true,
+            model: ShadingModel::default(),
         };
         let mut outs = vec![PointRender::default(); n];
         batch.render(&mut outs);
@@ -397,7 +445,14 @@ mod tests {
                 &visibility[i * 16..(i + 1) * 16],
                 &indirect[i * k..(i + 1) * k],
             );
-            let out = render_point(&points[i], &lights, vis, ind, &[1.0; 3], true);
+            let out = render_point(
+                &points[i],
+                &lights,
+                vis,
+                ind,
+                &[1.0; 3],
+                ShadingModel::default(),
+            );
             assert_eq!(out, outs[i]);
             let mut local = vec![Sg::ZERO; 16];
             let g = render_point_backward(
@@ -406,7 +461,7 @@ mod tests {
                 vis,
                 ind,
                 &[1.0; 3],
-                true,
+                ShadingModel::default(),
                 &out,
                 d[i],
                 &mut local,
@@ -463,7 +518,7 @@ mod tests {
                 visibility: &visibility,
                 indirect: &indirect,
                 indirect_per_point: k,
-                sai_on_direct: true,
+                model: ShadingModel::default(),
             };
             let mut outs = vec![PointRender::default(); n];
             let start = std::time::Instant::now();

@@ -186,10 +186,10 @@ impl Trainer {
     pub fn step(&mut self, transport: &dyn LightTransport) -> Result<StepRecord> {
         let step = self.adam.step;
         let config = &self.model.config;
-        let (batch_size, cone_samples, sai) = (
+        let (batch_size, cone_samples, shading) = (
             config.batch_pixels,
             config.cone_samples,
-            config.sai_on_direct,
+            self.model.shading_model(),
         );
         let (kl_weight, rho) = (config.kl_weight, config.kl_target);
         let mut rng = rand_pcg::Pcg64::seed_from_u64(
@@ -209,7 +209,7 @@ impl Trainer {
             &self.cones,
             transport,
             true,
-            sai,
+            shading,
             &mut self.ws,
         );
 
@@ -290,7 +290,7 @@ impl Trainer {
         self.material_grads.resize(n, MaterialGrad::default());
         self.light_grads.clear();
         self.light_grads.resize(lights.len(), Sg::ZERO);
-        batch_of(&self.ws, &lights, sai).backward(
+        batch_of(&self.ws, &lights, shading).backward(
             &self.ws.renders,
             &self.d_linear,
             &mut self.material_grads,
