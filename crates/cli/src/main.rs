@@ -2,6 +2,7 @@
 
 mod commands;
 mod dataset_args;
+mod envmap_preview;
 mod images;
 mod machine;
 mod mesh_export;
@@ -18,6 +19,7 @@ mod stage3_images;
 mod stage3_pixels;
 mod stage3_run;
 mod summary;
+mod summary_stages;
 mod trained;
 
 use std::process::ExitCode;

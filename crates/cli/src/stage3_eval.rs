@@ -7,7 +7,8 @@
 //!   scale alignment, linear radiance;
 //! * relighting: PSNR/SSIM of the test cameras relit under the map of `transforms_test_relight.json` against
 //!   `test_relight/`, sRGB-encoded, composited on black, with the raw albedo and with the least-squares albedo
-//!   scale applied (the diffuse radiance is linear in the albedo, so the scale multiplies it).
+//!   scale applied (the diffuse radiance is linear in the albedo, so the scale multiplies it). The relit views
+//!   (raw albedo) and their ground truth on black are written as `<frame>.png` and `<frame>_gt.png` for the report.
 //!
 //! Pixels the learned surface misses inside a mask count with zero albedo and radiance.
 
@@ -21,10 +22,11 @@ use neus::stage3::export::light_image;
 use scene::colour::linear_to_srgb;
 use scene::dataset::Split;
 use scene::envmap::EnvMap;
-use scene::image::{RgbImage, read_image};
+use scene::image::{RgbImage, read_image, write_png};
 use serde_json::json;
 
 use crate::commands::relight::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
+use crate::images::display_image;
 use crate::stage3_images::{Stage3Renderer, relit_image};
 use crate::stage3_pixels::ViewPixels;
 use crate::trained::Trained;
@@ -32,10 +34,12 @@ use crate::trained::Trained;
 /// Ground-truth mask values above this are foreground.
 const MASK_THRESHOLD: f32 = 0.5;
 
-/// The stage-3 entry of `metrics.json`, or `None` when the dataset has no `gt/test` maps.
+/// The stage-3 entry of `metrics.json`, or `None` when the dataset has no `gt/test` maps; the relit test views go
+/// to `relit_dir`.
 pub fn material_metrics(
     trained: &Trained,
     renderer: &Stage3Renderer,
+    relit_dir: &Path,
 ) -> Result<Option<serde_json::Value>> {
     let root = &trained.dataset.root;
     let gt = root.join("gt/test");
@@ -88,20 +92,43 @@ pub fn material_metrics(
     }
     if let Some(map) = dataset_relight_map(root)? {
         let scale = report.least_squares_scale.map(|s| s as f32);
-        metrics["relit"] = relit_metrics(trained, renderer, &map, &tests, &masks, scale)?;
+        let relit = RelitViews {
+            map: &map,
+            tests: &tests,
+            masks: &masks,
+            dir: relit_dir,
+        };
+        metrics["relit"] = relit_metrics(trained, renderer, &relit, scale)?;
     }
     Ok(Some(metrics))
 }
 
-/// PSNR/SSIM of the relit test views against `test_relight/`, raw and with `scale` on the albedo.
+/// What the relit test views are compared over and where they are written.
+struct RelitViews<'a> {
+    /// The relighting map.
+    map: &'a Path,
+    /// The test frames, in the order of `transforms_test_relight.json`.
+    tests: &'a [usize],
+    /// Their ground-truth masks.
+    masks: &'a [Vec<bool>],
+    /// Folder for `<frame>.png` (relit, raw albedo) and `<frame>_gt.png` (ground truth on black).
+    dir: &'a Path,
+}
+
+/// PSNR/SSIM of the relit test views against `test_relight/`, raw and with `scale` on the albedo; writes the views.
 fn relit_metrics(
     trained: &Trained,
     renderer: &Stage3Renderer,
-    map: &Path,
-    tests: &[usize],
-    masks: &[Vec<bool>],
+    relit: &RelitViews,
     scale: [f32; 3],
 ) -> Result<serde_json::Value> {
+    let RelitViews {
+        map,
+        tests,
+        masks,
+        dir,
+    } = *relit;
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let root = &trained.dataset.root;
     let lights = load_lights(map, 0.0, renderer.model.config.light_lobes)?;
     let names = relit_frame_paths(&root.join(RELIGHT_TRANSFORMS))?;
@@ -130,7 +157,18 @@ fn relit_metrics(
                 decoded.rgb.height
             );
         }
-        let mut entry = json!({ "name": name });
+        let stem = &trained.dataset.frames[index].name;
+        write_png(
+            &dir.join(format!("{stem}.png")),
+            &relit_image(&view, &out, [1.0; 3]),
+            None,
+        )?;
+        write_png(
+            &dir.join(format!("{stem}_gt.png")),
+            &display_image(view.width, view.height, truth.iter().copied()),
+            None,
+        )?;
+        let mut entry = json!({ "name": name, "frame": stem });
         for (i, (key, s)) in [("raw", [1.0; 3]), ("albedo_aligned", scale)]
             .into_iter()
             .enumerate()

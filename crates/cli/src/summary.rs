@@ -6,6 +6,7 @@ use std::path::Path;
 use anyhow::Result;
 use scene::dataset::{Dataset, Split};
 
+use crate::commands::eval::TEST_RENDERS;
 use crate::plot::{Series, YScale, line_plot};
 use crate::report::{Figure, Report};
 use crate::run_folder::RunFolder;
@@ -13,8 +14,10 @@ use crate::run_meta::RunMeta;
 use crate::stage1_run::LOG;
 
 const PLOT_SIZE: (u32, u32) = (560, 300);
-const LOSS_COLOUR: [u8; 3] = [200, 40, 40];
-const PSNR_COLOUR: [u8; 3] = [30, 90, 200];
+/// Colour of the first curve of a plot (a loss).
+pub(crate) const LOSS_COLOUR: [u8; 3] = [200, 40, 40];
+/// Colour of the second curve of a plot, or of a PSNR.
+pub(crate) const PSNR_COLOUR: [u8; 3] = [30, 90, 200];
 
 /// Writes `report.html` into the run folder.
 pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
@@ -56,18 +59,35 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         report.heading("Input views");
         report.figures(&inputs, 6);
     }
-    if let Some(curves) = write_curves(run)? {
+    let stage1_curves = [
+        CurvePlot {
+            name: "loss",
+            series: &[("loss", LOSS_COLOUR)],
+            scale: YScale::Log,
+            caption: "total loss per step (log scale)",
+        },
+        CurvePlot {
+            name: "psnr",
+            series: &[("psnr", PSNR_COLOUR)],
+            scale: YScale::Linear,
+            caption: "batch PSNR of the volume colour, dB",
+        },
+    ];
+    if let Some(curves) = write_curves(run, LOG, &stage1_curves)? {
         report.heading("Training curves");
         report.figures(&curves, 2);
     }
-    let metrics_path = run.path("metrics.json");
-    if let Ok(text) = std::fs::read_to_string(&metrics_path)
-        && let Ok(metrics) = serde_json::from_str::<serde_json::Value>(&text)
-    {
+    crate::summary_stages::training_curves(&mut report, run)?;
+    let metrics = std::fs::read_to_string(run.path("metrics.json"))
+        .ok()
+        .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok());
+    if let Some(metrics) = &metrics {
         report.heading("Metrics");
-        report.table(&["metric", "value"], &metric_rows(&metrics));
+        let mut rows = metric_rows(metrics);
+        rows.extend(crate::summary_stages::metric_rows(metrics));
+        report.table(&["metric", "value"], &rows);
     }
-    let renders = run.path("renders/test");
+    let renders = run.path(TEST_RENDERS);
     let mut test_figures = Vec::new();
     for &i in &dataset.indices(Split::Test) {
         let name = &dataset.frames[i].name;
@@ -81,7 +101,7 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
             let file = format!("{name}{suffix}.png");
             if renders.join(&file).is_file() {
                 test_figures.push(Figure {
-                    src: format!("renders/test/{file}"),
+                    src: format!("{TEST_RENDERS}/{file}"),
                     caption: format!("{name}: {caption}"),
                 });
             }
@@ -91,6 +111,7 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         report.heading("Test views: ground truth, render, normal, diffuse, specular");
         report.figures(&test_figures, 5);
     }
+    crate::summary_stages::stage_sections(&mut report, run, dataset, metrics.as_ref())?;
     let turntable = listed(run, "turntable");
     if !turntable.is_empty() {
         report.heading("Mesh turntable (SDF normals)");
@@ -125,9 +146,26 @@ fn listed(run: &RunFolder, folder: &str) -> Vec<Figure> {
         .collect()
 }
 
-/// Loss and PSNR curves from `log.jsonl`, as PNG files in `plots/`.
-fn write_curves(run: &RunFolder) -> Result<Option<Vec<Figure>>> {
-    let Ok(text) = std::fs::read_to_string(run.path(LOG)) else {
+/// One plot of a training log: the curves of some record keys.
+pub(crate) struct CurvePlot<'a> {
+    /// File name in `plots/` without the extension.
+    pub name: &'a str,
+    /// Record keys and their line colours.
+    pub series: &'a [(&'a str, [u8; 3])],
+    /// Scale of the y axis.
+    pub scale: YScale,
+    /// Caption under the plot.
+    pub caption: &'a str,
+}
+
+/// Plots of a JSON-lines training log in the run folder as PNG files in `plots/`, or `None` when the log is
+/// missing or the first plot's first key has no values.
+pub(crate) fn write_curves(
+    run: &RunFolder,
+    log: &str,
+    plots: &[CurvePlot],
+) -> Result<Option<Vec<Figure>>> {
+    let Ok(text) = std::fs::read_to_string(run.path(log)) else {
         return Ok(None);
     };
     let records: Vec<serde_json::Value> = text
@@ -140,38 +178,32 @@ fn write_curves(run: &RunFolder) -> Result<Option<Vec<Figure>>> {
             .filter_map(|r| Some((r["step"].as_f64()?, r[key].as_f64()?)))
             .collect()
     };
-    let (loss, psnr) = (series("loss"), series("psnr"));
-    if loss.is_empty() {
+    let Some(first) = plots.first().and_then(|p| p.series.first()) else {
+        return Ok(None);
+    };
+    if series(first.0).is_empty() {
         return Ok(None);
     }
     let (w, h) = PLOT_SIZE;
     let mut figures = Vec::new();
-    for (name, points, colour, scale, caption) in [
-        (
-            "loss",
-            &loss,
-            LOSS_COLOUR,
-            YScale::Log,
-            "total loss per step (log scale)",
-        ),
-        (
-            "psnr",
-            &psnr,
-            PSNR_COLOUR,
-            YScale::Linear,
-            "batch PSNR of the volume colour, dB",
-        ),
-    ] {
-        let image = line_plot(&[Series { points, colour }], w, h, scale);
+    for plot in plots {
+        let points: Vec<Vec<(f64, f64)>> = plot.series.iter().map(|(k, _)| series(k)).collect();
+        let lines: Vec<Series> = points
+            .iter()
+            .zip(plot.series)
+            .map(|(points, &(_, colour))| Series { points, colour })
+            .collect();
+        let image = line_plot(&lines, w, h, plot.scale);
         let mut bytes = Vec::new();
         image::DynamicImage::ImageRgb8(image).write_to(
             &mut std::io::Cursor::new(&mut bytes),
             image::ImageFormat::Png,
         )?;
-        run.write_bytes(&format!("plots/{name}.png"), &bytes)?;
+        let file = format!("plots/{}.png", plot.name);
+        run.write_bytes(&file, &bytes)?;
         figures.push(Figure {
-            src: format!("plots/{name}.png"),
-            caption: caption.into(),
+            src: file,
+            caption: plot.caption.into(),
         });
     }
     Ok(Some(figures))
@@ -211,7 +243,7 @@ fn metric_rows(metrics: &serde_json::Value) -> Vec<Vec<String>> {
 }
 
 /// `path` relative to `root` when it lies inside it, else as an absolute file URL-able path.
-fn relative(root: &Path, path: &Path) -> Option<String> {
+pub(crate) fn relative(root: &Path, path: &Path) -> Option<String> {
     let absolute = std::path::absolute(path).ok()?;
     let root = std::path::absolute(root).ok()?;
     match absolute.strip_prefix(&root) {

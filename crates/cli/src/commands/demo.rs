@@ -1,7 +1,10 @@
-//! `factored-neus demo`: the README's main job. Renders a built-in glossy scene with the path tracer, reconstructs
-//! it (stage 1), exports the mesh, evaluates it against the ground truth and writes `report.html`.
+//! `factored-neus demo`: the README's main job. Renders a built-in glossy scene with the path tracer, runs the
+//! whole pipeline on it (stage 1: surface and mesh; stage 2: visibility and indirect light; stage 3: light and
+//! materials), evaluates every stage against the ground truth, relights the test views under the scene's second
+//! light and writes `report.html`. The default settings fit in about 12 minutes on two cores.
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use anyhow::{Context, Result};
 use neus::config::Config;
@@ -9,8 +12,8 @@ use neus::stage1::TrainOptions;
 use synth::SceneDesc;
 
 use crate::commands::eval::evaluate;
-use crate::dataset_args::{DatasetSpec, MaskMode};
-use crate::mesh_export::{MeshCleaning, extract_mesh, write_mesh};
+use crate::dataset_args::{DatasetArgs, DatasetSpec, MaskMode};
+use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta};
 use crate::stage1_run::{self, Stage1Run};
@@ -38,16 +41,42 @@ pub struct Args {
     /// Path-tracing samples per pixel.
     #[arg(long, default_value_t = 32)]
     pub spp: u32,
+    /// Stages to run: `all` (surface, then light visibility, then light and materials) or `1` (surface only).
+    #[arg(long, value_enum, default_value_t = DemoStages::All)]
+    pub stages: DemoStages,
     /// Seconds of stage-1 optimisation.
-    #[arg(long, default_value_t = 300.0)]
+    #[arg(long, default_value_t = 240.0)]
     pub time_budget: f64,
+    /// Stage-2 optimisation steps.
+    #[arg(long, default_value_t = 3000)]
+    pub stage2_iters: u64,
+    /// Stage-3 optimisation steps.
+    #[arg(long, default_value_t = 1200)]
+    pub stage3_iters: u64,
+    /// A TOML file whose keys override the `fast` preset's (see docs/CONFIG.md); the iteration flags above win.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
     /// Seed of the scene and of training.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    #[command(flatten)]
+    pub mesh: MeshArgs,
+}
+
+/// Which stages `demo` runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum DemoStages {
+    /// Stage 1 only: the surface, its mesh and its metrics.
+    #[value(name = "1")]
+    One,
+    /// Stages 1, 2 and 3, then relighting.
+    All,
 }
 
 /// Runs the demo.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
+    let started = Instant::now();
+    let config = demo_config(&args)?;
     let out = free_folder(&args.out);
     let data = out.join("data");
     let spec = DatasetSpec {
@@ -79,7 +108,6 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         .context("rendering the demo scene")?;
     println!("demo: scene rendered in {:.0} s", synth.seconds);
 
-    let config = Config::preset("fast")?;
     run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
     let dataset = spec.load()?;
     let options = Stage1Run {
@@ -93,15 +121,16 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         quiet,
     };
     println!(
-        "demo: stage 1 (surface reconstruction) for {:.0} s",
+        "demo: stage 1 (surface reconstruction) for up to {:.0} s",
         args.time_budget
     );
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let cleaning = MeshCleaning {
-        carve: true,
-        masks: false,
-    };
-    let mesh = extract_mesh(&outcome.trainer.model, &dataset, 256, cleaning)?;
+    let mesh = extract_mesh(
+        &outcome.trainer.model,
+        &dataset,
+        args.mesh.mesh_resolution,
+        args.mesh.cleaning(),
+    )?;
     write_mesh(run.root(), &mesh)?;
     println!(
         "demo: {} steps in {:.0} s; mesh with {} triangles",
@@ -110,28 +139,106 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         mesh.triangles.len()
     );
 
-    let trained = Trained::open(run.root(), &crate::dataset_args::DatasetArgs::default())?;
+    drop(outcome);
+    if args.stages == DemoStages::All {
+        later_stages(run.root(), quiet)?;
+    }
+
+    println!("demo: evaluating against the ground truth");
+    let trained = Trained::open(run.root(), &DatasetArgs::default())?;
     let metrics = evaluate(&trained, None)?;
     run.write_json("metrics.json", &metrics)?;
     summary::write_report(&run, &dataset)?;
-    let get = |path: &[&str]| {
-        path.iter()
-            .fold(&metrics, |v, k| &v[*k])
-            .as_f64()
-            .unwrap_or(f64::NAN)
-    };
-    println!(
-        "demo: test PSNR {:.2} dB (masked {:.2} dB), Chamfer {:.4} of the object's radius, silhouette IoU ≥ {:.3}",
-        get(&["mean_psnr"]),
-        get(&["mean_masked_psnr"]),
-        get(&["chamfer", "fraction_of_gt_radius", "chamfer"]),
-        get(&["silhouette_iou", "min"])
-    );
-    println!(
-        "demo: the report covers stage 1; `factored-neus train --stages all` adds lighting and materials (stages 2 and 3)"
-    );
+    print_metrics(&metrics);
+    if args.stages == DemoStages::One {
+        println!(
+            "demo: the report covers stage 1; `--stages all` (the default) adds lighting, materials and relighting"
+        );
+    }
+    let seconds = started.elapsed().as_secs();
+    println!("demo: done in {} min {} s", seconds / 60, seconds % 60);
     println!("report: {}", run.path("report.html").display());
     Ok(())
+}
+
+/// The `fast` preset with the `--config` overrides and the demo's iteration counts.
+fn demo_config(args: &Args) -> Result<Config> {
+    let overrides = match &args.config {
+        Some(path) => Some((
+            path.display().to_string(),
+            std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?,
+        )),
+        None => None,
+    };
+    let mut config = Config::from_toml(
+        "fast",
+        overrides.as_ref().map(|(p, t)| (p.as_str(), t.as_str())),
+    )?;
+    config.stage2.iterations = args.stage2_iters;
+    config.stage3.iterations = args.stage3_iters;
+    Ok(config)
+}
+
+/// Stages 2 and 3 in the finished stage-1 run at `root`, with the iteration counts of its `config.toml`.
+fn later_stages(root: &Path, quiet: bool) -> Result<()> {
+    let dataset = DatasetArgs::default();
+    println!("demo: stage 2 (light visibility and indirect light)");
+    let (steps, seconds, targets) = crate::stage2_run::train(&crate::stage2_run::Stage2Run {
+        root,
+        dataset: &dataset,
+        iterations: None,
+        resume: false,
+        config: None,
+        time_budget: None,
+        quiet,
+    })?;
+    println!("demo: stage 2: targets in {targets:.0} s, {steps} steps in {seconds:.0} s");
+    println!("demo: stage 3 (environment light and materials)");
+    let (steps, seconds, pixels) = crate::stage3_run::train(&crate::stage3_run::Stage3Run {
+        root,
+        dataset: &dataset,
+        iterations: None,
+        resume: false,
+        quiet,
+    })?;
+    println!("demo: stage 3: {steps} steps in {seconds:.0} s on {pixels} surface pixels");
+    Ok(())
+}
+
+/// The closing lines: the key metrics of every stage the run has.
+fn print_metrics(metrics: &serde_json::Value) {
+    let get = |path: &[&str]| path.iter().fold(metrics, |v, k| &v[*k]).as_f64();
+    let show = |value: Option<f64>, digits: usize| match value {
+        Some(v) => format!("{v:.digits$}"),
+        None => "n/a".into(),
+    };
+    println!(
+        "demo: stage 1: test PSNR {} dB (masked {} dB), Chamfer {} of the object's radius, silhouette IoU ≥ {}",
+        show(get(&["mean_psnr"]), 2),
+        show(get(&["mean_masked_psnr"]), 2),
+        show(get(&["chamfer", "fraction_of_gt_radius", "chamfer"]), 4),
+        show(get(&["silhouette_iou", "min"]), 3)
+    );
+    if let Some(mae) = get(&["visibility", "mae_learned"]) {
+        println!(
+            "demo: stage 2: visibility MAE {mae:.4} against ray casts of the true mesh (marched targets {})",
+            show(get(&["visibility", "mae_marched_targets"]), 4)
+        );
+    }
+    let m = |key: &[&str]| get(&[&["materials"], key].concat());
+    if let Some(albedo) = m(&["albedo", "psnr_least_squares"]) {
+        println!(
+            "demo: stage 3: albedo PSNR {albedo:.2} dB after a per-channel scale ({} dB unaligned), roughness MSE {}",
+            show(m(&["albedo", "psnr_unaligned"]), 2),
+            show(m(&["roughness_mse"]), 4)
+        );
+        println!(
+            "demo: relit test PSNR {} dB ({} dB with the aligned albedo)",
+            show(m(&["relit", "mean_psnr"]), 2),
+            show(m(&["relit", "mean_psnr_albedo_aligned"]), 2)
+        );
+    }
 }
 
 /// `out`, or the first `out-N` that does not exist yet.

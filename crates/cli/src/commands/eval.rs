@@ -8,6 +8,9 @@
 //! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval);
 //! * with a stage-3 checkpoint and `synth`'s ground-truth maps: albedo, roughness, light and relighting
 //!   (crate::stage3_eval).
+//!
+//! Beside the metrics it writes what the report shows: the test renders with their stage-2 and stage-3 companions
+//! (`renders/test/`), the relit test views beside their ground truth (`relit/test/`) and the turntable.
 
 use std::path::PathBuf;
 
@@ -26,6 +29,7 @@ use scene::image::{ColourSpace, write_png};
 use scene::mesh::TriMesh;
 use serde_json::json;
 
+use crate::commands::render::StageRenderers;
 use crate::dataset_args::DatasetArgs;
 use crate::images::{display_image, render_view, write_view_set};
 use crate::summary;
@@ -63,12 +67,19 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-/// Computes every metric the dataset allows and writes the test renders and turntable used by the report.
+/// Where `evaluate` writes the test renders and their stage-2 and stage-3 companions, inside the run folder.
+pub const TEST_RENDERS: &str = "renders/test";
+/// Where `evaluate` writes the relit test views and their ground truth, inside the run folder.
+pub const RELIT_RENDERS: &str = "relit/test";
+
+/// Computes every metric the dataset allows and writes the test renders, relit views and turntable used by the
+/// report.
 pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_json::Value> {
     let dataset = &trained.dataset;
-    let renders = trained.run.path("renders/test");
+    let renders = trained.run.path(TEST_RENDERS);
     std::fs::create_dir_all(&renders)
         .with_context(|| format!("cannot create {}", renders.display()))?;
+    let stages = StageRenderers::open(trained)?;
     let mut views = Vec::new();
     let (mut psnr_sum, mut masked_sum, mut ssim_sum, mut masked_count) = (0.0, 0.0, 0.0, 0usize);
     for index in dataset.indices(Split::Test) {
@@ -82,6 +93,7 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             u32::MAX,
         );
         write_view_set(&renders, &frame.name, &view, dataset)?;
+        stages.write_view(trained, index, &renders, &frame.name)?;
         let image = frame.image.as_ref().context("test frame without pixels")?;
         write_png(&renders.join(format!("{}_gt.png", frame.name)), image, None)?;
         let predicted: Vec<[f32; 3]> = view
@@ -150,8 +162,12 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             }
         }
     }
-    if let Some(renderer) = crate::stage3_images::Stage3Renderer::open(trained)?
-        && let Some(materials) = crate::stage3_eval::material_metrics(trained, &renderer)?
+    if let Some(renderer) = &stages.stage3
+        && let Some(materials) = crate::stage3_eval::material_metrics(
+            trained,
+            renderer,
+            &trained.run.path(RELIT_RENDERS),
+        )?
     {
         metrics["materials"] = materials;
     }
