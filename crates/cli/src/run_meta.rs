@@ -1,6 +1,8 @@
 //! What a run folder records about how it was made (`run.json`) and its resolved configuration (`config.toml`),
 //! so later commands (`render`, `eval`, `--resume`) reproduce the same dataset and model.
 
+use std::path::Path;
+
 use anyhow::{Context, Result};
 use neus::config::Config;
 use serde::{Deserialize, Serialize};
@@ -64,5 +66,21 @@ pub fn read_config(run: &RunFolder, meta: &RunMeta) -> Result<Config> {
     Ok(Config::from_toml(
         &meta.preset,
         Some((&path.display().to_string(), &text)),
+    )?)
+}
+
+/// The named preset with the keys of the TOML file `overrides` (a `--config` option) over it.
+pub fn preset_with_overrides(preset: &str, overrides: Option<&Path>) -> Result<Config> {
+    let text = match overrides {
+        Some(path) => Some((
+            path.display().to_string(),
+            std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?,
+        )),
+        None => None,
+    };
+    Ok(Config::from_toml(
+        preset,
+        text.as_ref().map(|(p, t)| (p.as_str(), t.as_str())),
     )?)
 }

@@ -72,7 +72,7 @@ pub fn stage_sections(
         .collect();
     let stage2: Vec<Figure> = names
         .iter()
-        .filter(|name| rendered_figure(run, name, "_visibility", "").is_some())
+        .filter(|name| has_render(run, name, "_visibility"))
         .take(STAGE2_VIEWS)
         .flat_map(|name| {
             [
@@ -157,7 +157,7 @@ fn stage3_materials(report: &mut Report, run: &RunFolder, dataset: &Dataset, nam
                     caption: format!("{name}: {caption}"),
                 })
         };
-        if rendered("_albedo", "").is_none() {
+        if !has_render(run, name, "_albedo") {
             continue;
         }
         let view: Vec<Figure> = [
@@ -290,9 +290,18 @@ fn relighting(
 
 /// The test render `<name><suffix>.png` as a figure, when it exists.
 fn rendered_figure(run: &RunFolder, name: &str, suffix: &str, caption: &str) -> Option<Figure> {
-    let src = format!("{TEST_RENDERS}/{name}{suffix}.png");
-    run.path(&src).is_file().then(|| Figure {
-        src,
+    has_render(run, name, suffix).then(|| Figure {
+        src: render_path(name, suffix),
         caption: format!("{name}: {caption}"),
     })
+}
+
+/// Whether the test render `<name><suffix>.png` exists.
+fn has_render(run: &RunFolder, name: &str, suffix: &str) -> bool {
+    run.path(&render_path(name, suffix)).is_file()
+}
+
+/// The test render `<name><suffix>.png` relative to the run folder.
+fn render_path(name: &str, suffix: &str) -> String {
+    format!("{TEST_RENDERS}/{name}{suffix}.png")
 }

@@ -133,6 +133,17 @@ fn demo_runs_every_stage_relights_and_reports_them() {
         assert!(out.join(src).is_file(), "report.html links a missing {src}");
     }
 
+    // A bad --config is refused, naming the file, before anything is rendered.
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "[stage3]\nlight_lobes = 7\n").unwrap();
+    let never = dir.path().join("never");
+    let (ok, log) = demo(&never, &bad, &[]);
+    assert!(
+        !ok && log.contains("bad.toml") && log.contains("light_lobes"),
+        "{log}"
+    );
+    assert!(!never.exists());
+
     // Stage 1 only: no later stage runs and the report has none of their sections.
     let first = dir.path().join("first");
     let (ok, log) = demo(&first, &config, &["--stages", "1"]);

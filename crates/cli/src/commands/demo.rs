@@ -15,7 +15,7 @@ use crate::commands::eval::evaluate;
 use crate::dataset_args::{DatasetArgs, DatasetSpec, MaskMode};
 use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
-use crate::run_meta::{CONFIG, RunMeta};
+use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
 use crate::trained::Trained;
@@ -53,7 +53,8 @@ pub struct Args {
     /// Stage-3 optimisation steps.
     #[arg(long, default_value_t = 1200)]
     pub stage3_iters: u64,
-    /// A TOML file whose keys override the `fast` preset's (see docs/CONFIG.md); the iteration flags above win.
+    /// A TOML file whose keys override the `fast` preset's (see docs/CONFIG.md); the stage-2 and stage-3 iteration
+    /// counts come from the flags above.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Seed of the scene and of training.
@@ -139,6 +140,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         mesh.triangles.len()
     );
 
+    // The later stages reload the stage-1 model from its checkpoint; its trainer and optimiser state can go.
     drop(outcome);
     if args.stages == DemoStages::All {
         later_stages(run.root(), quiet)?;
@@ -163,18 +165,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
 
 /// The `fast` preset with the `--config` overrides and the demo's iteration counts.
 fn demo_config(args: &Args) -> Result<Config> {
-    let overrides = match &args.config {
-        Some(path) => Some((
-            path.display().to_string(),
-            std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?,
-        )),
-        None => None,
-    };
-    let mut config = Config::from_toml(
-        "fast",
-        overrides.as_ref().map(|(p, t)| (p.as_str(), t.as_str())),
-    )?;
+    let mut config = preset_with_overrides("fast", args.config.as_deref())?;
     config.stage2.iterations = args.stage2_iters;
     config.stage3.iterations = args.stage3_iters;
     Ok(config)

@@ -3,13 +3,12 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use neus::config::Config;
 use neus::stage1::TrainOptions;
 
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
 use crate::run_folder::RunFolder;
-use crate::run_meta::{CONFIG, RunMeta, read_config};
+use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides, read_config};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
 
@@ -138,18 +137,7 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
         let dataset = args.dataset.resolve(Some(&meta.dataset))?;
         (run, RunMeta { dataset, ..meta }, config)
     } else {
-        let overrides = match &args.config {
-            Some(path) => Some((
-                path.display().to_string(),
-                std::fs::read_to_string(path)
-                    .with_context(|| format!("cannot read {}", path.display()))?,
-            )),
-            None => None,
-        };
-        let mut config = Config::from_toml(
-            &args.preset,
-            overrides.as_ref().map(|(p, t)| (p.as_str(), t.as_str())),
-        )?;
+        let mut config = preset_with_overrides(&args.preset, args.config.as_deref())?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
         }
