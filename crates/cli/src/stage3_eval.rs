@@ -6,9 +6,12 @@
 //! * light: solid-angle-weighted error of the learned lat-long map against `gt/env_train.exr` after per-channel
 //!   scale alignment, linear radiance;
 //! * relighting: PSNR/SSIM of the test cameras relit under the map of `transforms_test_relight.json` against
-//!   `test_relight/`, sRGB-encoded, composited on black, with the raw albedo and with the least-squares albedo
-//!   scale applied (the diffuse radiance is linear in the albedo, so the scale multiplies it). The relit views
-//!   (raw albedo) and their ground truth on black are written as `<frame>.png` and `<frame>_gt.png` for the report.
+//!   `test_relight/`, sRGB-encoded, composited on black: raw; with the least-squares albedo scale applied (the
+//!   diffuse radiance is linear in the albedo, so the scale multiplies it); and with the light's scale ambiguity
+//!   removed (`light_aligned`: diffuse and specular both divided by the learned light's alignment scale, which is
+//!   what rescaling every material by the factor the light took from it does — albedo and s trade brightness with
+//!   the light in the same way). The relit views (raw) and their ground truth on black are written as
+//!   `<frame>.png` and `<frame>_gt.png` for the report.
 //!
 //! Pixels the learned surface misses inside a mask count with zero albedo and radiance.
 
@@ -27,7 +30,7 @@ use serde_json::json;
 
 use crate::commands::relight::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
 use crate::images::display_image;
-use crate::stage3_images::{Stage3Renderer, relit_image};
+use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::stage3_pixels::ViewPixels;
 use crate::trained::Trained;
 
@@ -77,15 +80,18 @@ pub fn material_metrics(
         "roughness_colour_space": "none (the BRDF roughness r)",
     });
     let env_gt = root.join("gt/env_train.exr");
+    let mut light_scale = None;
     if env_gt.is_file() {
         let truth = EnvMap::load(&env_gt)?;
         let (w, h) = (truth.width as usize, truth.height as usize);
         let predicted = light_image(&renderer.model.lights(), w, h)?;
         let predicted: Vec<[f32; 3]> = pixels_of(&predicted).collect();
-        let mut env = serde_json::to_value(envmap_error(
+        let report = envmap_error(
             MetricImage::new(w, h, &predicted)?,
             MetricImage::new(w, h, &truth.pixels)?,
-        )?)?;
+        )?;
+        light_scale = Some(report.scale.map(|s| s as f32));
+        let mut env = serde_json::to_value(report)?;
         env["colour_space"] = "linear".into();
         env["gt"] = env_gt.display().to_string().into();
         metrics["envmap"] = env;
@@ -98,7 +104,27 @@ pub fn material_metrics(
             masks: &masks,
             dir: relit_dir,
         };
-        metrics["relit"] = relit_metrics(trained, renderer, &relit, scale)?;
+        let mut variants = vec![
+            ("raw", RelitScale::NONE),
+            (
+                "albedo_aligned",
+                RelitScale {
+                    diffuse: scale,
+                    specular: [1.0; 3],
+                },
+            ),
+        ];
+        if let Some(light) = light_scale.filter(|l| l.iter().all(|&v| v > 0.0)) {
+            let inverse = light.map(|v| 1.0 / v);
+            variants.push((
+                "light_aligned",
+                RelitScale {
+                    diffuse: inverse,
+                    specular: inverse,
+                },
+            ));
+        }
+        metrics["relit"] = relit_metrics(trained, renderer, &relit, &variants)?;
     }
     Ok(Some(metrics))
 }
@@ -115,12 +141,13 @@ struct RelitViews<'a> {
     dir: &'a Path,
 }
 
-/// PSNR/SSIM of the relit test views against `test_relight/`, raw and with `scale` on the albedo; writes the views.
+/// PSNR/SSIM of the relit test views against `test_relight/` for each named scaling of the rendering (the first
+/// is the raw one); writes the raw views.
 fn relit_metrics(
     trained: &Trained,
     renderer: &Stage3Renderer,
     relit: &RelitViews,
-    scale: [f32; 3],
+    variants: &[(&str, RelitScale)],
 ) -> Result<serde_json::Value> {
     let RelitViews {
         map,
@@ -141,8 +168,8 @@ fn relit_metrics(
         );
     }
     let mut views = Vec::new();
-    // PSNR, SSIM, masked PSNR for the raw albedo, then the same for the aligned one.
-    let mut sums = [0.0f64; 6];
+    // PSNR, SSIM, masked PSNR of each variant.
+    let mut sums = vec![[0.0f64; 3]; variants.len()];
     for ((&index, name), mask) in tests.iter().zip(&names).zip(masks) {
         let truth_path = relit_image_path(root, name, trained, index)?;
         let decoded = read_image(&truth_path)?;
@@ -160,7 +187,7 @@ fn relit_metrics(
         let stem = &trained.dataset.frames[index].name;
         write_png(
             &dir.join(format!("{stem}.png")),
-            &relit_image(&view, &out, [1.0; 3]),
+            &relit_image(&view, &out, RelitScale::NONE),
             None,
         )?;
         write_png(
@@ -169,10 +196,7 @@ fn relit_metrics(
             None,
         )?;
         let mut entry = json!({ "name": name, "frame": stem });
-        for (i, (key, s)) in [("raw", [1.0; 3]), ("albedo_aligned", scale)]
-            .into_iter()
-            .enumerate()
-        {
+        for (sum, &(key, s)) in sums.iter_mut().zip(variants) {
             let predicted: Vec<[f32; 3]> = pixels_of(&relit_image(&view, &out, s))
                 .map(|c| c.map(encode))
                 .collect();
@@ -182,26 +206,33 @@ fn relit_metrics(
                 Some(mask),
                 MetricSpace::Srgb,
             )?;
-            sums[3 * i] += m.psnr;
-            sums[3 * i + 1] += m.ssim;
-            sums[3 * i + 2] += m.masked_psnr.unwrap_or(f64::NAN);
+            sum[0] += m.psnr;
+            sum[1] += m.ssim;
+            sum[2] += m.masked_psnr.unwrap_or(f64::NAN);
             entry[key] = serde_json::to_value(m)?;
         }
         views.push(entry);
     }
     let n = views.len().max(1) as f64;
-    Ok(json!({
+    let mut out = json!({
         "colour_space": "srgb",
         "envmap": map.display().to_string(),
-        "albedo_scale": scale,
         "views": views,
-        "mean_psnr": sums[0] / n,
-        "mean_ssim": sums[1] / n,
-        "mean_masked_psnr": sums[2] / n,
-        "mean_psnr_albedo_aligned": sums[3] / n,
-        "mean_ssim_albedo_aligned": sums[4] / n,
-        "mean_masked_psnr_albedo_aligned": sums[5] / n,
-    }))
+    });
+    for (sum, &(key, s)) in sums.iter().zip(variants) {
+        let suffix = if key == "raw" {
+            String::new()
+        } else {
+            format!("_{key}")
+        };
+        out[format!("mean_psnr{suffix}")] = (sum[0] / n).into();
+        out[format!("mean_ssim{suffix}")] = (sum[1] / n).into();
+        out[format!("mean_masked_psnr{suffix}")] = (sum[2] / n).into();
+        if key != "raw" {
+            out[format!("{key}_scale")] = json!({ "diffuse": s.diffuse, "specular": s.specular });
+        }
+    }
+    Ok(out)
 }
 
 /// The `file_path` of every frame of a NeRF-style transforms file.

@@ -96,6 +96,14 @@ impl Stage3Renderer {
         let (w, h) = (view.width, view.height);
         let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
         let f0 = self.model.config.fresnel_f0 as f32;
+        // without the specular albedo in the model the lobe is the one of s = 1
+        let applied = |s: f32| {
+            if self.model.config.specular_albedo {
+                s
+            } else {
+                1.0
+            }
+        };
         let images = [
             ("albedo", linear_image(w, h, &full(m.albedo.clone()))),
             (
@@ -111,7 +119,12 @@ impl Stage3Renderer {
                 linear_image(
                     w,
                     h,
-                    &full(m.specular_albedo.iter().map(|&s| [s * f0; 3]).collect()),
+                    &full(
+                        m.specular_albedo
+                            .iter()
+                            .map(|&s| [applied(s) * f0; 3])
+                            .collect(),
+                    ),
                 ),
             ),
             ("diffuse_shading", linear_image(w, h, &full(out.diffuse))),
@@ -158,14 +171,30 @@ impl Stage3Renderer {
     }
 }
 
-/// The linear image of a relit view with the diffuse radiance scaled per channel by `albedo_scale` (the diffuse
-/// term is linear in the albedo, so this is the rendering with a rescaled albedo): clip(s·diffuse + specular),
-/// black background.
-pub fn relit_image(view: &ViewPixels, out: &RenderedPixels, albedo_scale: [f32; 3]) -> RgbImage {
+/// Per-channel factors on the two radiance terms of a relit view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RelitScale {
+    /// Multiplies the diffuse radiance (linear in the albedo, so this rescales the albedo).
+    pub diffuse: [f32; 3],
+    /// Multiplies the specular radiance (linear in s, or with the diffuse factor in the light's brightness).
+    pub specular: [f32; 3],
+}
+
+impl RelitScale {
+    /// The rendering as it is.
+    pub const NONE: Self = Self {
+        diffuse: [1.0; 3],
+        specular: [1.0; 3],
+    };
+}
+
+/// The linear image of a relit view with its diffuse and specular radiance scaled per channel by `scale`:
+/// clip(k_d·diffuse + k_s·specular), black background.
+pub fn relit_image(view: &ViewPixels, out: &RenderedPixels, scale: RelitScale) -> RgbImage {
     let colour = out
         .diffuse
         .iter()
         .zip(&out.specular)
-        .map(|(d, s)| [0, 1, 2].map(|c| albedo_scale[c] * d[c] + s[c]));
+        .map(|(d, s)| [0, 1, 2].map(|c| scale.diffuse[c] * d[c] + scale.specular[c] * s[c]));
     linear_image(view.width, view.height, &view.scatter(colour, [0.0; 3]))
 }

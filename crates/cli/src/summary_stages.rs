@@ -129,6 +129,10 @@ pub fn metric_rows(metrics: &serde_json::Value) -> Vec<Vec<String>> {
             &m["relit"]["mean_psnr_albedo_aligned"],
         ),
         (
+            "relit test PSNR, light scale removed, dB",
+            &m["relit"]["mean_psnr_light_aligned"],
+        ),
+        (
             "relit masked test PSNR, dB",
             &m["relit"]["mean_masked_psnr"],
         ),
@@ -281,6 +285,11 @@ fn relighting(
             text.push_str(&format!(
                 ": mean PSNR {raw:.2} dB, {aligned:.2} dB with the albedo's per-channel scale aligned to the truth"
             ));
+            if let Some(light) = relit["mean_psnr_light_aligned"].as_f64() {
+                text.push_str(&format!(
+                    ", {light:.2} dB with the light's per-channel scale removed from every material"
+                ));
+            }
         }
     }
     text.push_str(". sRGB, composited on black.");

@@ -419,6 +419,8 @@ pub struct Stage3Config {
     pub light_lobes: usize,
     /// Cone samples per light lobe for the direct-light visibility (METHOD.md §3.5 uses 32).
     pub cone_samples: usize,
+    /// The specular albedo s is part of the model (false: the paper's ablation without it, s ≡ 1).
+    pub specular_albedo: bool,
     /// Multiply the direct specular lobe by s too (the released code), not only the indirect one (METHOD.md §5.1).
     pub sai_on_direct: bool,
     /// Fresnel reflectance at normal incidence of the specular lobe, white (the paper fixes it at 0.02; s scales

@@ -225,9 +225,10 @@ fn print_metrics(metrics: &serde_json::Value) {
             show(m(&["roughness_mse"]), 4)
         );
         println!(
-            "demo: relit test PSNR {} dB ({} dB with the aligned albedo)",
+            "demo: relit test PSNR {} dB ({} dB with the aligned albedo, {} dB with the light's scale removed)",
             show(m(&["relit", "mean_psnr"]), 2),
-            show(m(&["relit", "mean_psnr_albedo_aligned"]), 2)
+            show(m(&["relit", "mean_psnr_albedo_aligned"]), 2),
+            show(m(&["relit", "mean_psnr_light_aligned"]), 2)
         );
     }
 }

@@ -11,7 +11,7 @@ use scene::image::write_png;
 
 use crate::commands::render::parse_split;
 use crate::dataset_args::DatasetArgs;
-use crate::stage3_images::{Stage3Renderer, relit_image};
+use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::trained::Trained;
 
 /// The dataset file that names the relighting map of its relit test views (written by `synth`).
@@ -105,7 +105,7 @@ pub fn run(args: Args) -> Result<()> {
     for &index in &indices {
         let frame = &trained.dataset.frames[index];
         let (view, out) = renderer.relit_view(&trained, index, &lights);
-        let image = relit_image(&view, &out, [1.0; 3]);
+        let image = relit_image(&view, &out, RelitScale::NONE);
         write_png(&args.out.join(format!("{}.png", frame.name)), &image, None)?;
         tracing::info!("relit {}", frame.name);
     }

@@ -207,6 +207,7 @@ impl Stage3Model {
     /// The shading switches of this model's configuration.
     pub fn shading_model(&self) -> ShadingModel {
         ShadingModel {
+            specular_albedo: self.config.specular_albedo,
             sai_on_direct: self.config.sai_on_direct,
             fresnel_f0: self.config.fresnel_f0,
         }

@@ -31,6 +31,9 @@ pub struct PointRender<T> {
 /// The configurable parts of the stage-3 shading model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShadingModel {
+    /// s is part of the model at all; false is the paper's ablation without the specular albedo (the lobe is then
+    /// never scaled and s receives no gradient).
+    pub specular_albedo: bool,
     /// s multiplies the direct specular lobe too (the released code), not only the indirect one (METHOD.md §5
     /// item 1).
     pub sai_on_direct: bool,
@@ -42,6 +45,7 @@ impl Default for ShadingModel {
     /// The released code: s on both terms, F₀ = 0.02.
     fn default() -> Self {
         Self {
+            specular_albedo: true,
             sai_on_direct: true,
             fresnel_f0: crate::sg::ggx::FRESNEL_F0,
         }
@@ -58,7 +62,7 @@ impl ShadingModel {
 
     fn direct_options(&self) -> ShadeOptions {
         ShadeOptions {
-            apply_specular_albedo: self.sai_on_direct,
+            apply_specular_albedo: self.specular_albedo && self.sai_on_direct,
             lobe: self.lobe(),
             ..ShadeOptions::default()
         }
@@ -66,6 +70,7 @@ impl ShadingModel {
 
     fn indirect_options(&self) -> ShadeOptions {
         ShadeOptions {
+            apply_specular_albedo: self.specular_albedo,
             lobe: self.lobe(),
             ..ShadeOptions::default()
         }
@@ -394,6 +399,14 @@ mod tests {
         let (a, b) = (r(&half, true), r(&full, true));
         assert!((a.direct.specular.x / b.direct.specular.x - 0.5).abs() < 1e-9);
         assert!((a.linear.y - (a.direct.total.y + a.indirect.total.y)).abs() < 1e-15);
+        // Without the specular albedo neither term sees s, and the lobe is the one of s = 1.
+        let without = ShadingModel {
+            specular_albedo: false,
+            ..ShadingModel::default()
+        };
+        let r = |m: &[f64]| render_point(&point(m), &lights, &vis, &ind, &[1.0; 2], without);
+        assert_eq!(r(&half), r(&full));
+        assert_eq!(r(&half).direct, b.direct);
     }
 
     #[test]
