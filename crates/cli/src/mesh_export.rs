@@ -1,6 +1,8 @@
 //! The stage-1 mesh: marching cubes of the SDF over the region of interest, optional cleaning (space no training
 //! view sees filled, surface the masks reject removed), largest component, world units.
 
+use std::path::Path;
+
 use anyhow::{Context, Result};
 use asset::cavities::{DepthView, fill_unseen};
 use asset::clean::{MaskView, MaskedView, clean_by_masks};
@@ -56,13 +58,20 @@ impl MeshArgs {
             masks: self.clean_with_masks,
         }
     }
+
+    /// Extracts the mesh of `model` with these options ([`extract_mesh`]) and writes it into `dir` ([`write_mesh`]).
+    pub fn export(&self, model: &Stage1Model, dataset: &Dataset, dir: &Path) -> Result<TriMesh> {
+        let mesh = extract_mesh(model, dataset, self.mesh_resolution, self.cleaning())?;
+        write_mesh(dir, &mesh)?;
+        Ok(mesh)
+    }
 }
 
 /// Extracts the zero level set at `resolution`³ over the normalised cube [−1, 1]³ (the ROI's bounding cube) and
 /// maps it back to the dataset's world units. Closed cavities are filled first (`asset::cavities`). With `clean_with_masks`, surface that a training view sees over
 /// background (in its slightly dilated mask) is removed first — floaters and walls outside the object that the
 /// colour loss alone leaves behind — then the largest connected component (by area) is kept.
-pub fn extract_mesh(
+fn extract_mesh(
     model: &Stage1Model,
     dataset: &Dataset,
     resolution: usize,
@@ -147,7 +156,7 @@ fn clean_with_training_masks(mesh: &TriMesh, dataset: &Dataset) -> Result<TriMes
 }
 
 /// Writes `mesh.ply` (binary) and `mesh.obj` into `dir`.
-pub fn write_mesh(dir: &std::path::Path, mesh: &TriMesh) -> Result<()> {
+fn write_mesh(dir: &std::path::Path, mesh: &TriMesh) -> Result<()> {
     let ply = dir.join("mesh.ply");
     mesh.write_ply(&ply, PlyEncoding::BinaryLittleEndian)
         .with_context(|| format!("writing {}", ply.display()))?;

@@ -7,19 +7,9 @@
 )]
 mod common;
 
-use common::{path, run};
+use common::{path, run, tiny_config};
 
 const RESOLUTION: u32 = 24;
-
-/// Four stage-1 steps and every stage's networks, batches and pools shrunk so that each step takes milliseconds.
-const TINY_CONFIG: &str = "[stage1]\niterations = 4\nbatch_rays = 64\ncheckpoint_every = 2\nvalidate_every = 0\nlog_every = 1\neikonal_random_points = 16\n\
-     [stage1.sdf]\nhash_levels = 4\nhash_log2_table = 12\nhash_finest_resolution = 64\n\
-     [stage1.sampler]\ncoarse_samples = 16\noccupancy_resolution = 16\noccupancy_update_every = 1\n\
-     [stage2]\npool_rays = 1024\nbatch_points = 32\ncheckpoint_every = 2\nlog_every = 1\n\
-     [stage2.visibility]\nhash_log2_table = 10\nhidden_width = 16\n\
-     [stage2.indirect]\nhash_log2_table = 10\nhidden_width = 16\n\
-     [stage3]\nbatch_pixels = 64\nlight_lobes = 16\ncone_samples = 2\nwarmup_iterations = 1\ncheckpoint_every = 2\nlog_every = 1\n\
-     [stage3.material]\nhash_levels = 4\nhash_log2_table = 10\nhash_finest_resolution = 64\nbrdf_hidden_width = 16\nspecular_hidden_width = 16\n";
 
 /// Runs `demo` on the tiny scene with `extra` arguments into `out`.
 fn demo(out: &std::path::Path, config: &std::path::Path, extra: &[&str]) -> (bool, String) {
@@ -51,7 +41,8 @@ fn demo(out: &std::path::Path, config: &std::path::Path, extra: &[&str]) -> (boo
 fn demo_runs_every_stage_relights_and_reports_them() {
     let dir = tempfile::tempdir().unwrap();
     let config = dir.path().join("tiny.toml");
-    std::fs::write(&config, TINY_CONFIG).unwrap();
+    // four stage-1 steps
+    std::fs::write(&config, tiny_config("iterations = 4\n")).unwrap();
     let out = dir.path().join("demo");
     let (ok, log) = demo(
         &out,

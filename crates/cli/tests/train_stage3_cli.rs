@@ -4,7 +4,7 @@
 use std::path::Path;
 mod common;
 
-use common::{path, run, synth_scene};
+use common::{path, run, synth_scene, tiny_config};
 
 const RESOLUTION: u32 = 24;
 
@@ -14,18 +14,7 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     let data = dir.path().join("data");
     synth_scene(&data, 4, RESOLUTION);
     let config = dir.path().join("small.toml");
-    std::fs::write(
-        &config,
-        "[stage1]\nbatch_rays = 64\ncheckpoint_every = 2\nvalidate_every = 0\nlog_every = 1\neikonal_random_points = 16\n\
-         [stage1.sdf]\nhash_levels = 4\nhash_log2_table = 12\nhash_finest_resolution = 64\n\
-         [stage1.sampler]\ncoarse_samples = 16\noccupancy_resolution = 16\noccupancy_update_every = 1\n\
-         [stage2]\npool_rays = 1024\nbatch_points = 32\ncheckpoint_every = 2\nlog_every = 1\n\
-         [stage2.visibility]\nhash_log2_table = 10\nhidden_width = 16\n\
-         [stage2.indirect]\nhash_log2_table = 10\nhidden_width = 16\n\
-         [stage3]\nbatch_pixels = 64\nlight_lobes = 16\ncone_samples = 2\nwarmup_iterations = 1\ncheckpoint_every = 2\nlog_every = 1\n\
-         [stage3.material]\nhash_levels = 4\nhash_log2_table = 10\nhash_finest_resolution = 64\nbrdf_hidden_width = 16\nspecular_hidden_width = 16\n",
-    )
-    .unwrap();
+    std::fs::write(&config, tiny_config("")).unwrap();
     let run_dir = dir.path().join("run");
     let train = |stage: &str, extra: &[&str]| {
         run(&[

@@ -13,7 +13,7 @@ use synth::SceneDesc;
 
 use crate::commands::eval::evaluate;
 use crate::dataset_args::{DatasetArgs, DatasetSpec, MaskMode};
-use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
+use crate::mesh_export::MeshArgs;
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides};
 use crate::stage1_run::{self, Stage1Run};
@@ -126,13 +126,9 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         args.time_budget
     );
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let mesh = extract_mesh(
-        &outcome.trainer.model,
-        &dataset,
-        args.mesh.mesh_resolution,
-        args.mesh.cleaning(),
-    )?;
-    write_mesh(run.root(), &mesh)?;
+    let mesh = args
+        .mesh
+        .export(&outcome.trainer.model, &dataset, run.root())?;
     println!(
         "demo: {} steps in {:.0} s; mesh with {} triangles",
         outcome.steps,

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
+use crate::mesh_export::MeshArgs;
 use crate::trained::Trained;
 
 /// Options of `export`.
@@ -27,13 +27,7 @@ pub fn run(args: Args) -> Result<()> {
     let trained = Trained::open(&args.run, &args.dataset)?;
     let out = args.out.unwrap_or_else(|| args.run.clone());
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create {}", out.display()))?;
-    let mesh = extract_mesh(
-        &trained.model,
-        &trained.dataset,
-        args.mesh.mesh_resolution,
-        args.mesh.cleaning(),
-    )?;
-    write_mesh(&out, &mesh)?;
+    let mesh = args.mesh.export(&trained.model, &trained.dataset, &out)?;
     println!(
         "mesh with {} triangles in {}",
         mesh.triangles.len(),

@@ -6,7 +6,7 @@ use anyhow::{Context, Result, bail};
 use neus::stage1::TrainOptions;
 
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{MeshArgs, extract_mesh, write_mesh};
+use crate::mesh_export::MeshArgs;
 use crate::run_folder::RunFolder;
 use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides, read_config};
 use crate::stage1_run::{self, Stage1Run};
@@ -169,13 +169,9 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
         quiet,
     };
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
-    let mesh = extract_mesh(
-        &outcome.trainer.model,
-        &dataset,
-        args.mesh.mesh_resolution,
-        args.mesh.cleaning(),
-    )?;
-    write_mesh(run.root(), &mesh)?;
+    let mesh = args
+        .mesh
+        .export(&outcome.trainer.model, &dataset, run.root())?;
     summary::write_report(&run, &dataset)?;
     println!(
         "stage 1 done: {} steps in {:.0} s; mesh with {} triangles in {}",
