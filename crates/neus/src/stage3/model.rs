@@ -43,7 +43,7 @@ pub struct Stage3Model {
 pub struct BatchWorkspace {
     pub(crate) points: Vec<[f32; 3]>,
     pub(crate) normals: Vec<[f32; 3]>,
-    reflect: Vec<[f32; 3]>,
+    pub(crate) reflect: Vec<[f32; 3]>,
     pub(crate) visibility: Vec<f32>,
     pub(crate) indirect: Vec<Sg<f32>>,
     pub(crate) indirect_per_point: usize,

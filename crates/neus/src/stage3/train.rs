@@ -16,7 +16,7 @@ use serde::Serialize;
 use super::cone::ConeSamples;
 use super::material::{MaterialSamples, MaterialWorkspace};
 use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
-use super::pixels::{SurfacePixel, reflect};
+use super::pixels::SurfacePixel;
 use super::shading::output_colour;
 use super::smoothness::{SmoothnessGrad, smoothness_loss};
 use super::transport::LightTransport;
@@ -89,7 +89,6 @@ pub struct Trainer {
 #[derive(Default)]
 struct JitterPass {
     points: Vec<[f32; 3]>,
-    reflect: Vec<[f32; 3]>,
     materials: MaterialSamples,
     ws: MaterialWorkspace,
     grad: SmoothnessGrad,
@@ -231,18 +230,17 @@ impl Trainer {
         let loss_smooth = if smooth_weight > 0.0 {
             let j = &mut self.jitter;
             j.points.clear();
-            j.reflect.clear();
             for p in &self.batch {
                 j.points.push(
                     p.point
                         .map(|c| c + nn::normal(&mut rng, 0.0, smooth_offset) as f32),
                 );
-                j.reflect.push(reflect(p.view_dir, p.normal));
             }
+            // the jittered points keep their pixel's reflection direction
             self.model.material.forward(
                 &self.model.params,
                 &j.points,
-                &j.reflect,
+                &self.ws.reflect,
                 &mut j.materials,
                 &mut j.ws,
             );
