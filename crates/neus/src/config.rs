@@ -60,6 +60,11 @@ pub struct Stage1Config {
     pub boundary_weight: f64,
     /// Uniform points on the unit sphere per step that get the boundary loss.
     pub boundary_points: usize,
+    /// Weight of the normal-consistency loss between each ray's surface sample and a point
+    /// `normal_consistency_offset` away (0: off; not in the paper).
+    pub normal_consistency_weight: f64,
+    /// Distance (normalised space) between the two points of a normal-consistency pair.
+    pub normal_consistency_offset: f32,
     /// Steps between checkpoints.
     pub checkpoint_every: u64,
     /// Steps between log records.
@@ -387,6 +392,12 @@ impl Config {
             // Resuming recomputes the grid from the checkpointed SDF; that equals the uninterrupted run only
             // when every checkpoint falls on an update step.
             return Err("stage1.checkpoint_every must be a multiple of stage1.sampler.occupancy_update_every".into());
+        }
+        if !(s.normal_consistency_weight >= 0.0
+            && s.normal_consistency_offset > 0.0
+            && s.normal_consistency_offset.is_finite())
+        {
+            return Err("stage1.normal_consistency_weight must be ≥ 0 and stage1.normal_consistency_offset > 0".into());
         }
         if !(s.learning_rate > 0.0 && s.grid_learning_rate > 0.0 && s.variance_learning_rate >= 0.0)
         {

@@ -85,9 +85,13 @@ fn sphere_dataset_over(views: usize, background: impl Fn(DVec3) -> [f32; 3]) -> 
     }
 }
 
+/// The `fast` preset shrunk to a few hundred steps on 32² views. The variance learns at 1e-2 instead of the
+/// preset's 2e-3: the preset's rate is sized for thousands of steps, and after 400 steps at 2e-3 the density is
+/// still so wide that the zero level sits 7% outside the sphere (the bias NeuS has before inv_s grows).
 fn small_config(iterations: u64) -> Config {
     let overrides = format!(
         "[stage1]\niterations = {iterations}\nbatch_rays = 256\nwarmup_iterations = 20\neikonal_random_points = 128\n\
+         variance_learning_rate = 1e-2\n\
          checkpoint_every = 20\n[stage1.sdf]\nhash_levels = 8\nhash_log2_table = 14\nhash_finest_resolution = 128\n\
          hash_start_levels = 4\nhash_level_every = 50\n[stage1.sampler]\ncoarse_samples = 32\noccupancy_resolution = 32\n\
          occupancy_update_every = 20\n"

@@ -149,6 +149,57 @@ pub fn eikonal_backward<R: Real>(
     }
 }
 
+/// Unit vector of `g` and its length (zero vector and 0 for g = 0).
+fn unit_and_length<R: Real>(g: [R; 3]) -> ([R; 3], R) {
+    let len = dot3(g, g).sqrt();
+    if len > R::ZERO {
+        (g.map(|c| c / len), len)
+    } else {
+        ([R::ZERO; 3], R::ZERO)
+    }
+}
+
+/// L_ns = mean over pairs (a, b) of |n_a − n_b|², n = ∇f/|∇f|: the normal-consistency loss between a surface
+/// sample and a point a small offset away. It penalises normals that turn faster than the offset, which is what a
+/// hash grid's high-frequency noise does, while a smooth surface of curvature κ pays only (κ·offset)².
+pub fn normal_consistency_loss<R: Real>(gradients: &[[R; 3]], pairs: &[(u32, u32)]) -> f64 {
+    let sum: f64 = pairs
+        .iter()
+        .map(|&(a, b)| {
+            let (na, _) = unit_and_length(gradients[a as usize]);
+            let (nb, _) = unit_and_length(gradients[b as usize]);
+            let d = [na[0] - nb[0], na[1] - nb[1], na[2] - nb[2]];
+            dot3(d, d).to_f64()
+        })
+        .sum();
+    sum / pairs.len().max(1) as f64
+}
+
+/// Backward of [`normal_consistency_loss`], times `scale`, accumulated into `d_gradients`: with e = n_a − n_b,
+/// dL/dg_a = 2(I − n_a n_aᵀ)e/|g_a|/P and dL/dg_b = −2(I − n_b n_bᵀ)e/|g_b|/P (0 at g = 0).
+pub fn normal_consistency_backward<R: Real>(
+    gradients: &[[R; 3]],
+    pairs: &[(u32, u32)],
+    scale: f64,
+    d_gradients: &mut [[R; 3]],
+) {
+    let k = R::from_f64(2.0 * scale / pairs.len().max(1) as f64);
+    for &(a, b) in pairs {
+        let (na, la) = unit_and_length(gradients[a as usize]);
+        let (nb, lb) = unit_and_length(gradients[b as usize]);
+        let e = [na[0] - nb[0], na[1] - nb[1], na[2] - nb[2]];
+        for (index, n, len, sign) in [(a, na, la, R::ONE), (b, nb, lb, -R::ONE)] {
+            if len > R::ZERO {
+                let ne = dot3(n, e);
+                let d = &mut d_gradients[index as usize];
+                for ch in 0..3 {
+                    d[ch] += sign * k * (e[ch] - ne * n[ch]) / len;
+                }
+            }
+        }
+    }
+}
+
 /// L_mask = mean over rays of BCE(clip(opacity, 1e-3, 1 − 1e-3), M).
 pub fn mask_bce_loss<R: Real>(opacity: &[R], mask: &[R]) -> f64 {
     let sum: f64 = opacity
@@ -278,6 +329,41 @@ mod tests {
             d[2], [0.0; 3],
             "samples beyond |x| = 1.2 get no eikonal gradient"
         );
+    }
+
+    #[test]
+    fn normal_consistency_is_zero_for_parallel_normals_and_matches_finite_differences() {
+        let parallel = [[0.6, 0.0, 0.8], [1.2, 0.0, 1.6]];
+        assert!(normal_consistency_loss(&parallel, &[(0, 1)]) < 1e-12);
+        let opposite = [[0.0, 0.0, 1.0], [0.0, 0.0, -3.0]];
+        assert_close(
+            normal_consistency_loss(&opposite, &[(0, 1)]),
+            4.0,
+            1e-12,
+            "opposite normals",
+        );
+        let mut u = Uniform::new(23);
+        let grads: Vec<[f64; 3]> = (0..6)
+            .map(|_| [u.next(-1.5, 1.5), u.next(-1.5, 1.5), u.next(-1.5, 1.5)])
+            .collect();
+        // Index 0 appears in two pairs, so accumulation is checked too.
+        let pairs = [(0, 3), (1, 4), (2, 5), (0, 5)];
+        let mut d = vec![[0.0; 3]; 6];
+        normal_consistency_backward(&grads, &pairs, 0.3, &mut d);
+        for i in 0..6 {
+            for c in 0..3 {
+                let fd = central_difference(
+                    |x| {
+                        let mut g = grads.clone();
+                        g[i][c] = x;
+                        0.3 * normal_consistency_loss(&g, &pairs)
+                    },
+                    grads[i][c],
+                    1e-7,
+                );
+                assert_close(d[i][c], fd, 1e-6, &format!("dL_ns/dg[{i}][{c}]"));
+            }
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@ use glam::DVec2;
 use scene::camera::Camera;
 
 use super::model::Stage1Model;
-use super::trace::{TraceOptions, Tracer};
+use super::trace::{ExtraPoints, TraceOptions, Tracer};
 use super::train::composite_background;
 use crate::occupancy::OccupancyGrid;
 
@@ -63,7 +63,15 @@ pub fn render_image(
             origins.push(ray.origin.as_vec3().to_array());
             dirs.push(ray.direction.as_vec3().to_array());
         }
-        tracer.forward(model, grid, &origins, &dirs, None, &[], options);
+        tracer.forward(
+            model,
+            grid,
+            &origins,
+            &dirs,
+            None,
+            ExtraPoints::default(),
+            options,
+        );
         let out = &tracer.out;
         let first = image.colour.len();
         image.colour.extend_from_slice(&out.colour);

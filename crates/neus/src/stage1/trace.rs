@@ -23,7 +23,9 @@ use crate::render::alpha::{
     neus_alpha_backward, neus_alpha_forward, true_cos_backward, true_cos_forward,
 };
 use crate::render::composite::{composite_backward, composite_forward, weights_forward};
-use crate::render::loss::{eikonal_backward, eikonal_loss};
+use crate::render::loss::{
+    eikonal_backward, eikonal_loss, normal_consistency_backward, normal_consistency_loss,
+};
 use crate::render::math::sigmoid;
 use crate::render::sphere::{
     EIKONAL_RADIUS, ROI_RADIUS, last_section_length, near_far_unit_sphere, sample_points, sections,
@@ -50,6 +52,25 @@ pub struct TraceOptions {
     pub surface: bool,
     /// sRGB curve on the surface colour (sRGB targets) or identity (linear targets).
     pub curve: SurfaceCurve,
+}
+
+/// Points beyond the camera samples that get a finite-difference normal for a regulariser.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ExtraPoints<'a> {
+    /// Points that get the eikonal loss and report their SDF value ([`Tracer::extra_values`]).
+    pub eikonal: &'a [[f32; 3]],
+    /// One offset per ray (or none: off): each ray with a surface bracket pairs its first inside sample with the
+    /// point that offset away, for the normal-consistency loss.
+    pub consistency_offsets: &'a [[f32; 3]],
+}
+
+/// The factors the regularisers have in the total loss, for [`Tracer::backward`].
+#[derive(Clone, Copy, Debug)]
+pub struct RegulariserScales {
+    /// Of the eikonal loss.
+    pub eikonal: f64,
+    /// Of the normal-consistency loss.
+    pub normal_consistency: f64,
 }
 
 /// Per-ray results of the last forward.
@@ -93,7 +114,7 @@ pub struct Tracer {
     active: Vec<u32>,
     active_of: Vec<u32>,
     order: Vec<u32>,
-    // Active samples followed by extra eikonal points.
+    // Active samples, then the extra eikonal points, then the normal-consistency partners.
     x: Vec<f32>,
     d: Vec<f32>,
     stencil: Vec<f32>,
@@ -114,11 +135,15 @@ pub struct Tracer {
     bracket_colour: Vec<[f32; 3]>,
     trans_inside: Vec<f32>,
     grads_flat: Vec<f32>,
+    /// (active sample, partner) indices into `grad` of the normal-consistency pairs.
+    pairs: Vec<(u32, u32)>,
     scratch: BackwardScratch,
     /// Samples per ray of the last forward.
     n: usize,
     rays: usize,
+    /// Extra points of the last forward: all of them, and the eikonal ones among them (which come first).
     extra: usize,
+    extra_eikonal: usize,
     eps: f32,
     options: Option<TraceOptions>,
     /// Results of the last forward.
@@ -194,8 +219,8 @@ impl SkipEvaluator {
 }
 
 impl Tracer {
-    /// Samples, evaluates and renders the rays; `extra_eikonal` points get a normal (for the eikonal loss) and
-    /// nothing else. Results are in [`Self::out`].
+    /// Samples, evaluates and renders the rays; `extra` points get a normal (for the regularisers) and nothing
+    /// else. Results are in [`Self::out`].
     #[allow(clippy::too_many_arguments)]
     pub fn forward(
         &mut self,
@@ -204,7 +229,7 @@ impl Tracer {
         origins: &[[f32; 3]],
         dirs: &[[f32; 3]],
         jitter: Option<&[f32]>,
-        extra_eikonal: &[[f32; 3]],
+        extra: ExtraPoints<'_>,
         options: TraceOptions,
     ) {
         let sampler_config = &model.config.sampler;
@@ -259,7 +284,7 @@ impl Tracer {
         );
         self.estimate_alpha(model.inv_s().value);
         self.select(model, options.surface);
-        self.evaluate_active(model, dirs, extra_eikonal, options);
+        self.evaluate_active(model, dirs, extra, options);
         self.render(rays, n, options);
     }
 
@@ -323,27 +348,42 @@ impl Tracer {
         }
     }
 
-    /// Finite-difference SDF, normal and feature at the active samples and the extra eikonal points, then the
-    /// exact alpha and the colour heads at the active samples.
+    /// Finite-difference SDF, normal and feature at the active samples and the extra points, then the exact
+    /// alpha and the colour heads at the active samples.
     fn evaluate_active(
         &mut self,
         model: &Stage1Model,
         dirs: &[[f32; 3]],
-        extra: &[[f32; 3]],
+        extra: ExtraPoints<'_>,
         options: TraceOptions,
     ) {
         let m = self.active.len();
-        let total = m + extra.len();
-        self.extra = extra.len();
         self.x.clear();
         self.d.clear();
         for &s in &self.active {
             self.x.extend_from_slice(&self.mid_points[s as usize]);
             self.d.extend_from_slice(&dirs[s as usize / self.n]);
         }
-        for p in extra {
+        for p in extra.eikonal {
             self.x.extend_from_slice(p);
         }
+        self.extra_eikonal = extra.eikonal.len();
+        self.pairs.clear();
+        for (ray, offset) in extra.consistency_offsets.iter().enumerate() {
+            let Some(k) = self.brackets[ray] else {
+                continue;
+            };
+            let i = self.active_of[ray * self.n + k as usize];
+            if i == u32::MAX {
+                continue;
+            }
+            let p = self.mid_points[ray * self.n + k as usize];
+            let partner = self.x.len() / 3;
+            self.x.extend((0..3).map(|a| p[a] + offset[a]));
+            self.pairs.push((i, partner as u32));
+        }
+        let total = self.x.len() / 3;
+        self.extra = total - m;
         self.eps = model.normal_step();
         self.stencil.clear();
         for i in 0..total {
@@ -529,14 +569,20 @@ impl Tracer {
         (out_d, out_s)
     }
 
-    /// The SDF values at the extra points of the last forward, in their order.
+    /// The SDF values at the extra eikonal points of the last forward, in their order.
     pub fn extra_values(&self) -> &[f32] {
-        &self.value[self.active.len()..]
+        let m = self.active.len();
+        &self.value[m..m + self.extra_eikonal]
     }
 
     /// The eikonal loss over the active samples and extra points of the last forward.
     pub fn eikonal_loss(&self) -> f64 {
         eikonal_loss(&self.grad, &self.relax)
+    }
+
+    /// The normal-consistency loss over the pairs of the last forward (0 when there were none).
+    pub fn normal_consistency_loss(&self) -> f64 {
+        normal_consistency_loss(&self.grad, &self.pairs)
     }
 
     /// The surface brackets (first sign change) of the last forward, one per ray.
@@ -557,7 +603,7 @@ impl Tracer {
         d_opacity: &[f32],
         d_surface: &[[f32; 3]],
         d_extra_value: &[f32],
-        eikonal_scale: f64,
+        scales: RegulariserScales,
     ) {
         let options = self.options.expect("backward follows a forward");
         let (rays, n, m) = (self.rays, self.n, self.active.len());
@@ -658,7 +704,15 @@ impl Tracer {
                 g.d_grad[i][a] += g.d_g_flat[3 * i + a];
             }
         }
-        eikonal_backward(&self.grad, &self.relax, eikonal_scale, &mut g.d_grad);
+        eikonal_backward(&self.grad, &self.relax, scales.eikonal, &mut g.d_grad);
+        if !self.pairs.is_empty() {
+            normal_consistency_backward(
+                &self.grad,
+                &self.pairs,
+                scales.normal_consistency,
+                &mut g.d_grad,
+            );
+        }
         let width = model.sdf.output_dim();
         refill(&mut g.d_out, 4 * total * width, 0.0);
         for i in 0..total {

@@ -15,7 +15,7 @@ use serde::Serialize;
 
 use super::model::Stage1Model;
 use super::rays::{RayBatch, TrainingRays};
-use super::trace::{TraceOptions, Tracer};
+use super::trace::{ExtraPoints, RegulariserScales, TraceOptions, Tracer};
 use crate::config::Stage1Config;
 use crate::error::{NeusError, Result};
 use crate::field::BackgroundWorkspace;
@@ -47,6 +47,8 @@ pub struct StepRecord {
     pub loss_mask: f64,
     /// Boundary loss (0 when off).
     pub loss_boundary: f64,
+    /// Normal-consistency loss (0 when off).
+    pub loss_normal_consistency: f64,
     /// PSNR of the batch's volume colour against its targets (masked), in the loss's colour space.
     pub psnr: f64,
     /// Current NeuS sharpness inv_s.
@@ -182,6 +184,13 @@ impl Trainer {
         if boundary_weight > 0.0 {
             extra.extend((0..config.boundary_points).map(|_| uniform_on_sphere(&mut rng)));
         }
+        let consistency_offsets: Vec<[f32; 3]> = if config.normal_consistency_weight > 0.0 {
+            (0..config.batch_rays)
+                .map(|_| uniform_on_sphere(&mut rng).map(|c| c * config.normal_consistency_offset))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let options = TraceOptions {
             anneal: cos_anneal_ratio(step, config.anneal_end),
             surface: self.options.surface_branch,
@@ -197,7 +206,10 @@ impl Trainer {
             &batch.origins,
             &batch.dirs,
             Some(&jitter),
-            &extra,
+            ExtraPoints {
+                eikonal: &extra,
+                consistency_offsets: &consistency_offsets,
+            },
             options,
         );
         let out = &self.tracer.out;
@@ -228,6 +240,7 @@ impl Trainer {
             0.0
         };
         let loss_eikonal = self.tracer.eikonal_loss();
+        let loss_normal_consistency = self.tracer.normal_consistency_loss();
         let boundary_values = &self.tracer.extra_values()[config.eikonal_random_points..];
         let loss_boundary = boundary_loss(boundary_values);
         let mask_weight = if self.options.use_masks {
@@ -244,13 +257,15 @@ impl Trainer {
             + config.surface_weight * loss_surface
             + config.eikonal_weight * loss_eikonal
             + mask_weight * loss_mask
-            + boundary_weight * loss_boundary;
+            + boundary_weight * loss_boundary
+            + config.normal_consistency_weight * loss_normal_consistency;
         for (what, value) in [
             ("the volume colour loss", loss_volume),
             ("the surface colour loss", loss_surface),
             ("the eikonal loss", loss_eikonal),
             ("the mask loss", loss_mask),
             ("the boundary loss", loss_boundary),
+            ("the normal-consistency loss", loss_normal_consistency),
         ] {
             if !value.is_finite() {
                 return Err(NeusError::NonFinite {
@@ -294,7 +309,10 @@ impl Trainer {
             &d_opacity,
             &d_surface,
             &d_extra_value,
-            config.eikonal_weight,
+            RegulariserScales {
+                eikonal: config.eikonal_weight,
+                normal_consistency: config.normal_consistency_weight,
+            },
         );
         if let (Some(background), Some(d_background)) = (&self.model.background, d_background) {
             background.backward(
@@ -326,6 +344,7 @@ impl Trainer {
             loss_eikonal,
             loss_mask,
             loss_boundary,
+            loss_normal_consistency,
             psnr,
             inv_s: self.model.inv_s().value,
             lr_factor,
