@@ -1,6 +1,7 @@
 //! The colour heads of stage 1 (METHOD.md §1.3–1.4), evaluated on the samples that matter.
 //!
-//! * volume colour c_vol: [x, γ(d), g, z] → hidden ReLU layers → 3, sigmoid (the NeuS/IDR colour net);
+//! * volume colour c_vol: [x, γ(d), g, z] → hidden ReLU layers → 3, sigmoid (the NeuS/IDR colour net), or with
+//!   γ(ω_r) in place of γ(d) (`volume_direction = "reflection"`);
 //! * diffuse c_d: [x, γ(g), z] → hidden ReLU layers → 3, sigmoid (linear-space diffuse colour);
 //! * specular c_s: [g, x, γ(ω_r), z] → hidden ReLU layers → 1, sigmoid, replicated to grey.
 //!
@@ -11,7 +12,7 @@ use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, P
 use rand::Rng;
 
 use super::reflect::{reflect_backward, reflect_forward};
-use crate::config::ColourConfig;
+use crate::config::{ColourConfig, VolumeDirection};
 use crate::error::{NeusError, Result};
 
 /// The three heads' shapes and where their parameters are.
@@ -22,6 +23,7 @@ pub struct ColourHeads {
     diffuse: Mlp,
     specular: Mlp,
     feature_dim: usize,
+    volume_direction: VolumeDirection,
     params: [usize; 3],
 }
 
@@ -48,6 +50,8 @@ pub struct HeadWorkspace {
     spec_in: Vec<f32>,
     d_in: Vec<f32>,
     d_enc: Vec<f32>,
+    /// ∂L/∂γ(ω_r), summed over the heads that see it.
+    d_enc_r: Vec<f32>,
     d_dir: Vec<f32>,
     vol_ws: MlpWorkspace<f32>,
     diff_ws: MlpWorkspace<f32>,
@@ -103,6 +107,7 @@ impl ColourHeads {
             diffuse,
             specular,
             feature_dim,
+            volume_direction: config.volume_direction,
             params: indices,
         })
     }
@@ -124,13 +129,26 @@ impl ColourHeads {
         let n = x.len() / 3;
         let (e, f) = (self.encoding.output_dim(), self.feature_dim);
         ws.surface = surface;
-        ws.enc_d.resize(n * e, 0.0);
-        self.encoding.forward(d, &mut ws.enc_d);
+        let reflection = self.volume_direction == VolumeDirection::Reflection;
+        if reflection || surface {
+            ws.omega.resize(n * 3, 0.0);
+            for i in 0..n {
+                let r = reflect_forward(triple(d, i), triple(g, i));
+                ws.omega[3 * i..3 * i + 3].copy_from_slice(&r);
+            }
+            ws.enc_r.resize(n * e, 0.0);
+            self.encoding.forward(&ws.omega, &mut ws.enc_r);
+        }
+        if !reflection {
+            ws.enc_d.resize(n * e, 0.0);
+            self.encoding.forward(d, &mut ws.enc_d);
+        }
+        let enc_volume = if reflection { &ws.enc_r } else { &ws.enc_d };
         ws.vol_in.resize(n * (3 + e + 3 + f), 0.0);
         for i in 0..n {
             let row = &mut ws.vol_in[i * (6 + e + f)..(i + 1) * (6 + e + f)];
             row[..3].copy_from_slice(&x[3 * i..3 * i + 3]);
-            row[3..3 + e].copy_from_slice(&ws.enc_d[i * e..(i + 1) * e]);
+            row[3..3 + e].copy_from_slice(&enc_volume[i * e..(i + 1) * e]);
             row[3 + e..6 + e].copy_from_slice(&g[3 * i..3 * i + 3]);
             row[6 + e..].copy_from_slice(&z[i * f..(i + 1) * f]);
         }
@@ -146,13 +164,6 @@ impl ColourHeads {
         }
         ws.enc_g.resize(n * e, 0.0);
         self.encoding.forward(g, &mut ws.enc_g);
-        ws.omega.resize(n * 3, 0.0);
-        for i in 0..n {
-            let r = reflect_forward(triple(d, i), triple(g, i));
-            ws.omega[3 * i..3 * i + 3].copy_from_slice(&r);
-        }
-        ws.enc_r.resize(n * e, 0.0);
-        self.encoding.forward(&ws.omega, &mut ws.enc_r);
         ws.diff_in.resize(n * (3 + e + f), 0.0);
         ws.spec_in.resize(n * (6 + e + f), 0.0);
         for i in 0..n {
@@ -212,14 +223,43 @@ impl ColourHeads {
                 &mut ws.vol_ws,
             );
         }
+        let reflection = self.volume_direction == VolumeDirection::Reflection;
+        refill(&mut ws.d_enc_r, n * e);
         for i in 0..n {
             let row = &ws.d_in[i * width..(i + 1) * width];
             add(&mut d_g[3 * i..3 * i + 3], &row[3 + e..6 + e]);
             add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
+            if reflection {
+                add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[3..3 + e]);
+            }
         }
-        if !ws.surface {
-            return;
+        if ws.surface {
+            self.surface_backward(params, d_diffuse, d_specular, d_g, d_z, ws);
         }
+        if reflection || ws.surface {
+            ws.d_dir.resize(n * 3, 0.0);
+            self.encoding
+                .backward(&ws.enc_r, &ws.d_enc_r, &mut ws.d_dir);
+            for i in 0..n {
+                let dg = reflect_backward(triple(d, i), triple(g, i), triple(&ws.d_dir, i));
+                add(&mut d_g[3 * i..3 * i + 3], &dg);
+            }
+        }
+    }
+
+    /// The diffuse and specular heads' part of [`Self::backward`]; the specular head's ∂L/∂γ(ω_r) is added to
+    /// `ws.d_enc_r`.
+    fn surface_backward(
+        &self,
+        params: &mut [Parameter],
+        d_diffuse: &[f32],
+        d_specular: &[f32],
+        d_g: &mut [f32],
+        d_z: &mut [f32],
+        ws: &mut HeadWorkspace,
+    ) {
+        let n = d_specular.len();
+        let (e, f) = (self.encoding.output_dim(), self.feature_dim);
         // Diffuse: [x, γ(g), z].
         let width = 3 + e + f;
         ws.d_in.resize(n * width.max(6 + e + f), 0.0);
@@ -259,15 +299,16 @@ impl ColourHeads {
         for i in 0..n {
             let row = &ws.d_in[i * width..(i + 1) * width];
             add(&mut d_g[3 * i..3 * i + 3], &row[..3]);
-            ws.d_enc[i * e..(i + 1) * e].copy_from_slice(&row[6..6 + e]);
+            add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[6..6 + e]);
             add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
         }
-        self.encoding.backward(&ws.enc_r, &ws.d_enc, &mut ws.d_dir);
-        for i in 0..n {
-            let dg = reflect_backward(triple(d, i), triple(g, i), triple(&ws.d_dir, i));
-            add(&mut d_g[3 * i..3 * i + 3], &dg);
-        }
     }
+}
+
+/// Clears `v` and refills it with `len` zeros, keeping its allocation.
+fn refill(v: &mut Vec<f32>, len: usize) {
+    v.clear();
+    v.resize(len, 0.0);
 }
 
 #[inline]
@@ -290,11 +331,21 @@ mod tests {
 
     #[test]
     fn gradients_to_g_and_z_match_finite_differences() {
-        let config = Config::preset("fast").unwrap();
+        check_gradients(VolumeDirection::View, true);
+    }
+
+    #[test]
+    fn with_the_reflection_direction_in_the_volume_colour_gradients_match_finite_differences() {
+        check_gradients(VolumeDirection::Reflection, true);
+        check_gradients(VolumeDirection::Reflection, false);
+    }
+
+    fn check_gradients(volume_direction: VolumeDirection, surface: bool) {
+        let mut config = Config::preset("fast").unwrap().stage1.colour;
+        config.volume_direction = volume_direction;
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
-        let heads =
-            ColourHeads::new(&config.stage1.colour, 4, false, 1e-3, &mut params, &mut rng).unwrap();
+        let heads = ColourHeads::new(&config, 4, false, 1e-3, &mut params, &mut rng).unwrap();
         let n = 3;
         let x: Vec<f32> = (0..3 * n).map(|i| 0.1 * i as f32 - 0.3).collect();
         let d: Vec<f32> = [0.0f32, 0.0, -1.0, 0.6, 0.0, -0.8, 0.0, 0.6, 0.8].to_vec();
@@ -313,7 +364,7 @@ mod tests {
                 &d,
                 g,
                 z,
-                true,
+                surface,
                 &mut out,
                 &mut HeadWorkspace::default(),
             );
@@ -323,11 +374,16 @@ mod tests {
                     .map(|(p, q)| *p as f64 * *q as f64)
                     .sum::<f64>()
             };
-            dot(&out.volume, &wv) + dot(&out.diffuse, &wd) + dot(&out.specular, &ws_)
+            let surface_terms = if surface {
+                dot(&out.diffuse, &wd) + dot(&out.specular, &ws_)
+            } else {
+                0.0
+            };
+            dot(&out.volume, &wv) + surface_terms
         };
         let mut ws = HeadWorkspace::default();
         let mut out = HeadOutputs::default();
-        heads.forward(&params, &x, &d, &g, &z, true, &mut out, &mut ws);
+        heads.forward(&params, &x, &d, &g, &z, surface, &mut out, &mut ws);
         let (mut d_g, mut d_z) = (vec![0.0; 3 * n], vec![0.0; 4 * n]);
         let mut grads = params.clone();
         heads.backward(
