@@ -61,12 +61,9 @@ pub struct Stage1Config {
     /// Uniform points on the unit sphere per step that get the boundary loss.
     pub boundary_points: usize,
     /// Weight of the normal-consistency loss between each ray's surface sample and a point
-    /// `normal_consistency_offset` away (0: off; not in the paper). Absent from run folders written before it
-    /// existed, which read as 0.
-    #[serde(default)]
+    /// `normal_consistency_offset` away (0: off; not in the paper).
     pub normal_consistency_weight: f64,
     /// Distance (normalised space) between the two points of a normal-consistency pair.
-    #[serde(default = "default_normal_consistency_offset")]
     pub normal_consistency_offset: f32,
     /// Steps between checkpoints.
     pub checkpoint_every: u64,
@@ -82,10 +79,6 @@ pub struct Stage1Config {
     pub sampler: SamplerConfig,
     /// The background field, used when training without masks.
     pub background: BackgroundConfig,
-}
-
-fn default_normal_consistency_offset() -> f32 {
-    0.01
 }
 
 /// Which encoding feeds the SDF MLP.
@@ -148,9 +141,7 @@ pub struct ColourConfig {
     pub hidden_layers: usize,
     /// Frequencies of the direction encodings γ(d), γ(∇f), γ(ω_r).
     pub direction_levels: usize,
-    /// The direction the volume colour sees: the ray's (NeuS) or its reflection about the normal. Absent from
-    /// run folders written before it existed, which read as `view`.
-    #[serde(default)]
+    /// The direction the volume colour sees: the ray's (NeuS) or its reflection about the normal.
     pub volume_direction: VolumeDirection,
 }
 
