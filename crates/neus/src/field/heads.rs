@@ -224,7 +224,8 @@ impl ColourHeads {
             );
         }
         let reflection = self.volume_direction == VolumeDirection::Reflection;
-        refill(&mut ws.d_enc_r, n * e);
+        ws.d_enc_r.clear();
+        ws.d_enc_r.resize(n * e, 0.0);
         for i in 0..n {
             let row = &ws.d_in[i * width..(i + 1) * width];
             add(&mut d_g[3 * i..3 * i + 3], &row[3 + e..6 + e]);
@@ -303,12 +304,6 @@ impl ColourHeads {
             add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
         }
     }
-}
-
-/// Clears `v` and refills it with `len` zeros, keeping its allocation.
-fn refill(v: &mut Vec<f32>, len: usize) {
-    v.clear();
-    v.resize(len, 0.0);
 }
 
 #[inline]

@@ -300,6 +300,29 @@ mod tests {
         }
     }
 
+    /// Checks the analytic gradient `d` of `loss` w.r.t. every component of `grads` by central differences.
+    fn assert_gradients_match(
+        grads: &[[f64; 3]],
+        d: &[[f64; 3]],
+        loss: impl Fn(&[[f64; 3]]) -> f64,
+        what: &str,
+    ) {
+        for i in 0..grads.len() {
+            for c in 0..3 {
+                let fd = central_difference(
+                    |x| {
+                        let mut g = grads.to_vec();
+                        g[i][c] = x;
+                        loss(&g)
+                    },
+                    grads[i][c],
+                    1e-7,
+                );
+                assert_close(d[i][c], fd, 1e-6, &format!("{what}[{i}][{c}]"));
+            }
+        }
+    }
+
     #[test]
     fn eikonal_loss_is_zero_for_unit_gradients_and_matches_finite_differences() {
         let unit = [[0.6, 0.0, 0.8], [0.0, -1.0, 0.0]];
@@ -311,20 +334,7 @@ mod tests {
         let relax = [1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 1.0];
         let mut d = vec![[0.0; 3]; 8];
         eikonal_backward(&grads, &relax, 0.1, &mut d);
-        for i in 0..8 {
-            for c in 0..3 {
-                let fd = central_difference(
-                    |x| {
-                        let mut g = grads.clone();
-                        g[i][c] = x;
-                        0.1 * eikonal_loss(&g, &relax)
-                    },
-                    grads[i][c],
-                    1e-7,
-                );
-                assert_close(d[i][c], fd, 1e-6, &format!("dL_eik/dg[{i}][{c}]"));
-            }
-        }
+        assert_gradients_match(&grads, &d, |g| 0.1 * eikonal_loss(g, &relax), "dL_eik/dg");
         assert_eq!(
             d[2], [0.0; 3],
             "samples beyond |x| = 1.2 get no eikonal gradient"
@@ -350,20 +360,12 @@ mod tests {
         let pairs = [(0, 3), (1, 4), (2, 5), (0, 5)];
         let mut d = vec![[0.0; 3]; 6];
         normal_consistency_backward(&grads, &pairs, 0.3, &mut d);
-        for i in 0..6 {
-            for c in 0..3 {
-                let fd = central_difference(
-                    |x| {
-                        let mut g = grads.clone();
-                        g[i][c] = x;
-                        0.3 * normal_consistency_loss(&g, &pairs)
-                    },
-                    grads[i][c],
-                    1e-7,
-                );
-                assert_close(d[i][c], fd, 1e-6, &format!("dL_ns/dg[{i}][{c}]"));
-            }
-        }
+        assert_gradients_match(
+            &grads,
+            &d,
+            |g| 0.3 * normal_consistency_loss(g, &pairs),
+            "dL_ns/dg",
+        );
     }
 
     #[test]

@@ -705,14 +705,12 @@ impl Tracer {
             }
         }
         eikonal_backward(&self.grad, &self.relax, scales.eikonal, &mut g.d_grad);
-        if !self.pairs.is_empty() {
-            normal_consistency_backward(
-                &self.grad,
-                &self.pairs,
-                scales.normal_consistency,
-                &mut g.d_grad,
-            );
-        }
+        normal_consistency_backward(
+            &self.grad,
+            &self.pairs,
+            scales.normal_consistency,
+            &mut g.d_grad,
+        );
         let width = model.sdf.output_dim();
         refill(&mut g.d_out, 4 * total * width, 0.0);
         for i in 0..total {
