@@ -39,6 +39,10 @@ pub struct Stage1Config {
     pub grid_learning_rate: f32,
     /// Base learning rate of the NeuS variance.
     pub variance_learning_rate: f32,
+    /// Upper bound on inv_s in units of the finest active hash level: inv_s ≤ cap / (cell edge), i.e. the
+    /// logistic density is kept at least 1/cap of a cell wide (0: no bound beyond METHOD.md's clip; ignored by
+    /// the frequency encoding).
+    pub variance_cap_cells: f32,
     /// Linear warm-up steps of the learning-rate schedule.
     pub warmup_iterations: u64,
     /// Learning-rate factor reached at the last step by the cosine decay.
@@ -155,6 +159,26 @@ pub enum VolumeDirection {
     /// γ(ω_r), the reflection of −d about n̂: highlights become a function of one direction (Ref-NeRF's
     /// parameterisation), and its gradient reaches the SDF through n̂.
     Reflection,
+    /// Both γ(d) and γ(ω_r): the reflection's parameterisation where the normals are good, with the ray direction
+    /// still there while they are not (early on, and on real captures whose view-dependence is not all mirror-like).
+    Both,
+}
+
+impl VolumeDirection {
+    /// Whether c_vol sees γ(d) and whether it sees γ(ω_r).
+    pub fn uses(self) -> (bool, bool) {
+        match self {
+            Self::View => (true, false),
+            Self::Reflection => (false, true),
+            Self::Both => (true, true),
+        }
+    }
+
+    /// How many direction encodings c_vol's input holds.
+    pub fn encodings(self) -> usize {
+        let (view, reflection) = self.uses();
+        usize::from(view) + usize::from(reflection)
+    }
 }
 
 /// The background field of scenes trained without masks (METHOD.md §1.5, with a hash grid in place of NeRF++'s
@@ -412,6 +436,9 @@ impl Config {
             && s.normal_consistency_offset.is_finite())
         {
             return Err("stage1.normal_consistency_weight must be ≥ 0 and stage1.normal_consistency_offset > 0".into());
+        }
+        if !(s.variance_cap_cells >= 0.0 && s.variance_cap_cells.is_finite()) {
+            return Err("stage1.variance_cap_cells must be ≥ 0 (0: off)".into());
         }
         if !(s.learning_rate > 0.0 && s.grid_learning_rate > 0.0 && s.variance_learning_rate >= 0.0)
         {

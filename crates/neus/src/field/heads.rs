@@ -1,7 +1,7 @@
 //! The colour heads of stage 1 (METHOD.md §1.3–1.4), evaluated on the samples that matter.
 //!
-//! * volume colour c_vol: [x, γ(d), g, z] → hidden ReLU layers → 3, sigmoid (the NeuS/IDR colour net), or with
-//!   γ(ω_r) in place of γ(d) (`volume_direction = "reflection"`);
+//! * volume colour c_vol: [x, γ(d), g, z] → hidden ReLU layers → 3, sigmoid (the NeuS/IDR colour net), with
+//!   γ(ω_r) in place of γ(d) (`volume_direction = "reflection"`) or beside it (`"both"`: [x, γ(d), γ(ω_r), g, z]);
 //! * diffuse c_d: [x, γ(g), z] → hidden ReLU layers → 3, sigmoid (linear-space diffuse colour);
 //! * specular c_s: [g, x, γ(ω_r), z] → hidden ReLU layers → 1, sigmoid, replicated to grey.
 //!
@@ -85,7 +85,11 @@ impl ColourHeads {
             })
             .map_err(nn_err)
         };
-        let volume = make(3 + e + 3 + feature_dim, 3, weight_norm_volume)?;
+        let volume = make(
+            3 + config.volume_direction.encodings() * e + 3 + feature_dim,
+            3,
+            weight_norm_volume,
+        )?;
         let diffuse = make(3 + e + feature_dim, 3, false)?;
         let specular = make(3 + 3 + e + feature_dim, 1, false)?;
         let mut indices = [0; 3];
@@ -129,7 +133,7 @@ impl ColourHeads {
         let n = x.len() / 3;
         let (e, f) = (self.encoding.output_dim(), self.feature_dim);
         ws.surface = surface;
-        let reflection = self.volume_direction == VolumeDirection::Reflection;
+        let (view, reflection) = self.volume_direction.uses();
         if reflection || surface {
             ws.omega.resize(n * 3, 0.0);
             for i in 0..n {
@@ -139,18 +143,26 @@ impl ColourHeads {
             ws.enc_r.resize(n * e, 0.0);
             self.encoding.forward(&ws.omega, &mut ws.enc_r);
         }
-        if !reflection {
+        if view {
             ws.enc_d.resize(n * e, 0.0);
             self.encoding.forward(d, &mut ws.enc_d);
         }
-        let enc_volume = if reflection { &ws.enc_r } else { &ws.enc_d };
-        ws.vol_in.resize(n * (3 + e + 3 + f), 0.0);
+        let k = self.volume_direction.encodings() * e;
+        let width = 6 + k + f;
+        ws.vol_in.resize(n * width, 0.0);
         for i in 0..n {
-            let row = &mut ws.vol_in[i * (6 + e + f)..(i + 1) * (6 + e + f)];
+            let row = &mut ws.vol_in[i * width..(i + 1) * width];
             row[..3].copy_from_slice(&x[3 * i..3 * i + 3]);
-            row[3..3 + e].copy_from_slice(&enc_volume[i * e..(i + 1) * e]);
-            row[3 + e..6 + e].copy_from_slice(&g[3 * i..3 * i + 3]);
-            row[6 + e..].copy_from_slice(&z[i * f..(i + 1) * f]);
+            let mut at = 3;
+            if view {
+                row[at..at + e].copy_from_slice(&ws.enc_d[i * e..(i + 1) * e]);
+                at += e;
+            }
+            if reflection {
+                row[at..at + e].copy_from_slice(&ws.enc_r[i * e..(i + 1) * e]);
+            }
+            row[3 + k..6 + k].copy_from_slice(&g[3 * i..3 * i + 3]);
+            row[6 + k..].copy_from_slice(&z[i * f..(i + 1) * f]);
         }
         out.volume.resize(n * 3, 0.0);
         self.volume.forward(
@@ -210,7 +222,9 @@ impl ColourHeads {
     ) {
         let n = d.len() / 3;
         let (e, f) = (self.encoding.output_dim(), self.feature_dim);
-        let width = 6 + e + f;
+        let (view, reflection) = self.volume_direction.uses();
+        let k = self.volume_direction.encodings() * e;
+        let width = 6 + k + f;
         ws.d_in.resize(n * width, 0.0);
         {
             let p = params[self.params[0]].split();
@@ -223,15 +237,16 @@ impl ColourHeads {
                 &mut ws.vol_ws,
             );
         }
-        let reflection = self.volume_direction == VolumeDirection::Reflection;
+        // γ(ω_r) sits after γ(d) when both are fed.
+        let r_at = if view { 3 + e } else { 3 };
         ws.d_enc_r.clear();
         ws.d_enc_r.resize(n * e, 0.0);
         for i in 0..n {
             let row = &ws.d_in[i * width..(i + 1) * width];
-            add(&mut d_g[3 * i..3 * i + 3], &row[3 + e..6 + e]);
-            add(&mut d_z[i * f..(i + 1) * f], &row[6 + e..]);
+            add(&mut d_g[3 * i..3 * i + 3], &row[3 + k..6 + k]);
+            add(&mut d_z[i * f..(i + 1) * f], &row[6 + k..]);
             if reflection {
-                add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[3..3 + e]);
+                add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[r_at..r_at + e]);
             }
         }
         if ws.surface {
@@ -333,6 +348,12 @@ mod tests {
     fn with_the_reflection_direction_in_the_volume_colour_gradients_match_finite_differences() {
         check_gradients(VolumeDirection::Reflection, true);
         check_gradients(VolumeDirection::Reflection, false);
+    }
+
+    #[test]
+    fn with_both_directions_in_the_volume_colour_gradients_match_finite_differences() {
+        check_gradients(VolumeDirection::Both, true);
+        check_gradients(VolumeDirection::Both, false);
     }
 
     fn check_gradients(volume_direction: VolumeDirection, surface: bool) {

@@ -145,12 +145,18 @@ impl SdfField {
         }
     }
 
+    /// The cell edge of the finest active hash level (`None` for the frequency encoding, which has no cells).
+    pub fn finest_active_cell_size(&self) -> Option<f64> {
+        match &self.encoding {
+            Encoding::Hash(grid) => Some(grid.finest_active_cell_size()),
+            Encoding::Frequency(_) => None,
+        }
+    }
+
     /// The finite-difference step for normals: `cells` × the finest active hash cell, or `fixed` for γ_L.
     pub fn normal_step(&self, cells: f32, fixed: f32) -> f32 {
-        match &self.encoding {
-            Encoding::Hash(grid) => cells * grid.finest_active_cell_size() as f32,
-            Encoding::Frequency(_) => fixed,
-        }
+        self.finest_active_cell_size()
+            .map_or(fixed, |cell| cells * cell as f32)
     }
 
     /// Evaluates `points` (`n × 3`) into `out` (`n × output_dim`), keeping what backward needs in `ws`.

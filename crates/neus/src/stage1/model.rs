@@ -134,6 +134,19 @@ impl Stage1Model {
         InvS::from_variance(self.params[self.variance].data[0])
     }
 
+    /// Projects the variance parameter onto `stage1.variance_cap_cells`'s bound at the current levels. Early on
+    /// only coarse levels are active, and a density sharper than their cells lets inv_s run away (the
+    /// textured-mid scene reached inv_s ≈ 1000 at step 500 with 58-cell levels and then diverged); the bound rises
+    /// with each level, so a model that sharpens at the pace its grid resolves never meets it.
+    pub fn clamp_variance(&mut self) {
+        let cap = self.config.variance_cap_cells as f64;
+        if let (true, Some(cell)) = (cap > 0.0, self.sdf.finest_active_cell_size()) {
+            let v_max = ((cap / cell).ln() / crate::render::alpha::VARIANCE_SCALE) as f32;
+            let v = &mut self.params[self.variance].data[0];
+            *v = v.min(v_max);
+        }
+    }
+
     /// Adds ∂L/∂v to the variance gradient.
     pub fn add_variance_grad(&mut self, d_v: f64) {
         self.params[self.variance].grad[0] += d_v as f32;
@@ -171,5 +184,36 @@ impl Stage1Model {
             self.config.sdf.normal_step_cells,
             self.config.sdf.normal_step,
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+
+    #[test]
+    fn the_variance_cap_follows_the_finest_active_level() {
+        let mut config = Config::preset("fast").unwrap().stage1;
+        config.sdf.hash_log2_table = 12;
+        config.variance_cap_cells = 4.0;
+        let mut model = Stage1Model::new(&config, 0).unwrap();
+        let variance = model.variance;
+        let mut capped_at = |model: &mut Stage1Model, step: u64| {
+            model.set_step(step);
+            model.params[variance].data[0] = 2.0;
+            model.clamp_variance();
+            let cell = model.sdf.finest_active_cell_size().unwrap();
+            (model.inv_s().value as f64, 4.0 / cell)
+        };
+        let (early, early_cap) = capped_at(&mut model, 0);
+        let (late, late_cap) = capped_at(&mut model, 10 * config.sdf.hash_level_every);
+        assert!((early / early_cap - 1.0).abs() < 1e-4, "{early} vs {early_cap}");
+        assert!((late / late_cap - 1.0).abs() < 1e-4, "{late} vs {late_cap}");
+        assert!(late > 20.0 * early, "the bound rises with the levels: {early} → {late}");
+        // Below the bound the variance is left alone.
+        model.params[variance].data[0] = 0.3;
+        model.clamp_variance();
+        assert_eq!(model.params[variance].data[0], 0.3);
     }
 }

@@ -336,6 +336,7 @@ impl Trainer {
         self.adam
             .step(&mut self.model.params)
             .map_err(|e| NeusError::Config(e.to_string()))?;
+        self.model.clamp_variance();
         Ok(StepRecord {
             step: self.adam.step,
             loss,
