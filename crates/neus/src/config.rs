@@ -742,6 +742,16 @@ mod tests {
     }
 
     #[test]
+    fn the_shipped_example_configs_merge_over_both_presets() {
+        let text = include_str!("../../../configs/smooth-glossy.toml");
+        for preset in ["fast", "paper"] {
+            let c = Config::from_toml(preset, Some(("configs/smooth-glossy.toml", text))).unwrap();
+            assert_eq!(c.stage1.normal_consistency_weight, 2.0);
+            assert_eq!(c.stage1.colour.volume_direction, VolumeDirection::Both);
+        }
+    }
+
+    #[test]
     fn stage2_presets_follow_the_paper_where_they_say_so() {
         let paper = Config::preset("paper").unwrap().stage2;
         assert_eq!(paper.march.kind, MarchKind::Paper);
