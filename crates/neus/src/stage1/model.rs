@@ -208,9 +208,15 @@ mod tests {
         };
         let (early, early_cap) = capped_at(&mut model, 0);
         let (late, late_cap) = capped_at(&mut model, 10 * config.sdf.hash_level_every);
-        assert!((early / early_cap - 1.0).abs() < 1e-4, "{early} vs {early_cap}");
+        assert!(
+            (early / early_cap - 1.0).abs() < 1e-4,
+            "{early} vs {early_cap}"
+        );
         assert!((late / late_cap - 1.0).abs() < 1e-4, "{late} vs {late_cap}");
-        assert!(late > 20.0 * early, "the bound rises with the levels: {early} → {late}");
+        assert!(
+            late > 20.0 * early,
+            "the bound rises with the levels: {early} → {late}"
+        );
         // Below the bound the variance is left alone.
         model.params[variance].data[0] = 0.3;
         model.clamp_variance();
