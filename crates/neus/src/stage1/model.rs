@@ -199,7 +199,7 @@ mod tests {
         config.variance_cap_cells = 4.0;
         let mut model = Stage1Model::new(&config, 0).unwrap();
         let variance = model.variance;
-        let mut capped_at = |model: &mut Stage1Model, step: u64| {
+        let capped_at = |model: &mut Stage1Model, step: u64| {
             model.set_step(step);
             model.params[variance].data[0] = 2.0;
             model.clamp_variance();
