@@ -116,6 +116,20 @@ impl ColourHeads {
         })
     }
 
+    /// Where c_vol's row [x, γ(d)?, γ(ω_r)?, g, z] holds γ(d) and γ(ω_r) (`None`: not fed), and the width of
+    /// the direction part: forward and backward read the layout from here.
+    fn volume_direction_columns(&self) -> (Option<usize>, Option<usize>, usize) {
+        let e = self.encoding.output_dim();
+        let (view, reflection) = self.volume_direction.uses();
+        let view_at = view.then_some(3);
+        let reflection_at = reflection.then_some(if view { 3 + e } else { 3 });
+        (
+            view_at,
+            reflection_at,
+            self.volume_direction.encodings() * e,
+        )
+    }
+
     /// Evaluates the heads at `n` points with positions `x`, ray directions `d`, SDF gradients `g` (all `n × 3`)
     /// and features `z` (`n × feature_dim`). With `surface` false only the volume colour is computed.
     #[allow(clippy::too_many_arguments)]
@@ -133,8 +147,8 @@ impl ColourHeads {
         let n = x.len() / 3;
         let (e, f) = (self.encoding.output_dim(), self.feature_dim);
         ws.surface = surface;
-        let (view, reflection) = self.volume_direction.uses();
-        if reflection || surface {
+        let (view_at, reflection_at, k) = self.volume_direction_columns();
+        if reflection_at.is_some() || surface {
             ws.omega.resize(n * 3, 0.0);
             for i in 0..n {
                 let r = reflect_forward(triple(d, i), triple(g, i));
@@ -143,22 +157,19 @@ impl ColourHeads {
             ws.enc_r.resize(n * e, 0.0);
             self.encoding.forward(&ws.omega, &mut ws.enc_r);
         }
-        if view {
+        if view_at.is_some() {
             ws.enc_d.resize(n * e, 0.0);
             self.encoding.forward(d, &mut ws.enc_d);
         }
-        let k = self.volume_direction.encodings() * e;
         let width = 6 + k + f;
         ws.vol_in.resize(n * width, 0.0);
         for i in 0..n {
             let row = &mut ws.vol_in[i * width..(i + 1) * width];
             row[..3].copy_from_slice(&x[3 * i..3 * i + 3]);
-            let mut at = 3;
-            if view {
+            if let Some(at) = view_at {
                 row[at..at + e].copy_from_slice(&ws.enc_d[i * e..(i + 1) * e]);
-                at += e;
             }
-            if reflection {
+            if let Some(at) = reflection_at {
                 row[at..at + e].copy_from_slice(&ws.enc_r[i * e..(i + 1) * e]);
             }
             row[3 + k..6 + k].copy_from_slice(&g[3 * i..3 * i + 3]);
@@ -222,8 +233,7 @@ impl ColourHeads {
     ) {
         let n = d.len() / 3;
         let (e, f) = (self.encoding.output_dim(), self.feature_dim);
-        let (view, reflection) = self.volume_direction.uses();
-        let k = self.volume_direction.encodings() * e;
+        let (_, reflection_at, k) = self.volume_direction_columns();
         let width = 6 + k + f;
         ws.d_in.resize(n * width, 0.0);
         {
@@ -237,22 +247,20 @@ impl ColourHeads {
                 &mut ws.vol_ws,
             );
         }
-        // γ(ω_r) sits after γ(d) when both are fed.
-        let r_at = if view { 3 + e } else { 3 };
         ws.d_enc_r.clear();
         ws.d_enc_r.resize(n * e, 0.0);
         for i in 0..n {
             let row = &ws.d_in[i * width..(i + 1) * width];
             add(&mut d_g[3 * i..3 * i + 3], &row[3 + k..6 + k]);
             add(&mut d_z[i * f..(i + 1) * f], &row[6 + k..]);
-            if reflection {
-                add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[r_at..r_at + e]);
+            if let Some(at) = reflection_at {
+                add(&mut ws.d_enc_r[i * e..(i + 1) * e], &row[at..at + e]);
             }
         }
         if ws.surface {
             self.surface_backward(params, d_diffuse, d_specular, d_g, d_z, ws);
         }
-        if reflection || ws.surface {
+        if reflection_at.is_some() || ws.surface {
             ws.d_dir.resize(n * 3, 0.0);
             self.encoding
                 .backward(&ws.enc_r, &ws.d_enc_r, &mut ws.d_dir);
