@@ -41,9 +41,9 @@ impl Activation {
         }
     }
 
-    /// Replaces each value x by f(x).
+    /// Replaces each value x by f(x); `FUSED` as in [`Real::mul_add_opt`].
     #[inline(always)]
-    pub fn forward_in_place<T: Real>(self, values: &mut [T]) {
+    pub fn forward_in_place<T: Real, const FUSED: bool>(self, values: &mut [T]) {
         match self {
             Activation::None => {}
             Activation::Relu => values.iter_mut().for_each(|v| *v = v.max(T::ZERO)),
@@ -58,7 +58,7 @@ impl Activation {
                 let inv_b = T::ONE / b;
                 values
                     .iter_mut()
-                    .for_each(|v| *v = (*v * b).softplus() * inv_b);
+                    .for_each(|v| *v = (*v * b).softplus::<FUSED>() * inv_b);
             }
             Activation::Sigmoid => values
                 .iter_mut()

@@ -503,12 +503,16 @@ impl HashGrid {
 
     #[inline(always)]
     fn gather_points<T: Real, const F: usize>(&self, level_major: &[T], output: &mut [T]) {
-        let (f, width) = (self.features::<F>(), self.output_dim());
+        let width = self.output_dim();
         let n = output.len() / width;
         output
             .par_chunks_mut(CHUNK_POINTS * width)
             .enumerate()
             .for_each(|(b, out)| {
+                // `f` is evaluated inside the closure, where it is the constant F: a value captured from outside
+                // is read through the closure's environment, the copies below become `memcpy` calls of run-time
+                // length, and the F instances fold into one.
+                let f = self.features::<F>();
                 let p0 = b * CHUNK_POINTS;
                 for l in 0..self.config.levels {
                     let src = &level_major[(l * n + p0) * f..];
@@ -526,13 +530,15 @@ impl HashGrid {
 
     #[inline(always)]
     fn scatter_levels<T: Real, const F: usize>(&self, per_point: &[T], level_major: &mut [T]) {
-        let (f, width) = (self.features::<F>(), self.output_dim());
+        let width = self.output_dim();
         let n = per_point.len() / width;
         let dst = SharedMut(level_major.as_mut_ptr());
         per_point
             .par_chunks(CHUNK_POINTS * width)
             .enumerate()
             .for_each(|(b, rows)| {
+                // Inside the closure for the reason given in `gather_points`.
+                let f = self.features::<F>();
                 let p0 = b * CHUNK_POINTS;
                 let count = rows.len() / width;
                 for l in 0..self.config.levels {

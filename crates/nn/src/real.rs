@@ -38,8 +38,9 @@ pub trait Real:
     fn mul_add_opt<const FUSED: bool>(self, a: Self, b: Self) -> Self;
     /// e^self.
     fn exp(self) -> Self;
-    /// ln(1 + e^self), without overflow.
-    fn softplus(self) -> Self;
+    /// ln(1 + e^self), without overflow; its polynomials use fused multiply-adds when `FUSED` (the rule of
+    /// [`Real::mul_add_opt`]).
+    fn softplus<const FUSED: bool>(self) -> Self;
     /// Square root.
     fn sqrt(self) -> Self;
     /// Sine.
@@ -82,32 +83,56 @@ const LN2_HI: f32 = 0.693_145_75;
 const LN2_LO: f32 = 1.428_606_8e-6;
 
 /// e^x for f32 by range reduction x = n·ln2 + r, |r| ≤ ln2/2, and a degree-6 Taylor polynomial (relative error
-/// below 2e-7). Branch-free so that a loop over it vectorises.
+/// below 2e-7). Branch-free so that a loop over it vectorises; `FUSED` as in [`Real::mul_add_opt`].
 #[inline(always)]
-pub fn exp_f32(x: f32) -> f32 {
+pub fn exp_f32<const FUSED: bool>(x: f32) -> f32 {
+    const TAYLOR: [f32; 7] = [
+        1.0,
+        1.0,
+        1.0 / 2.0,
+        1.0 / 6.0,
+        1.0 / 24.0,
+        1.0 / 120.0,
+        1.0 / 720.0,
+    ];
     let x = x.clamp(F32_EXP_MIN, F32_EXP_MAX);
-    let t = x * std::f32::consts::LOG2_E + ROUND_MAGIC;
+    let t = x.mul_add_opt::<FUSED>(std::f32::consts::LOG2_E, ROUND_MAGIC);
     let n_int = t.to_bits() as i32 - ROUND_MAGIC.to_bits() as i32;
     let n = t - ROUND_MAGIC;
-    let r = x - n * LN2_HI - n * LN2_LO;
-    let p = 1.0
-        + r * (1.0
-            + r * (1.0 / 2.0
-                + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
+    let r = (-n).mul_add_opt::<FUSED>(LN2_LO, (-n).mul_add_opt::<FUSED>(LN2_HI, x));
+    let p = horner::<FUSED>(&TAYLOR, r);
     let scale = f32::from_bits(((n_int + 127) as u32) << 23);
     p * scale
 }
 
-/// ln(1 + u) for u in [0, 1] as 2·atanh(s), s = u/(2+u) ≤ 1/3, by its odd series to s^13 (error below 2e-8).
+/// ln(1 + u) for u in [0, 1] as u·q(u), q of degree 8 fitted to ln(1 + u)/u for relative error (3e-8 in exact
+/// arithmetic, below 2e-7 evaluated in f32). No division: the atanh series in s = u/(2 + u) it replaces stalled on
+/// one, and that made Softplus the largest single cost of a stage-1 step.
 #[inline(always)]
-fn ln_1p_unit_f32(u: f32) -> f32 {
-    let s = u / (2.0 + u);
-    let s2 = s * s;
-    let series = 1.0
-        + s2 * (1.0 / 3.0
-            + s2 * (1.0 / 5.0
-                + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0 + s2 * (1.0 / 11.0 + s2 * (1.0 / 13.0))))));
-    2.0 * s * series
+fn ln_1p_unit_f32<const FUSED: bool>(u: f32) -> f32 {
+    const Q: [f32; 9] = [
+        0.999_999_94,
+        -0.499_994_9,
+        0.333_190_77,
+        -0.248_428_75,
+        0.191_056_9,
+        -0.136_627_3,
+        0.078_221_27,
+        -0.029_503_066,
+        0.005_232_301,
+    ];
+    u * horner::<FUSED>(&Q, u)
+}
+
+/// Σ c_k x^k by Horner's rule (`coefficients` from the constant term up).
+#[inline(always)]
+fn horner<const FUSED: bool>(coefficients: &[f32], x: f32) -> f32 {
+    let (&top, rest) = coefficients
+        .split_last()
+        .expect("a polynomial has a coefficient");
+    rest.iter()
+        .rev()
+        .fold(top, |acc, &c| acc.mul_add_opt::<FUSED>(x, c))
 }
 
 impl Real for f32 {
@@ -131,11 +156,11 @@ impl Real for f32 {
     }
     #[inline(always)]
     fn exp(self) -> Self {
-        exp_f32(self)
+        exp_f32::<false>(self)
     }
     #[inline(always)]
-    fn softplus(self) -> Self {
-        self.max(0.0) + ln_1p_unit_f32(exp_f32(-self.abs()))
+    fn softplus<const FUSED: bool>(self) -> Self {
+        self.max(0.0) + ln_1p_unit_f32::<FUSED>(exp_f32::<FUSED>(-self.abs()))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -193,7 +218,7 @@ impl Real for f64 {
     fn exp(self) -> Self {
         f64::exp(self)
     }
-    fn softplus(self) -> Self {
+    fn softplus<const FUSED: bool>(self) -> Self {
         self.max(0.0) + (-self.abs()).exp().ln_1p()
     }
     fn sqrt(self) -> Self {
@@ -231,16 +256,31 @@ mod tests {
 
     #[test]
     fn f32_exp_and_softplus_match_f64() {
-        let mut worst_exp = 0.0f64;
-        let mut worst_sp = 0.0f64;
-        for i in -8000..=8000 {
-            let x = i as f32 * 0.01;
-            let e = (x as f64).exp();
-            worst_exp = worst_exp.max(((exp_f32(x) as f64) - e).abs() / e);
-            let sp = (x as f64).softplus();
-            worst_sp = worst_sp.max(((x.softplus() as f64) - sp).abs() / sp.max(1e-30));
+        fn worst_errors<const FUSED: bool>() -> (f64, f64) {
+            let mut worst_exp = 0.0f64;
+            let mut worst_sp = 0.0f64;
+            for i in -8000..=8000 {
+                let x = i as f32 * 0.01;
+                let e = (x as f64).exp();
+                worst_exp = worst_exp.max(((exp_f32::<FUSED>(x) as f64) - e).abs() / e);
+                let sp = (x as f64).softplus::<false>();
+                let got = x.softplus::<FUSED>() as f64;
+                worst_sp = worst_sp.max((got - sp).abs() / sp.max(1e-30));
+            }
+            (worst_exp, worst_sp)
         }
-        assert!(worst_exp < 4e-7, "exp relative error {worst_exp}");
-        assert!(worst_sp < 4e-7, "softplus relative error {worst_sp}");
+        for (fused, (worst_exp, worst_sp)) in [
+            (false, worst_errors::<false>()),
+            (true, worst_errors::<true>()),
+        ] {
+            assert!(
+                worst_exp < 4e-7,
+                "exp relative error {worst_exp} (fused {fused})"
+            );
+            assert!(
+                worst_sp < 4e-7,
+                "softplus relative error {worst_sp} (fused {fused})"
+            );
+        }
     }
 }

@@ -14,7 +14,7 @@ use super::math::sigmoid;
 /// Background alpha α = 1 − exp(−softplus(σ)·δ) of every sample (METHOD.md §1.5).
 pub fn background_alpha_forward<R: Real>(sigma: &[R], delta: &[R], alpha: &mut [R]) {
     for ((a, &s), &d) in alpha.iter_mut().zip(sigma).zip(delta) {
-        *a = R::ONE - (-s.softplus() * d).exp();
+        *a = R::ONE - (-s.softplus::<false>() * d).exp();
     }
 }
 
@@ -26,7 +26,7 @@ pub fn background_alpha_backward<R: Real>(
     d_sigma: &mut [R],
 ) {
     for (((ds, &s), &d), &g) in d_sigma.iter_mut().zip(sigma).zip(delta).zip(d_alpha) {
-        *ds += g * (-s.softplus() * d).exp() * d * sigmoid(s);
+        *ds += g * (-s.softplus::<false>() * d).exp() * d * sigmoid(s);
     }
 }
 

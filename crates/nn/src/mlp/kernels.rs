@@ -275,7 +275,7 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
             } else {
                 mlp.config().hidden_activation
             };
-            act.forward_in_place(y);
+            act.forward_in_place::<T, FMA>(y);
             if l == last {
                 self.y.copy_from_slice(y);
             }
