@@ -37,5 +37,19 @@ pub enum NeusError {
     },
 }
 
+impl NeusError {
+    /// The error of an optimiser step at `step`: a non-finite gradient becomes [`NeusError::NonFinite`] naming
+    /// the parameter, anything else a configuration error.
+    pub(crate) fn from_optimiser_step(step: u64, error: nn::NnError) -> Self {
+        match error {
+            nn::NnError::NonFiniteGradient { parameter } => NeusError::NonFinite {
+                step,
+                what: format!("the gradient of {parameter}"),
+            },
+            other => NeusError::Config(other.to_string()),
+        }
+    }
+}
+
 /// Result with [`NeusError`].
 pub type Result<T> = std::result::Result<T, NeusError>;

@@ -130,6 +130,10 @@ impl Adam {
     }
 
     /// Applies one step with the accumulated gradients and clears them (and the touched flags).
+    ///
+    /// A NaN or infinite gradient value is detected in the same sweep (a separate scan would read every gradient
+    /// once more, tens of MB a step for the hash tables) and reported as [`NnError::NonFiniteGradient`] naming the
+    /// first such parameter, after the whole step has been applied: the parameters are then unusable.
     pub fn step(&mut self, params: &mut [Parameter]) -> Result<()> {
         if params.len() != self.states.len() {
             return Err(NnError::Config(format!(
@@ -141,6 +145,7 @@ impl Adam {
         let factor = self.lr_factor();
         self.step += 1;
         let cfg = self.config;
+        let mut non_finite: Option<String> = None;
         for (p, state) in params.iter_mut().zip(&mut self.states) {
             if state.exp_avg.len() != p.data.len() {
                 return Err(NnError::Config(format!(
@@ -149,7 +154,7 @@ impl Adam {
                 )));
             }
             let lr = p.lr as f64 * factor;
-            match (&mut p.touched, &mut state.row_steps) {
+            let bad = match (&mut p.touched, &mut state.row_steps) {
                 (Some(touched), Some(row_steps)) => {
                     let f = touched.row_width;
                     // A row has been stepped at most `self.step` times.
@@ -178,8 +183,8 @@ impl Adam {
                                 .par_chunks_mut(SPARSE_BLOCK * f)
                                 .zip(state.exp_avg_sq.par_chunks_mut(SPARSE_BLOCK * f)),
                         )
-                        .for_each(|(((flags, steps), (data, grad)), (m, v))| {
-                            dispatch(&mut SparseBlock {
+                        .map(|(((flags, steps), (data, grad)), (m, v))| {
+                            let mut block = SparseBlock {
                                 cfg,
                                 lr,
                                 table,
@@ -190,8 +195,12 @@ impl Adam {
                                 grad,
                                 m,
                                 v,
-                            })
-                        });
+                                non_finite: false,
+                            };
+                            dispatch(&mut block);
+                            block.non_finite
+                        })
+                        .reduce(|| false, |a, b| a | b)
                 }
                 (None, None) => {
                     let (size, bc2) = corrections(cfg, lr, self.step);
@@ -204,9 +213,8 @@ impl Adam {
                                 .par_chunks_mut(DENSE_BLOCK)
                                 .zip(state.exp_avg_sq.par_chunks_mut(DENSE_BLOCK)),
                         )
-                        .for_each(|((data, grad), (m, v))| {
-                            update(cfg, size, bc2, data, grad, m, v)
-                        });
+                        .map(|((data, grad), (m, v))| update(cfg, size, bc2, data, grad, m, v))
+                        .reduce(|| false, |a, b| a | b)
                 }
                 _ => {
                     return Err(NnError::Config(format!(
@@ -214,9 +222,15 @@ impl Adam {
                         p.name
                     )));
                 }
+            };
+            if bad && non_finite.is_none() {
+                non_finite = Some(p.name.clone());
             }
         }
-        Ok(())
+        match non_finite {
+            Some(parameter) => Err(NnError::NonFiniteGradient { parameter }),
+            None => Ok(()),
+        }
     }
 }
 
@@ -245,7 +259,8 @@ fn update_value(
     (p - step_size * m / (v.sqrt() / bc2_sqrt + cfg.eps), m, v)
 }
 
-/// The Adam update of one run of values; clears their gradient.
+/// The Adam update of one run of values; clears their gradient. Returns whether a gradient value was NaN or
+/// infinite.
 #[inline]
 fn update(
     cfg: AdamConfig,
@@ -255,16 +270,19 @@ fn update(
     grad: &mut [f32],
     m: &mut [f32],
     v: &mut [f32],
-) {
+) -> bool {
+    let mut non_finite = false;
     for (((p, g), m), v) in data
         .iter_mut()
         .zip(grad.iter_mut())
         .zip(m.iter_mut())
         .zip(v.iter_mut())
     {
+        non_finite |= !g.is_finite();
         (*p, *m, *v) = update_value(cfg, step_size, bc2_sqrt, *p, *g, *m, *v);
         *g = 0.0;
     }
+    non_finite
 }
 
 /// Values per lane group of the sparse update: the rows' corrections are looked up into arrays of this length
@@ -285,6 +303,8 @@ struct SparseBlock<'a> {
     grad: &'a mut [f32],
     m: &'a mut [f32],
     v: &'a mut [f32],
+    /// Set when a gradient value of the block was NaN or infinite.
+    non_finite: bool,
 }
 
 impl SparseBlock<'_> {
@@ -320,7 +340,7 @@ impl SparseBlock<'_> {
                 self.steps[r] += 1;
                 let (size, bc2) = self.row_corrections(self.steps[r]);
                 let span = r * f..(r + 1) * f;
-                update(
+                self.non_finite |= update(
                     self.cfg,
                     size,
                     bc2,
@@ -338,7 +358,9 @@ impl SparseBlock<'_> {
         let mut on = [false; LANE_VALUES];
         for r0 in (0..self.flags.len()).step_by(rows_per_group) {
             let r1 = (r0 + rows_per_group).min(self.flags.len());
-            if self.flags[r0..r1].iter().all(|&x| x == 0) {
+            // An OR over the group, not `all`: a loop that can stop early is not vectorised, and this test runs for
+            // every group of every table while only a fraction of the rows were touched.
+            if self.flags[r0..r1].iter().fold(0u8, |acc, &x| acc | x) == 0 {
                 continue;
             }
             for r in r0..r1 {
@@ -359,6 +381,7 @@ impl SparseBlock<'_> {
             let n = span.len();
             let (data, grad) = (&mut self.data[span.clone()], &mut self.grad[span.clone()]);
             let (m, v) = (&mut self.m[span.clone()], &mut self.v[span]);
+            let mut bad = false;
             for ((((p, g), (m, v)), (&s, &b)), &hit) in data
                 .iter_mut()
                 .zip(grad.iter_mut())
@@ -366,12 +389,15 @@ impl SparseBlock<'_> {
                 .zip(size[..n].iter().zip(&bc2[..n]))
                 .zip(&on[..n])
             {
+                // Untouched rows hold zero gradients, so the test needs no mask.
+                bad |= !g.is_finite();
                 let (pn, mn, vn) = update_value(self.cfg, s, b, *p, *g, *m, *v);
                 *p = if hit { pn } else { *p };
                 *m = if hit { mn } else { *m };
                 *v = if hit { vn } else { *v };
                 *g = if hit { 0.0 } else { *g };
             }
+            self.non_finite |= bad;
         }
     }
 }

@@ -16,6 +16,13 @@ pub enum NnError {
         /// What is wrong with it.
         message: String,
     },
+    /// An optimiser step met a NaN or infinite gradient value (the step has been applied, so the parameters are
+    /// unusable: training must stop).
+    #[error("non-finite gradient of {parameter}")]
+    NonFiniteGradient {
+        /// Name of the parameter whose gradient held the value.
+        parameter: String,
+    },
     /// Reading or writing a file failed.
     #[error("{path}: {source}")]
     Io {

@@ -285,3 +285,48 @@ fn loading_a_mismatched_checkpoint_names_the_tensor() {
         .to_string();
     assert!(err.contains("not a safetensors file"), "{err}");
 }
+
+#[test]
+fn a_non_finite_gradient_is_reported_naming_the_parameter() {
+    let (rows, width) = (300, 2);
+    let schedule = LrSchedule {
+        warmup_steps: 0,
+        total_steps: 10,
+        alpha: 1.0,
+    };
+    // (parameter, value): the sparse table and the dense MLP, each after a healthy first step.
+    for (target, bad_value) in [(1, f32::NAN), (2, f32::INFINITY), (1, f32::NEG_INFINITY)] {
+        let mut params = vec![
+            Parameter::dense("healthy", vec![0.5; 40], flat_view(40), 1e-2),
+            Parameter::sparse_rows(
+                "table",
+                vec![0.5; rows * width],
+                flat_view(rows * width),
+                1e-2,
+                width,
+            ),
+            Parameter::dense("mlp", vec![0.5; 40], flat_view(40), 1e-2),
+        ];
+        let mut adam = Adam::new(AdamConfig::default(), schedule, &params);
+        for p in &mut params {
+            p.grad.iter_mut().for_each(|g| *g = 0.25);
+            if let Some(t) = &mut p.touched {
+                t.flags.iter_mut().for_each(|f| *f = 1);
+            }
+        }
+        adam.step(&mut params).unwrap();
+        // Row 257 of the table lies in the second lane group; value 33 of the MLP in the dense tail.
+        let index = if target == 1 { 257 * width + 1 } else { 33 };
+        params[target].grad[index] = bad_value;
+        if let Some(t) = &mut params[target].touched {
+            t.flags[257] = 1;
+        }
+        let err = adam.step(&mut params).unwrap_err().to_string();
+        let name = params[target].name.clone();
+        assert!(
+            err.contains(&format!("non-finite gradient of {name}")),
+            "{bad_value}: {err}"
+        );
+        assert!(!err.contains("healthy"), "{err}");
+    }
+}

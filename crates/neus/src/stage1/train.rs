@@ -321,21 +321,10 @@ impl Trainer {
                 &mut self.background_ws,
             );
         }
-        if let Some(bad) = self
-            .model
-            .params
-            .iter()
-            .find(|p| p.grad.iter().any(|g| !g.is_finite()))
-        {
-            return Err(NeusError::NonFinite {
-                step,
-                what: format!("the gradient of {}", bad.name),
-            });
-        }
         let lr_factor = self.adam.lr_factor();
         self.adam
             .step(&mut self.model.params)
-            .map_err(|e| NeusError::Config(e.to_string()))?;
+            .map_err(|e| NeusError::from_optimiser_step(step, e))?;
         self.model.clamp_variance();
         Ok(StepRecord {
             step: self.adam.step,

@@ -202,20 +202,10 @@ impl Stage2Trainer {
                 });
             }
         }
-        if let Some(bad) = self
-            .fields
-            .params
-            .iter()
-            .find(|p| p.grad.iter().any(|g| !g.is_finite()))
-        {
-            let what = format!("the gradient of {}", bad.name);
-            self.clear_gradients();
-            return Err(NeusError::NonFinite { step, what });
-        }
         let lr_factor = self.adam.lr_factor();
         self.adam
             .step(&mut self.fields.params)
-            .map_err(|e| NeusError::Config(e.to_string()))?;
+            .map_err(|e| NeusError::from_optimiser_step(step, e))?;
         Ok(Stage2StepRecord {
             step: self.adam.step,
             loss: loss_visibility + loss_indirect,

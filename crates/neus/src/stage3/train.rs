@@ -344,17 +344,6 @@ impl Trainer {
                 &mut j.ws,
             );
         }
-        if let Some(bad) = self
-            .model
-            .params
-            .iter()
-            .find(|p| p.grad.iter().any(|g| !g.is_finite()))
-        {
-            return Err(NeusError::NonFinite {
-                step,
-                what: format!("the gradient of {}", bad.name),
-            });
-        }
         let mean_visibility = self
             .ws
             .visibility
@@ -365,7 +354,7 @@ impl Trainer {
         let lr_factor = self.adam.lr_factor();
         self.adam
             .step(&mut self.model.params)
-            .map_err(|e| NeusError::Config(e.to_string()))?;
+            .map_err(|e| NeusError::from_optimiser_step(step, e))?;
         Ok(StepRecord {
             step: self.adam.step,
             loss,
