@@ -92,9 +92,11 @@ impl OccupancyGrid {
     }
 
     fn cell_of(&self, p: [f32; 3]) -> Option<usize> {
+        // A multiply, not a division per axis: this runs for every sample of every ray.
+        let cells_per_unit = self.resolution as f32 / CUBE_SIZE;
         let mut cell = [0usize; 3];
         for axis in 0..3 {
-            let u = (p[axis] - CUBE_MIN) / self.cell_size();
+            let u = (p[axis] - CUBE_MIN) * cells_per_unit;
             if !(0.0..self.resolution as f32).contains(&u) {
                 return None;
             }

@@ -364,7 +364,13 @@ impl HashGrid {
         ]
     }
 
-    fn check_lengths<T>(&self, table: &[T], positions: &[T], per_point: &[T]) -> usize {
+    fn check_lengths<T>(
+        &self,
+        table: &[T],
+        positions: &[T],
+        per_point: &[T],
+        layout: RowLayout,
+    ) -> usize {
         let n = positions.len() / 3;
         assert_eq!(
             positions.len(),
@@ -372,9 +378,16 @@ impl HashGrid {
             "hash grid: positions must be points × 3"
         );
         assert_eq!(table.len(), self.table_len(), "hash grid: table length");
+        assert!(
+            layout.offset + self.output_dim() <= layout.stride,
+            "hash grid: {} features at column {} do not fit rows of {}",
+            self.output_dim(),
+            layout.offset,
+            layout.stride
+        );
         assert_eq!(
             per_point.len(),
-            n * self.output_dim(),
+            n * layout.stride,
             "hash grid: output length"
         );
         n
@@ -388,7 +401,21 @@ impl HashGrid {
         output: &mut [T],
         ws: &mut HashGridWorkspace<T>,
     ) {
-        let n = self.check_lengths(table, positions, output);
+        let layout = RowLayout::packed(self.output_dim());
+        self.forward_into_rows(table, positions, output, layout, ws);
+    }
+
+    /// [`Self::forward`] into columns `layout.offset..layout.offset + L·F` of rows of `layout.stride` values (the
+    /// other columns are left as they are), so that the features land in a network's input rows without a copy.
+    pub fn forward_into_rows<T: Real>(
+        &self,
+        table: &[T],
+        positions: &[T],
+        output: &mut [T],
+        layout: RowLayout,
+        ws: &mut HashGridWorkspace<T>,
+    ) {
+        let n = self.check_lengths(table, positions, output, layout);
         if n == 0 {
             return;
         }
@@ -410,7 +437,7 @@ impl HashGrid {
                     out.iter_mut().for_each(|v| *v = T::ZERO);
                 }
             });
-        self.level_major_to_points(&ws.level_major, output);
+        self.level_major_to_points(&ws.level_major, output, layout);
     }
 
     /// Adds the table gradient for `d_output` into `table_grad` and flags the touched rows; if given, overwrites
@@ -426,7 +453,34 @@ impl HashGrid {
         d_positions: Option<&mut [T]>,
         ws: &mut HashGridWorkspace<T>,
     ) {
-        let n = self.check_lengths(table, positions, d_output);
+        let layout = RowLayout::packed(self.output_dim());
+        self.backward_from_rows(
+            table,
+            positions,
+            d_output,
+            layout,
+            table_grad,
+            touched,
+            d_positions,
+            ws,
+        );
+    }
+
+    /// [`Self::backward`] with the output gradient in columns `layout.offset..layout.offset + L·F` of rows of
+    /// `layout.stride` values (the layout of [`Self::forward_into_rows`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward_from_rows<T: Real>(
+        &self,
+        table: &[T],
+        positions: &[T],
+        d_output: &[T],
+        layout: RowLayout,
+        table_grad: &mut [T],
+        touched: Option<&mut [u8]>,
+        d_positions: Option<&mut [T]>,
+        ws: &mut HashGridWorkspace<T>,
+    ) {
+        let n = self.check_lengths(table, positions, d_output, layout);
         if n == 0 {
             return;
         }
@@ -442,9 +496,9 @@ impl HashGrid {
                 "hash grid: touched flags must have one entry per row"
             );
         }
-        let (f, width) = (self.config.features_per_level, self.output_dim());
+        let f = self.config.features_per_level;
         ensure_len(&mut ws.level_major, self.config.levels * n * f);
-        self.points_to_level_major(d_output, &mut ws.level_major);
+        self.points_to_level_major(d_output, layout, &mut ws.level_major);
         let level_major = &ws.level_major;
         let grad_ptr = SharedMut(table_grad.as_mut_ptr());
         let touched_ptr = touched.map(|t| SharedMut(t.as_mut_ptr()));
@@ -482,7 +536,7 @@ impl HashGrid {
                 .zip(
                     positions
                         .par_chunks(CHUNK_POINTS * 3)
-                        .zip(d_output.par_chunks(CHUNK_POINTS * width)),
+                        .zip(d_output.par_chunks(CHUNK_POINTS * layout.stride)),
                 )
                 .for_each(|(dx, (xs, gs))| {
                     dispatch(&mut PositionGradChunk {
@@ -490,6 +544,7 @@ impl HashGrid {
                         table,
                         xs,
                         gs,
+                        layout,
                         dx,
                     })
                 });
@@ -497,16 +552,26 @@ impl HashGrid {
     }
 
     /// `points × L·F` from `L × points × F`, block by block so both sides stay in cache.
-    fn level_major_to_points<T: Real>(&self, level_major: &[T], output: &mut [T]) {
-        with_feature_count!(self.config.features_per_level, F => self.gather_points::<T, F>(level_major, output))
+    fn level_major_to_points<T: Real>(
+        &self,
+        level_major: &[T],
+        output: &mut [T],
+        layout: RowLayout,
+    ) {
+        with_feature_count!(self.config.features_per_level, F => self.gather_points::<T, F>(level_major, output, layout))
     }
 
     #[inline(always)]
-    fn gather_points<T: Real, const F: usize>(&self, level_major: &[T], output: &mut [T]) {
-        let width = self.output_dim();
-        let n = output.len() / width;
+    fn gather_points<T: Real, const F: usize>(
+        &self,
+        level_major: &[T],
+        output: &mut [T],
+        layout: RowLayout,
+    ) {
+        let RowLayout { stride, offset } = layout;
+        let n = output.len() / stride;
         output
-            .par_chunks_mut(CHUNK_POINTS * width)
+            .par_chunks_mut(CHUNK_POINTS * stride)
             .enumerate()
             .for_each(|(b, out)| {
                 // `f` is evaluated inside the closure, where it is the constant F: a value captured from outside
@@ -516,41 +581,72 @@ impl HashGrid {
                 let p0 = b * CHUNK_POINTS;
                 for l in 0..self.config.levels {
                     let src = &level_major[(l * n + p0) * f..];
-                    for (o, s) in out.chunks_exact_mut(width).zip(src.chunks_exact(f)) {
-                        o[l * f..(l + 1) * f].copy_from_slice(s);
+                    let column = offset + l * f;
+                    for (o, s) in out.chunks_exact_mut(stride).zip(src.chunks_exact(f)) {
+                        o[column..column + f].copy_from_slice(&s[..f]);
                     }
                 }
             });
     }
 
     /// `L × points × F` from `points × L·F` (the inverse of `level_major_to_points`).
-    fn points_to_level_major<T: Real>(&self, per_point: &[T], level_major: &mut [T]) {
-        with_feature_count!(self.config.features_per_level, F => self.scatter_levels::<T, F>(per_point, level_major))
+    fn points_to_level_major<T: Real>(
+        &self,
+        per_point: &[T],
+        layout: RowLayout,
+        level_major: &mut [T],
+    ) {
+        with_feature_count!(self.config.features_per_level, F => self.scatter_levels::<T, F>(per_point, layout, level_major))
     }
 
     #[inline(always)]
-    fn scatter_levels<T: Real, const F: usize>(&self, per_point: &[T], level_major: &mut [T]) {
-        let width = self.output_dim();
-        let n = per_point.len() / width;
+    fn scatter_levels<T: Real, const F: usize>(
+        &self,
+        per_point: &[T],
+        layout: RowLayout,
+        level_major: &mut [T],
+    ) {
+        let RowLayout { stride, offset } = layout;
+        let n = per_point.len() / stride;
         let dst = SharedMut(level_major.as_mut_ptr());
         per_point
-            .par_chunks(CHUNK_POINTS * width)
+            .par_chunks(CHUNK_POINTS * stride)
             .enumerate()
             .for_each(|(b, rows)| {
                 // Inside the closure for the reason given in `gather_points`.
                 let f = self.features::<F>();
                 let p0 = b * CHUNK_POINTS;
-                let count = rows.len() / width;
+                let count = rows.len() / stride;
                 for l in 0..self.config.levels {
                     // SAFETY: block b writes only points p0..p0+count of each level, disjoint from other blocks.
                     let out = unsafe {
                         std::slice::from_raw_parts_mut(dst.get().add((l * n + p0) * f), count * f)
                     };
-                    for (o, r) in out.chunks_exact_mut(f).zip(rows.chunks_exact(width)) {
-                        o.copy_from_slice(&r[l * f..(l + 1) * f]);
+                    let column = offset + l * f;
+                    for (o, r) in out.chunks_exact_mut(f).zip(rows.chunks_exact(stride)) {
+                        o[..f].copy_from_slice(&r[column..column + f]);
                     }
                 }
             });
+    }
+}
+
+/// Where a grid's `L·F` features sit in per-point rows: columns `offset..offset + L·F` of rows of `stride` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RowLayout {
+    /// Values per row.
+    pub stride: usize,
+    /// Column of the first feature.
+    pub offset: usize,
+}
+
+impl RowLayout {
+    /// Rows that hold the features and nothing else.
+    pub fn packed(width: usize) -> Self {
+        RowLayout {
+            stride: width,
+            offset: 0,
+        }
     }
 }
 
@@ -665,6 +761,7 @@ struct PositionGradChunk<'a, T> {
     table: &'a [T],
     xs: &'a [T],
     gs: &'a [T],
+    layout: RowLayout,
     dx: &'a mut [T],
 }
 
@@ -679,7 +776,8 @@ impl<T: Real> PositionGradChunk<'_, T> {
     #[inline(always)]
     fn sweep<const F: usize>(&mut self) {
         let grid = self.grid;
-        let (f, width) = (grid.features::<F>(), grid.output_dim());
+        let f = grid.features::<F>();
+        let RowLayout { stride, offset } = self.layout;
         self.dx.iter_mut().for_each(|v| *v = T::ZERO);
         let mut cells = CellBatch::new();
         for (l, level) in grid.levels.iter().enumerate().take(grid.active_levels) {
@@ -688,15 +786,15 @@ impl<T: Real> PositionGradChunk<'_, T> {
                 .dx
                 .chunks_mut(GATHER_BATCH * 3)
                 .zip(self.xs.chunks(GATHER_BATCH * 3))
-                .zip(self.gs.chunks(GATHER_BATCH * width))
+                .zip(self.gs.chunks(GATHER_BATCH * stride))
             {
                 grid.batch_cells::<T, T, F>(level, xs, level_table.as_ptr(), &mut cells);
                 for (i, (d, g)) in ds
                     .chunks_exact_mut(3)
-                    .zip(gs.chunks_exact(width))
+                    .zip(gs.chunks_exact(stride))
                     .enumerate()
                 {
-                    let g = &g[l * f..(l + 1) * f];
+                    let g = &g[offset + l * f..offset + (l + 1) * f];
                     let mut d_frac = [T::ZERO; 3];
                     for c in 0..8 {
                         let row = cells.rows[c][i] as usize;

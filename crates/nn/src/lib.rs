@@ -23,7 +23,7 @@ pub use activation::Activation;
 pub use adam::{Adam, AdamConfig, LrSchedule};
 pub use error::{NnError, Result};
 pub use frequency::FrequencyEncoding;
-pub use hash_grid::{HashGrid, HashGridConfig, HashGridWorkspace};
+pub use hash_grid::{HashGrid, HashGridConfig, HashGridWorkspace, RowLayout};
 pub use mlp::{Mlp, MlpConfig, MlpInit, MlpWorkspace, normal};
 pub use param::{Parameter, TensorView, TouchedRows};
 pub use real::Real;

@@ -1,6 +1,6 @@
 //! Central finite-difference checks (f64) of the frequency encoding and the hash grid.
 
-use nn::{FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace};
+use nn::{FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, RowLayout};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64;
 
@@ -198,4 +198,66 @@ fn empty_batches_are_no_ops() {
     grid.backward(&table, &[], &[], &mut grad, None, None, &mut ws);
     assert!(grad.iter().all(|g| *g == 0.0));
     assert!((grid.finest_active_cell_size() - 2.0 / grid.level_resolution(3) as f64).abs() < 1e-12);
+}
+
+#[test]
+fn features_in_wider_rows_match_the_packed_layout() {
+    let grid = small_grid();
+    let width = grid.output_dim();
+    let layout = RowLayout {
+        stride: width + 5,
+        offset: 3,
+    };
+    let mut rng = Pcg64::seed_from_u64(17);
+    // Over 1000 points, so the transposes run several blocks.
+    let n = 1100;
+    let table: Vec<f32> = (0..grid.table_len())
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
+    let xs: Vec<f32> = (0..n * 3).map(|_| rng.random_range(-1.0..1.0)).collect();
+    let d_packed: Vec<f32> = (0..n * width)
+        .map(|_| rng.random_range(-1.0..1.0))
+        .collect();
+    let mut ws = HashGridWorkspace::new();
+    let mut packed = vec![0.0; n * width];
+    grid.forward(&table, &xs, &mut packed, &mut ws);
+    let mut rows = vec![7.0; n * layout.stride];
+    grid.forward_into_rows(&table, &xs, &mut rows, layout, &mut ws);
+    let mut d_rows = vec![f32::NAN; n * layout.stride];
+    for p in 0..n {
+        let row = &rows[p * layout.stride..(p + 1) * layout.stride];
+        assert!(
+            row[..3].iter().chain(&row[3 + width..]).all(|&v| v == 7.0),
+            "other columns untouched"
+        );
+        assert_eq!(&row[3..3 + width], &packed[p * width..(p + 1) * width]);
+        d_rows[p * layout.stride + 3..p * layout.stride + 3 + width]
+            .copy_from_slice(&d_packed[p * width..(p + 1) * width]);
+    }
+    let (mut grad_packed, mut grad_rows) = (vec![0.0; table.len()], vec![0.0; table.len()]);
+    let (mut dx_packed, mut dx_rows) = (vec![0.0; n * 3], vec![0.0; n * 3]);
+    grid.backward(
+        &table,
+        &xs,
+        &d_packed,
+        &mut grad_packed,
+        None,
+        Some(&mut dx_packed),
+        &mut ws,
+    );
+    grid.backward_from_rows(
+        &table,
+        &xs,
+        &d_rows,
+        layout,
+        &mut grad_rows,
+        None,
+        Some(&mut dx_rows),
+        &mut ws,
+    );
+    assert_eq!(
+        grad_rows, grad_packed,
+        "table gradient (the NaN columns are never read)"
+    );
+    assert_eq!(dx_rows, dx_packed, "position gradient");
 }

@@ -6,7 +6,7 @@
 
 use nn::{
     Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter,
+    MlpInit, MlpWorkspace, Parameter, RowLayout,
 };
 use rand::Rng;
 
@@ -40,10 +40,8 @@ pub struct SdfField {
 /// Buffers of one SDF pass, reused across steps.
 #[derive(Debug, Default)]
 pub struct SdfWorkspace {
-    grid_out: Vec<f32>,
     mlp_in: Vec<f32>,
     d_mlp_in: Vec<f32>,
-    d_grid: Vec<f32>,
     mlp: MlpWorkspace<f32>,
     grid: HashGridWorkspace<f32>,
 }
@@ -159,6 +157,14 @@ impl SdfField {
             .map_or(fixed, |cell| cells * cell as f32)
     }
 
+    /// Where the hash features sit in the MLP's input rows: after the raw position.
+    fn grid_columns(input_dim: usize) -> RowLayout {
+        RowLayout {
+            stride: input_dim,
+            offset: RAW_DIMS,
+        }
+    }
+
     /// Evaluates `points` (`n × 3`) into `out` (`n × output_dim`), keeping what backward needs in `ws`.
     pub fn forward(
         &self,
@@ -172,18 +178,15 @@ impl SdfField {
         ws.mlp_in.resize(n * input_dim, 0.0);
         match &self.encoding {
             Encoding::Hash(grid) => {
-                let width = grid.output_dim();
-                ws.grid_out.resize(n * width, 0.0);
                 let table = &params[self.grid_param.expect("hash encoding has a table")].data;
-                grid.forward(table, points, &mut ws.grid_out, &mut ws.grid);
-                for ((row, p), g) in ws
+                let layout = Self::grid_columns(input_dim);
+                grid.forward_into_rows(table, points, &mut ws.mlp_in, layout, &mut ws.grid);
+                for (row, p) in ws
                     .mlp_in
                     .chunks_exact_mut(input_dim)
                     .zip(points.chunks_exact(3))
-                    .zip(ws.grid_out.chunks_exact(width))
                 {
                     row[..RAW_DIMS].copy_from_slice(p);
-                    row[RAW_DIMS..].copy_from_slice(g);
                 }
             }
             Encoding::Frequency(enc) => enc.forward(points, &mut ws.mlp_in),
@@ -213,20 +216,12 @@ impl SdfField {
                 .backward(mlp.data, &ws.mlp_in, d_out, mlp.grad, d_in, &mut ws.mlp);
         }
         if let Encoding::Hash(grid) = &self.encoding {
-            let width = grid.output_dim();
-            ws.d_grid.resize(n * width, 0.0);
-            for (d, row) in ws
-                .d_grid
-                .chunks_exact_mut(width)
-                .zip(ws.d_mlp_in.chunks_exact(input_dim))
-            {
-                d.copy_from_slice(&row[RAW_DIMS..]);
-            }
             let table = params[self.grid_param.expect("hash encoding has a table")].split();
-            grid.backward(
+            grid.backward_from_rows(
                 table.data,
                 points,
-                &ws.d_grid,
+                &ws.d_mlp_in,
+                Self::grid_columns(input_dim),
                 table.grad,
                 table.touched,
                 None,
