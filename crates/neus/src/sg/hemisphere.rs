@@ -113,9 +113,10 @@ pub fn hemisphere_integral<T: Real>(lambda: T, cos_beta: T) -> T {
     lower * (T::ONE - s) + upper * s
 }
 
-/// Backward of [`hemisphere_integral`]: (∂H/∂λ, ∂H/∂cos β).
+/// Backward of [`hemisphere_integral`]: (H, ∂H/∂λ, ∂H/∂cos β). H comes along because every caller needs it and it
+/// shares all of its exponentials with the derivatives.
 #[inline]
-pub fn hemisphere_integral_backward<T: Real>(lambda: T, cos_beta: T) -> (T, T) {
+pub fn hemisphere_integral_backward<T: Real>(lambda: T, cos_beta: T) -> (T, T, T) {
     let clamped = lambda < T::from_f64(MIN_SHARPNESS);
     let lambda = lambda.max(T::from_f64(MIN_SHARPNESS));
     let (t, dt) = fitted_t(lambda);
@@ -130,7 +131,11 @@ pub fn hemisphere_integral_backward<T: Real>(lambda: T, cos_beta: T) -> (T, T) {
     let d_lower = two_pi * ((T::from_f64(2.0) * e2 - e1) * inv - (e1 - e2) * inv * inv);
     let spread = upper - lower;
     let d_lambda = d_lower * (T::ONE - s) + d_upper * s + spread * ds_dt * dt;
-    (if clamped { T::ZERO } else { d_lambda }, spread * ds_dc)
+    (
+        lower * (T::ONE - s) + upper * s,
+        if clamped { T::ZERO } else { d_lambda },
+        spread * ds_dc,
+    )
 }
 
 /// ∫_{hemisphere about n} G(ω)·max(n·ω, 0) dω for one lobe in the closed form of METHOD.md §3.1 item 5:
@@ -157,8 +162,7 @@ pub fn cosine_lobe_integral_backward<T: Real>(
     let offset = T::from_f64(COSINE_OFFSET);
 
     let (cos_prime, pass_prime) = horizon.apply(p.axis.dot(normal));
-    let h_prime = hemisphere_integral(p.sharpness, cos_prime);
-    let (dh_prime_dl, dh_prime_dc) = hemisphere_integral_backward(p.sharpness, cos_prime);
+    let (h_prime, dh_prime_dl, dh_prime_dc) = hemisphere_integral_backward(p.sharpness, cos_prime);
     let g_prime = d_out.dot(p.amplitude);
     let d_cos_prime = if pass_prime {
         g_prime * dh_prime_dc
@@ -169,8 +173,7 @@ pub fn cosine_lobe_integral_backward<T: Real>(
     let (_, mut d_lobe) = product_backward(&cosine, lobe, &d_p);
 
     let (cos, pass) = horizon.apply(lobe.axis.dot(normal));
-    let h = hemisphere_integral(lobe.sharpness, cos);
-    let (dh_dl, dh_dc) = hemisphere_integral_backward(lobe.sharpness, cos);
+    let (h, dh_dl, dh_dc) = hemisphere_integral_backward(lobe.sharpness, cos);
     let g = -offset * d_out.dot(lobe.amplitude);
     if pass {
         d_lobe.axis += normal * (g * dh_dc);
@@ -267,7 +270,12 @@ mod tests {
             (3.0, -0.5),
             (0.2, -0.1),
         ] {
-            let (dl, dc) = hemisphere_integral_backward(lambda, cos_beta);
+            let (h, dl, dc) = hemisphere_integral_backward(lambda, cos_beta);
+            let value = hemisphere_integral(lambda, cos_beta);
+            assert!(
+                (h - value).abs() <= 1e-12 * value,
+                "the value it returns: {h} vs {value}"
+            );
             let numeric = central_diff(&[lambda, cos_beta], |p| hemisphere_integral(p[0], p[1]));
             assert_grad_close(&[dl, dc], &numeric, 1e-6, "hemisphere_integral");
         }
