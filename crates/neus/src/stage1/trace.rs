@@ -15,6 +15,7 @@
 //! in the sphere test, while the threshold alone settles at about 11 samples per ray once inv_s has grown.
 
 use glam::Vec3;
+use rayon::prelude::*;
 
 use super::model::Stage1Model;
 use crate::field::{HeadOutputs, HeadWorkspace, SdfWorkspace};
@@ -713,16 +714,21 @@ impl Tracer {
         );
         let width = model.sdf.output_dim();
         refill(&mut g.d_out, 4 * total * width, 0.0);
-        for i in 0..total {
-            let d_stencil = stencil_backward(g.d_value[i], g.d_grad[i], self.eps);
-            for (j, &ds) in d_stencil.iter().enumerate() {
-                let row = &mut g.d_out[(4 * i + j) * width..(4 * i + j + 1) * width];
-                row[0] = ds;
-                for c in 0..f {
-                    row[1 + c] = 0.25 * g.d_z[i * f + c];
+        // On the pool: these rows are the SDF backward's whole input, several MB a step, and the main thread would
+        // otherwise write them while both workers wait.
+        let (d_value, d_grad, d_z, eps) = (&g.d_value, &g.d_grad, &g.d_z, self.eps);
+        g.d_out
+            .par_chunks_mut(4 * width)
+            .enumerate()
+            .for_each(|(i, rows)| {
+                let d_stencil = stencil_backward(d_value[i], d_grad[i], eps);
+                for (row, &ds) in rows.chunks_exact_mut(width).zip(&d_stencil) {
+                    row[0] = ds;
+                    for (r, &dz) in row[1..1 + f].iter_mut().zip(&d_z[i * f..(i + 1) * f]) {
+                        *r = 0.25 * dz;
+                    }
                 }
-            }
-        }
+            });
         model
             .sdf
             .backward(&mut model.params, &self.stencil, &g.d_out, &mut self.sdf_ws);
