@@ -713,9 +713,10 @@ impl Tracer {
             &mut g.d_grad,
         );
         let width = model.sdf.output_dim();
-        refill(&mut g.d_out, 4 * total * width, 0.0);
-        // On the pool: these rows are the SDF backward's whole input, several MB a step, and the main thread would
-        // otherwise write them while both workers wait.
+        // Every value of every row (1 + f wide) is written below, so no zero fill first. On the pool: these rows
+        // are the SDF backward's whole input, several MB a step, and the main thread would otherwise write them
+        // while both workers wait.
+        g.d_out.resize(4 * total * width, 0.0);
         let (d_value, d_grad, d_z, eps) = (&g.d_value, &g.d_grad, &g.d_z, self.eps);
         g.d_out
             .par_chunks_mut(4 * width)
