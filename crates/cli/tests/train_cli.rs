@@ -21,6 +21,8 @@ fn train_render_eval_write_a_complete_run_folder_and_refuse_bad_input() {
     let train = |extra: &[&str]| {
         let base = [
             "train",
+            "--stage",
+            "1",
             "--data",
             path(&data),
             "--out",

@@ -40,6 +40,8 @@ fn stage2_continues_a_stage1_run_resumes_renders_and_refuses_bad_runs() {
     );
     let (ok, log) = run(&[
         "train",
+        "--stage",
+        "1",
         "--data",
         path(&data),
         "--out",

@@ -25,6 +25,8 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     };
     let (ok, log) = run(&[
         "train",
+        "--stage",
+        "1",
         "--data",
         path(&data),
         "--out",
@@ -188,10 +190,11 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     let roughness = m["roughness_mse"].as_f64().unwrap();
     assert!((0.0..1.0).contains(&roughness), "{roughness}");
 
-    // `--stages all` runs 1, 2 and 3 into a new folder; a gap in the list is refused before anything runs.
+    // Without --stage or --stages, `train` runs 1, 2 and 3 into a new folder; a gap in a --stages list is refused
+    // before anything runs.
     let all_dir = dir.path().join("all");
-    let new_run = |stages: &str| {
-        run(&[
+    let new_run = |stages: &[&str]| {
+        let base = [
             "train",
             "--data",
             path(&data),
@@ -203,14 +206,13 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
             "16",
             "--iters",
             "2",
-            "--stages",
-            stages,
-        ])
+        ];
+        run(&[&base[..], stages].concat())
     };
-    let (ok, log) = new_run("1,3");
+    let (ok, log) = new_run(&["--stages", "1,3"]);
     assert!(!ok && log.contains("--stages 1,3"), "{log}");
     assert!(!all_dir.exists());
-    let (ok, log) = new_run("all");
+    let (ok, log) = new_run(&[]);
     assert!(ok, "{log}");
     for file in [
         "checkpoints/stage1.safetensors",

@@ -478,6 +478,12 @@ pub struct Stage3Config {
     /// Fresnel reflectance at normal incidence of the specular lobe, white (the paper fixes it at 0.02; s scales
     /// the lobe below it, so a larger F₀ lets shinier materials, metals and glazes, be represented).
     pub fresnel_f0: f64,
+    /// s sets the Fresnel reflectance at normal incidence, F₀·s inside Schlick's formula, instead of scaling the
+    /// whole lobe (the paper: false); with F₀ = 1, s is then the reflectance at normal incidence and the lobe
+    /// still rises to full reflectance at grazing angles. Absent from run folders made before the key existed,
+    /// which trained with false.
+    #[serde(default)]
+    pub specular_albedo_sets_f0: bool,
     /// s depends on x only instead of (x, ω_r) (METHOD.md §5.1).
     pub view_independent_specular_albedo: bool,
     /// Weight of the KL sparsity loss on the BRDF latent (used only with `material.latent_dim` > 0).

@@ -21,8 +21,9 @@ pub struct Args {
     #[arg(long)]
     pub out: PathBuf,
     /// Stage to run: 1, 2 (continues the stage-1 run in --out) or 3 (continues the stage-2 run in --out).
-    #[arg(long, default_value_t = 1)]
-    pub stage: u32,
+    /// Without --stage or --stages, all three run in order.
+    #[arg(long)]
+    pub stage: Option<u32>,
     /// Stages to run one after the other, e.g. `1,2,3` (a new run through stage 3) or `2,3`; `all` is 1,2,3.
     /// --iters then applies to every stage, --config and --time-budget to stage 1 only.
     #[arg(long, conflicts_with = "stage")]
@@ -73,9 +74,10 @@ fn parse_stages(text: &str) -> Result<Vec<u32>> {
 
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
-    let stages = match &args.stages {
-        Some(text) => parse_stages(text)?,
-        None => vec![args.stage],
+    let stages = match (&args.stages, args.stage) {
+        (Some(text), _) => parse_stages(text)?,
+        (None, Some(stage)) => vec![stage],
+        (None, None) => vec![1, 2, 3],
     };
     let first = stages[0];
     for stage in stages {

@@ -2,7 +2,12 @@
 //! warp into light space, Schlick–SG Fresnel, Smith–Schlick shadowing and the specular-albedo modulation.
 //!
 //! The view direction is detached (as in the code) and the normal comes from the frozen SDF, so the lobe's axis and
-//! the Fresnel term are constants: only roughness r and specular albedo s receive gradients.
+//! the Schlick weight 2^{…} are constants: only roughness r and specular albedo s receive gradients.
+//!
+//! Two ways for s to enter the lobe ([`LobeModel::specular_albedo_sets_f0`]):
+//! * the paper's: μ_w' = s ⊙ μ_D·F(F₀)·G/(4(n·ξ_w)(n·v)), a scale on the whole lobe below a fixed white F₀;
+//! * s as the reflectance at normal incidence: the same lobe with F = F₀s + (1 − F₀s)·2^{…}, i.e. Schlick's Fresnel
+//!   with F₀ replaced by F₀·s, so the reflectance still rises to 1 at grazing angles whatever s is.
 
 use nn::Real;
 
@@ -40,21 +45,24 @@ impl NdfAmplitude {
     }
 }
 
-/// The fixed parts of the specular lobe: NDF amplitude convention and the white Fresnel F₀.
+/// The fixed parts of the specular lobe: NDF amplitude convention, the white Fresnel F₀ and how s enters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LobeModel {
     /// NDF amplitude convention (METHOD.md §5 item 4).
     pub ndf: NdfAmplitude,
     /// Fresnel reflectance at normal incidence (the paper: [`FRESNEL_F0`]).
     pub fresnel_f0: f64,
+    /// s sets Schlick's F₀ (F₀·s) instead of scaling the lobe (the paper: false; see the module comment).
+    pub specular_albedo_sets_f0: bool,
 }
 
 impl Default for LobeModel {
-    /// The released code's lobe: μ_D = 2/(π r⁴) and F₀ = 0.02.
+    /// The released code's lobe: μ_D = 2/(π r⁴), F₀ = 0.02 and s scaling the lobe.
     fn default() -> Self {
         Self {
             ndf: NdfAmplitude::Code,
             fresnel_f0: FRESNEL_F0,
+            specular_albedo_sets_f0: false,
         }
     }
 }
@@ -72,12 +80,18 @@ pub fn ndf_lobe<T: Real>(normal: V3<T>, roughness: T, ndf: NdfAmplitude) -> Sg<T
     )
 }
 
-/// Schlick Fresnel with the spherical-Gaussian exponent: F = F₀ + (1 − F₀)·2^{(−5.55473(v·h) − 6.8316)(v·h)}.
+/// The Schlick weight with the spherical-Gaussian exponent, φ = 2^{(−5.55473(v·h) − 6.8316)(v·h)}: 1 at grazing
+/// incidence, ≈ 0 at normal incidence.
+#[inline]
+fn schlick_weight<T: Real>(v_dot_h: T) -> T {
+    ((-T::from_f64(FRESNEL_EXP_A) * v_dot_h - T::from_f64(FRESNEL_EXP_B)) * v_dot_h).exp2()
+}
+
+/// Schlick Fresnel with the spherical-Gaussian exponent: F = F₀ + (1 − F₀)·φ, φ = [`schlick_weight`].
 #[inline]
 pub fn fresnel_schlick_sg<T: Real>(v_dot_h: T, fresnel_f0: f64) -> T {
     let f0 = T::from_f64(fresnel_f0);
-    let exponent = (-T::from_f64(FRESNEL_EXP_A) * v_dot_h - T::from_f64(FRESNEL_EXP_B)) * v_dot_h;
-    f0 + (T::ONE - f0) * exponent.exp2()
+    f0 + (T::ONE - f0) * schlick_weight(v_dot_h)
 }
 
 /// The Smith–Schlick (UE4) constant k = (r + 1)²/8.
@@ -129,32 +143,53 @@ pub fn microfacet_specular<T: Real>(
     ggx_ndf(normal.dot(h).max(T::ZERO), roughness) * f * g / (T::from_f64(4.0) * nl * nv)
 }
 
-/// The roughness-independent part of the warped lobe: its axis, v·n, n·ξ_w (both clamped ≥ 0) and the Fresnel term.
+/// The roughness-independent part of the warped lobe: its axis, v·n, n·ξ_w (both clamped ≥ 0) and the Schlick
+/// weight φ at the lobe centre.
 struct Warp<T> {
     axis: V3<T>,
     n_dot_v: T,
     n_dot_axis: T,
-    fresnel: T,
+    schlick: T,
 }
 
 #[inline]
-fn warp<T: Real>(normal: V3<T>, view: V3<T>, fresnel_f0: f64) -> Warp<T> {
+fn warp<T: Real>(normal: V3<T>, view: V3<T>) -> Warp<T> {
     let n_dot_v = view.dot(normal).max(T::ZERO);
     let axis = normalize(normal * (T::from_f64(2.0) * n_dot_v) - view);
     let half = normalize(axis + view);
-    let fresnel = fresnel_schlick_sg(view.dot(half).max(T::ZERO), fresnel_f0);
     Warp {
         axis,
         n_dot_v,
         n_dot_axis: normal.dot(axis).max(T::ZERO),
-        fresnel,
+        schlick: schlick_weight(view.dot(half).max(T::ZERO)),
+    }
+}
+
+impl<T: Real> Warp<T> {
+    /// The lobe's reflectance per channel with specular albedo s, and its derivative with respect to s:
+    /// s·F(F₀) and F(F₀) (s scales the lobe), or F(F₀s) and F₀(1 − φ) (s sets F₀).
+    #[inline]
+    fn reflectance(&self, specular_albedo: V3<T>, lobe: LobeModel) -> (V3<T>, V3<T>) {
+        let f0 = T::from_f64(lobe.fresnel_f0);
+        let phi = self.schlick;
+        if lobe.specular_albedo_sets_f0 {
+            let f = specular_albedo.to_array().map(|s| {
+                let f0s = f0 * s;
+                f0s + (T::ONE - f0s) * phi
+            });
+            (V3::from_array(f), V3::splat(f0 * (T::ONE - phi)))
+        } else {
+            let fresnel = f0 + (T::ONE - f0) * phi;
+            (specular_albedo * fresnel, V3::splat(fresnel))
+        }
     }
 }
 
 /// The specular BRDF lobe in light space for view direction `view` (point → camera, unit):
-/// ξ_w = normalise(2(v·n)n − v), λ_w = λ_D/(4(v·n) + 1e-6), μ_w' = s ⊙ μ_D·M_o with M_o = F·G/(4(n·ξ_w)(n·v) + 1e-6).
+/// ξ_w = normalise(2(v·n)n − v), λ_w = λ_D/(4(v·n) + 1e-6), μ_w' = s ⊙ μ_D·M_o with M_o = F·G/(4(n·ξ_w)(n·v) + 1e-6)
+/// (or F(F₀s) in place of s·F with [`LobeModel::specular_albedo_sets_f0`]).
 ///
-/// Pass `specular_albedo` = 1 to leave the lobe unmodulated (`sai_on_direct = false` for the direct term).
+/// Pass `specular_albedo` = 1 to leave s out of the lobe (`sai_on_direct = false` for the direct term).
 #[inline]
 pub fn specular_lobe<T: Real>(
     normal: V3<T>,
@@ -163,13 +198,16 @@ pub fn specular_lobe<T: Real>(
     specular_albedo: V3<T>,
     lobe: LobeModel,
 ) -> Sg<T> {
-    let w = warp(normal, view, lobe.fresnel_f0);
+    let w = warp(normal, view);
     let d = ndf_lobe(normal, roughness, lobe.ndf);
     let k = smith_schlick_k(roughness);
     let g = smith_schlick_g1(w.n_dot_axis, k) * smith_schlick_g1(w.n_dot_v, k);
-    let m_o = w.fresnel * g / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
+    // μ_D·G/(4(n·ξ_w)(n·v)): the lobe without its reflectance
+    let base =
+        d.amplitude.x * g / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
     let sharpness = d.sharpness / (T::from_f64(4.0) * w.n_dot_v + T::from_f64(TINY));
-    Sg::new(w.axis, sharpness, specular_albedo * (d.amplitude.x * m_o))
+    let (reflectance, _) = w.reflectance(specular_albedo, lobe);
+    Sg::new(w.axis, sharpness, reflectance * base)
 }
 
 /// Backward of [`specular_lobe`]: (∂L/∂r, ∂L/∂s) from the lobe's adjoint (its axis adjoint is ignored: the axis
@@ -183,7 +221,7 @@ pub fn specular_lobe_backward<T: Real>(
     lobe: LobeModel,
     d_lobe: &Sg<T>,
 ) -> (T, V3<T>) {
-    let w = warp(normal, view, lobe.fresnel_f0);
+    let w = warp(normal, view);
     let d = ndf_lobe(normal, roughness, lobe.ndf);
     let mu_d = d.amplitude.x;
     let k = smith_schlick_k(roughness);
@@ -192,7 +230,8 @@ pub fn specular_lobe_backward<T: Real>(
         smith_schlick_g1(w.n_dot_v, k),
     );
     let inv_den = T::ONE / (T::from_f64(4.0) * w.n_dot_axis * w.n_dot_v + T::from_f64(TINY));
-    let m_o = w.fresnel * g1_l * g1_v * inv_den;
+    let base = mu_d * g1_l * g1_v * inv_den;
+    let (reflectance, d_reflectance_ds) = w.reflectance(specular_albedo, lobe);
 
     // λ_D = 2/r⁴ and μ_D = c/(πr⁴) both scale as r⁻⁴: d/dr = −4/r·(value)
     let minus_four_over_r = -T::from_f64(4.0) / roughness;
@@ -202,10 +241,10 @@ pub fn specular_lobe_backward<T: Real>(
     let dg_dr = (smith_schlick_g1_dk(w.n_dot_axis, k) * g1_v
         + g1_l * smith_schlick_g1_dk(w.n_dot_v, k))
         * dk_dr;
-    let d_mu_dr = minus_four_over_r * mu_d * m_o + mu_d * w.fresnel * dg_dr * inv_den;
+    let d_base_dr = minus_four_over_r * base + mu_d * dg_dr * inv_den;
 
-    let d_r = d_lobe.sharpness * d_sharpness_dr + d_lobe.amplitude.dot(specular_albedo) * d_mu_dr;
-    (d_r, d_lobe.amplitude * (mu_d * m_o))
+    let d_r = d_lobe.sharpness * d_sharpness_dr + d_lobe.amplitude.dot(reflectance) * d_base_dr;
+    (d_r, d_lobe.amplitude.mul_elem(d_reflectance_ds) * base)
 }
 
 #[cfg(test)]
@@ -225,12 +264,18 @@ mod tests {
         let (n, v) = setup();
         let w = Sg::new(V3::ZERO, 0.01, V3::new(0.6, -0.3, 0.9));
         let loss = |l: Sg<f64>| l.sharpness * w.sharpness + l.amplitude.dot(w.amplitude);
-        for (ndf, fresnel_f0) in [
-            (NdfAmplitude::Code, FRESNEL_F0),
-            (NdfAmplitude::Textbook, FRESNEL_F0),
-            (NdfAmplitude::Code, 0.6),
+        for (ndf, fresnel_f0, specular_albedo_sets_f0) in [
+            (NdfAmplitude::Code, FRESNEL_F0, false),
+            (NdfAmplitude::Textbook, FRESNEL_F0, false),
+            (NdfAmplitude::Code, 0.6, false),
+            (NdfAmplitude::Code, 1.0, true),
+            (NdfAmplitude::Textbook, 0.6, true),
         ] {
-            let lobe = LobeModel { ndf, fresnel_f0 };
+            let lobe = LobeModel {
+                ndf,
+                fresnel_f0,
+                specular_albedo_sets_f0,
+            };
             for r in [0.09, 0.3, 0.7, 0.99] {
                 let s = V3::new(0.4, 0.5, 0.6);
                 let (dr, ds) = specular_lobe_backward(n, v, r, s, lobe, &w);
@@ -272,6 +317,31 @@ mod tests {
         }
         // F₀ = 1 is a constant mirror reflectance.
         assert!((fresnel_schlick_sg(0.3f64, 1.0) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn with_s_setting_f0_the_lobe_reflects_s_at_normal_incidence_and_all_at_grazing() {
+        let n = V3::new(0.0, 0.0, 1.0);
+        let lobe = LobeModel {
+            fresnel_f0: 1.0,
+            specular_albedo_sets_f0: true,
+            ..LobeModel::default()
+        };
+        let scaled = LobeModel {
+            fresnel_f0: 1.0,
+            ..LobeModel::default()
+        };
+        let s = V3::new(0.04, 0.25, 0.9);
+        // At normal incidence F(F₀s) ≈ s, which is what s·F(1) gives too.
+        let head_on = specular_lobe(n, n, 0.3, s, lobe).amplitude;
+        let head_on_scaled = specular_lobe(n, n, 0.3, s, scaled).amplitude;
+        assert!((head_on - head_on_scaled).length() < 1e-3 * head_on.length());
+        // Towards grazing incidence the reflectance rises to 1 whatever s is, so the channels converge.
+        let grazing = normalize(V3::new(0.999, 0.0, 0.02));
+        let w = warp(n, grazing);
+        let (f, _) = w.reflectance(s, lobe);
+        assert!(w.schlick > 0.8, "{}", w.schlick);
+        assert!(f.x > 0.8 && f.z - f.x < 0.2 * (s.z - s.x), "{f:?}");
     }
 
     #[test]

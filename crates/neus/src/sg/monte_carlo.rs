@@ -145,6 +145,7 @@ fn closed_form_shading_matches_monte_carlo() {
         lobe: LobeModel {
             ndf: NdfAmplitude::Textbook,
             fresnel_f0: FRESNEL_F0,
+            specular_albedo_sets_f0: false,
         },
         horizon: HorizonCosine::Signed,
     };

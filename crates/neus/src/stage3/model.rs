@@ -210,6 +210,7 @@ impl Stage3Model {
             specular_albedo: self.config.specular_albedo,
             sai_on_direct: self.config.sai_on_direct,
             fresnel_f0: self.config.fresnel_f0,
+            specular_albedo_sets_f0: self.config.specular_albedo_sets_f0,
         }
     }
 

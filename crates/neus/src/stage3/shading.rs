@@ -39,15 +39,18 @@ pub struct ShadingModel {
     pub sai_on_direct: bool,
     /// Fresnel reflectance at normal incidence of the specular lobe (the paper: 0.02).
     pub fresnel_f0: f64,
+    /// s sets Schlick's F₀ (F₀·s) instead of scaling the lobe ([`LobeModel::specular_albedo_sets_f0`]).
+    pub specular_albedo_sets_f0: bool,
 }
 
 impl Default for ShadingModel {
-    /// The released code: s on both terms, F₀ = 0.02.
+    /// The released code: s on both terms, scaling the lobe below F₀ = 0.02.
     fn default() -> Self {
         Self {
             specular_albedo: true,
             sai_on_direct: true,
             fresnel_f0: crate::sg::ggx::FRESNEL_F0,
+            specular_albedo_sets_f0: false,
         }
     }
 }
@@ -56,6 +59,7 @@ impl ShadingModel {
     fn lobe(&self) -> LobeModel {
         LobeModel {
             fresnel_f0: self.fresnel_f0,
+            specular_albedo_sets_f0: self.specular_albedo_sets_f0,
             ..LobeModel::default()
         }
     }
@@ -317,6 +321,11 @@ mod tests {
             },
             ShadingModel {
                 fresnel_f0: 0.4,
+                ..ShadingModel::default()
+            },
+            ShadingModel {
+                fresnel_f0: 1.0,
+                specular_albedo_sets_f0: true,
                 ..ShadingModel::default()
             },
         ];
