@@ -87,11 +87,16 @@ fn schlick_weight<T: Real>(v_dot_h: T) -> T {
     ((-T::from_f64(FRESNEL_EXP_A) * v_dot_h - T::from_f64(FRESNEL_EXP_B)) * v_dot_h).exp2()
 }
 
+/// Schlick's blend F = F₀ + (1 − F₀)·φ of the reflectance at normal incidence towards 1.
+#[inline]
+fn schlick_blend<T: Real>(f0: T, phi: T) -> T {
+    f0 + (T::ONE - f0) * phi
+}
+
 /// Schlick Fresnel with the spherical-Gaussian exponent: F = F₀ + (1 − F₀)·φ, φ = [`schlick_weight`].
 #[inline]
 pub fn fresnel_schlick_sg<T: Real>(v_dot_h: T, fresnel_f0: f64) -> T {
-    let f0 = T::from_f64(fresnel_f0);
-    f0 + (T::ONE - f0) * schlick_weight(v_dot_h)
+    schlick_blend(T::from_f64(fresnel_f0), schlick_weight(v_dot_h))
 }
 
 /// The Smith–Schlick (UE4) constant k = (r + 1)²/8.
@@ -173,13 +178,12 @@ impl<T: Real> Warp<T> {
         let f0 = T::from_f64(lobe.fresnel_f0);
         let phi = self.schlick;
         if lobe.specular_albedo_sets_f0 {
-            let f = specular_albedo.to_array().map(|s| {
-                let f0s = f0 * s;
-                f0s + (T::ONE - f0s) * phi
-            });
+            let f = specular_albedo
+                .to_array()
+                .map(|s| schlick_blend(f0 * s, phi));
             (V3::from_array(f), V3::splat(f0 * (T::ONE - phi)))
         } else {
-            let fresnel = f0 + (T::ONE - f0) * phi;
+            let fresnel = schlick_blend(f0, phi);
             (specular_albedo * fresnel, V3::splat(fresnel))
         }
     }

@@ -14,6 +14,7 @@ use super::transport::LightTransport;
 use crate::config::Stage3Config;
 use crate::error::{NeusError, Result};
 use crate::render::srgb::SurfaceCurve;
+use crate::sg::ggx::LobeModel;
 use crate::sg::light::{decode_lobes, init_light_raw};
 use crate::sg::lobe::LOBE_LEN;
 use crate::sg::shade::SurfacePoint;
@@ -209,8 +210,11 @@ impl Stage3Model {
         ShadingModel {
             specular_albedo: self.config.specular_albedo,
             sai_on_direct: self.config.sai_on_direct,
-            fresnel_f0: self.config.fresnel_f0,
-            specular_albedo_sets_f0: self.config.specular_albedo_sets_f0,
+            lobe: LobeModel {
+                fresnel_f0: self.config.fresnel_f0,
+                specular_albedo_sets_f0: self.config.specular_albedo_sets_f0,
+                ..LobeModel::default()
+            },
         }
     }
 

@@ -37,10 +37,8 @@ pub struct ShadingModel {
     /// s multiplies the direct specular lobe too (the released code), not only the indirect one (METHOD.md §5
     /// item 1).
     pub sai_on_direct: bool,
-    /// Fresnel reflectance at normal incidence of the specular lobe (the paper: 0.02).
-    pub fresnel_f0: f64,
-    /// s sets Schlick's F₀ (F₀·s) instead of scaling the lobe ([`LobeModel::specular_albedo_sets_f0`]).
-    pub specular_albedo_sets_f0: bool,
+    /// The specular lobe: its Fresnel F₀ (the paper: 0.02) and how s enters it.
+    pub lobe: LobeModel,
 }
 
 impl Default for ShadingModel {
@@ -49,25 +47,16 @@ impl Default for ShadingModel {
         Self {
             specular_albedo: true,
             sai_on_direct: true,
-            fresnel_f0: crate::sg::ggx::FRESNEL_F0,
-            specular_albedo_sets_f0: false,
+            lobe: LobeModel::default(),
         }
     }
 }
 
 impl ShadingModel {
-    fn lobe(&self) -> LobeModel {
-        LobeModel {
-            fresnel_f0: self.fresnel_f0,
-            specular_albedo_sets_f0: self.specular_albedo_sets_f0,
-            ..LobeModel::default()
-        }
-    }
-
     fn direct_options(&self) -> ShadeOptions {
         ShadeOptions {
             apply_specular_albedo: self.specular_albedo && self.sai_on_direct,
-            lobe: self.lobe(),
+            lobe: self.lobe,
             ..ShadeOptions::default()
         }
     }
@@ -75,7 +64,7 @@ impl ShadingModel {
     fn indirect_options(&self) -> ShadeOptions {
         ShadeOptions {
             apply_specular_albedo: self.specular_albedo,
-            lobe: self.lobe(),
+            lobe: self.lobe,
             ..ShadeOptions::default()
         }
     }
@@ -320,12 +309,18 @@ mod tests {
                 ..ShadingModel::default()
             },
             ShadingModel {
-                fresnel_f0: 0.4,
+                lobe: LobeModel {
+                    fresnel_f0: 0.4,
+                    ..LobeModel::default()
+                },
                 ..ShadingModel::default()
             },
             ShadingModel {
-                fresnel_f0: 1.0,
-                specular_albedo_sets_f0: true,
+                lobe: LobeModel {
+                    fresnel_f0: 1.0,
+                    specular_albedo_sets_f0: true,
+                    ..LobeModel::default()
+                },
                 ..ShadingModel::default()
             },
         ];
