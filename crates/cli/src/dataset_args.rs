@@ -41,8 +41,8 @@ pub struct DatasetArgs {
     #[arg(long, value_enum)]
     pub masks: Option<MaskMode>,
     /// Region of interest in world units, cx,cy,cz,r (overrides the automatic estimate).
-    #[arg(long, value_delimiter = ',', num_args = 4, allow_hyphen_values = true)]
-    pub roi: Option<Vec<f64>>,
+    #[arg(long, value_parser = parse_roi, allow_hyphen_values = true)]
+    pub roi: Option<Sphere>,
 }
 
 /// The resolved dataset options, as stored in `run.json`.
@@ -62,6 +62,25 @@ pub struct DatasetSpec {
     pub roi: Option<[f64; 4]>,
 }
 
+/// Parses `cx,cy,cz,r` (the `--roi` of every command that loads a dataset).
+pub fn parse_roi(text: &str) -> std::result::Result<Sphere, String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("`{v}` is not a number"))
+        })
+        .collect::<std::result::Result<_, _>>()?;
+    match values[..] {
+        [x, y, z, r] if values.iter().all(|v| v.is_finite()) && r > 0.0 => Ok(Sphere {
+            center: DVec3::new(x, y, z),
+            radius: r,
+        }),
+        _ => Err("expected cx,cy,cz,r with a positive radius".into()),
+    }
+}
+
 impl DatasetArgs {
     /// Resolves the options over `base` (a run's recorded spec), or from scratch when there is none.
     pub fn resolve(&self, base: Option<&DatasetSpec>) -> Result<DatasetSpec> {
@@ -72,9 +91,8 @@ impl DatasetArgs {
             (None, Some(b)) => b.data.clone(),
             (None, None) => bail!("--data DATASET_FOLDER is required"),
         };
-        let roi = match &self.roi {
-            Some(v) if v.len() == 4 => Some([v[0], v[1], v[2], v[3]]),
-            Some(v) => bail!("--roi takes cx,cy,cz,r (4 numbers), got {}", v.len()),
+        let roi = match self.roi {
+            Some(Sphere { center, radius }) => Some([center.x, center.y, center.z, radius]),
             None => base.and_then(|b| b.roi),
         };
         Ok(DatasetSpec {
@@ -99,6 +117,15 @@ impl DatasetArgs {
 }
 
 impl DatasetSpec {
+    /// Records the region of interest `dataset` was normalised with, so that later commands on the run normalise
+    /// the scene the same way whatever their mask options (with masks the ROI is the masks' visual hull, without
+    /// them the dataset's own sphere: an `eval --masks on` of a run trained without masks would otherwise put the
+    /// model in another frame).
+    pub fn pin_roi(&mut self, dataset: &Dataset) {
+        let Sphere { center, radius } = dataset.roi();
+        self.roi = Some([center.x, center.y, center.z, radius]);
+    }
+
     /// Loads the dataset.
     pub fn load(&self) -> Result<Dataset> {
         let format = match &self.format {
@@ -143,5 +170,19 @@ impl DatasetSpec {
             MaskMode::Off => false,
             MaskMode::On | MaskMode::Auto => dataset.has_masks(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roi_argument_parses_four_numbers_with_a_positive_radius() {
+        let s = parse_roi("1, -2.5,3,0.5").unwrap();
+        assert_eq!((s.center, s.radius), (DVec3::new(1.0, -2.5, 3.0), 0.5));
+        assert!(parse_roi("1,2,3").is_err());
+        assert!(parse_roi("1,2,3,-1").is_err());
+        assert!(parse_roi("1,2,x,1").unwrap_err().contains("`x`"));
     }
 }

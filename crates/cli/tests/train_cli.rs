@@ -59,6 +59,13 @@ fn train_render_eval_write_a_complete_run_folder_and_refuse_bad_input() {
         .lines()
         .count();
     assert_eq!(steps, 4, "one log record per step");
+    // The run records the region of interest it was normalised with (here the masks' visual hull).
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("run.json")).unwrap()).unwrap();
+    let roi = meta["dataset"]["roi"]
+        .as_array()
+        .expect("run.json records the ROI");
+    assert!(roi.len() == 4 && roi[3].as_f64().unwrap() > 0.0, "{meta}");
 
     // A second train into the same folder is refused; --resume continues to the new iteration count.
     let (ok, log) = train(&["--iters", "4"]);
@@ -106,6 +113,27 @@ fn train_render_eval_write_a_complete_run_folder_and_refuse_bad_input() {
         metrics["silhouette_iou"]["min"].as_f64().is_some(),
         "{metrics}"
     );
+    // Without the masks the ROI would come from the cameras instead; the recorded one keeps the model's frame.
+    let (ok, log) = run(&["eval", path(&run_dir), "--masks", "off"]);
+    assert!(ok, "{log}");
+    let unmasked: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("metrics.json")).unwrap())
+            .unwrap();
+    let (with, without) = (
+        metrics["mean_psnr"].as_f64().unwrap(),
+        unmasked["mean_psnr"].as_f64().unwrap(),
+    );
+    assert!((with - without).abs() < 1e-6, "{with} vs {without} dB");
+    // The same ROI given by hand, in the documented cx,cy,cz,r form.
+    let given: Vec<String> = roi.iter().map(|v| v.to_string()).collect();
+    let (ok, log) = run(&[
+        "eval",
+        path(&run_dir),
+        &format!("--roi={}", given.join(",")),
+    ]);
+    assert!(ok, "{log}");
+    let (ok, log) = run(&["eval", path(&run_dir), "--roi", "1,2,3"]);
+    assert!(!ok && log.contains("expected cx,cy,cz,r"), "{log}");
 
     // Bad input: a holdout index out of range, a corrupted checkpoint, a run folder that is not one.
     let (ok, log) = run(&[

@@ -60,7 +60,8 @@ pub struct Stage1Config {
     /// Extra uniform points in the unit sphere per step that get the eikonal loss (keeps unseen space regular).
     pub eikonal_random_points: usize,
     /// Weight of the boundary loss: the region of interest contains the object, so the SDF must be positive on
-    /// its boundary sphere (0: off).
+    /// its boundary sphere (0: off). Used only when training with masks: without them the scene (a table, a
+    /// backdrop) crosses that sphere, and the loss makes the object swell into an opaque shell.
     pub boundary_weight: f64,
     /// Uniform points on the unit sphere per step that get the boundary loss.
     pub boundary_points: usize,
@@ -208,6 +209,16 @@ pub struct BackgroundConfig {
     /// `stage1.variance_learning_rate`): without masks the density must not sharpen before the background field
     /// has taken the background, or the object swells into an opaque shell.
     pub variance_learning_rate: f32,
+    /// Factor on `stage1.learning_rate` and `stage1.grid_learning_rate` for every network (SDF, colour heads,
+    /// background) in runs with a background field: at the full rates the background field learns a painted
+    /// backdrop before the SDF has found the object, the object's surface dissolves and the background takes the
+    /// whole image. Absent from run folders made before the key existed, which trained with 1.
+    #[serde(default = "unit_factor")]
+    pub learning_rate_scale: f32,
+}
+
+fn unit_factor() -> f32 {
+    1.0
 }
 
 /// Ray sampling (METHOD.md §1.6 plus the occupancy grid).
@@ -443,6 +454,12 @@ impl Config {
         if !(s.learning_rate > 0.0 && s.grid_learning_rate > 0.0 && s.variance_learning_rate >= 0.0)
         {
             return Err("stage1 learning rates must be positive".into());
+        }
+        let scale = s.background.learning_rate_scale;
+        if !(scale > 0.0 && scale.is_finite()) {
+            return Err(format!(
+                "stage1.background.learning_rate_scale must be positive, got {scale}"
+            ));
         }
         self.validate_stage2()?;
         self.stage3.validate()
@@ -743,6 +760,16 @@ mod tests {
             Config::from_toml("fast", Some(("b.toml", "[stage1]\nbatch_rays = 0\n"))).unwrap_err();
         assert!(
             err.to_string().contains("batch_rays must be positive"),
+            "{err}"
+        );
+        let err = Config::from_toml(
+            "fast",
+            Some(("c.toml", "[stage1.background]\nlearning_rate_scale = 0\n")),
+        )
+        .unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("stage1.background.learning_rate_scale must be positive"),
             "{err}"
         );
     }

@@ -172,6 +172,8 @@ fn without_masks_the_background_field_takes_the_background_and_the_sphere_is_fou
                 r.loss_boundary, r.psnr, r.inv_s, r.loss_volume
             );
         }
+        // The boundary loss is for runs with masks only.
+        assert_eq!(r.loss_boundary, 0.0);
         psnr.push(r.psnr);
     }
     let late = psnr[psnr.len() - 20..].iter().sum::<f64>() / 20.0;

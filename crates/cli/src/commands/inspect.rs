@@ -43,27 +43,8 @@ pub struct Args {
     #[arg(long)]
     pub strict: bool,
     /// Region of interest in world units, `cx,cy,cz,r`, instead of the automatic one.
-    #[arg(long, value_parser = parse_roi)]
+    #[arg(long, value_parser = crate::dataset_args::parse_roi, allow_hyphen_values = true)]
     pub roi: Option<Sphere>,
-}
-
-/// Parses `cx,cy,cz,r`.
-fn parse_roi(text: &str) -> std::result::Result<Sphere, String> {
-    let values: Vec<f64> = text
-        .split(',')
-        .map(|v| {
-            v.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("`{v}` is not a number"))
-        })
-        .collect::<std::result::Result<_, _>>()?;
-    match values[..] {
-        [x, y, z, r] if values.iter().all(|v| v.is_finite()) && r > 0.0 => Ok(Sphere {
-            center: DVec3::new(x, y, z),
-            radius: r,
-        }),
-        _ => Err("expected cx,cy,cz,r with a positive radius".into()),
-    }
 }
 
 /// Runs `inspect`.
@@ -288,18 +269,4 @@ fn write_roi_png(d: &Dataset, path: &Path) -> Result<()> {
     }
     image::write_png(path, &picture, None)?;
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn roi_argument_parses_four_numbers_with_a_positive_radius() {
-        let s = parse_roi("1, -2.5,3,0.5").unwrap();
-        assert_eq!((s.center, s.radius), (DVec3::new(1.0, -2.5, 3.0), 0.5));
-        assert!(parse_roi("1,2,3").is_err());
-        assert!(parse_roi("1,2,3,-1").is_err());
-        assert!(parse_roi("1,2,x,1").unwrap_err().contains("`x`"));
-    }
 }

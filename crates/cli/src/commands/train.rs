@@ -129,31 +129,37 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             "--stage {stage}: the stages are 1 (surface reconstruction), 2 (visibility and indirect light) and 3 (light and materials)"
         );
     }
-    let (run, meta, config) = if args.resume {
+    let (run, meta, config, dataset) = if args.resume {
         let run = RunFolder::open(&args.out)?;
         let meta = RunMeta::read(&run)?;
         let mut config = read_config(&run, &meta)?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
         }
-        let dataset = args.dataset.resolve(Some(&meta.dataset))?;
-        (run, RunMeta { dataset, ..meta }, config)
+        let spec = args.dataset.resolve(Some(&meta.dataset))?;
+        let dataset = spec.load()?;
+        (
+            run,
+            RunMeta {
+                dataset: spec,
+                ..meta
+            },
+            config,
+            dataset,
+        )
     } else {
         let mut config = preset_with_overrides(&args.preset, args.config.as_deref())?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
         }
-        let meta = RunMeta::new(
-            &args.preset,
-            args.seed,
-            !args.no_surface_branch,
-            args.dataset.resolve(None)?,
-        );
+        let mut spec = args.dataset.resolve(None)?;
+        let dataset = spec.load()?;
+        spec.pin_roi(&dataset);
+        let meta = RunMeta::new(&args.preset, args.seed, !args.no_surface_branch, spec);
         let run = RunFolder::create(&args.out, &meta.to_json(), false)?;
         run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
-        (run, meta, config)
+        (run, meta, config, dataset)
     };
-    let dataset = meta.dataset.load()?;
     let use_masks = meta.dataset.use_masks(&dataset);
     if !use_masks {
         tracing::info!(

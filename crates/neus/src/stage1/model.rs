@@ -43,10 +43,19 @@ impl Stage1Model {
     fn build(config: &Stage1Config, seed: u64, background: bool) -> Result<Self> {
         let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
         let mut params = Vec::new();
+        let rate_scale = if background {
+            config.background.learning_rate_scale
+        } else {
+            1.0
+        };
+        let (learning_rate, grid_learning_rate) = (
+            config.learning_rate * rate_scale,
+            config.grid_learning_rate * rate_scale,
+        );
         let sdf = SdfField::new(
             &config.sdf,
-            config.learning_rate,
-            config.grid_learning_rate,
+            learning_rate,
+            grid_learning_rate,
             &mut params,
             &mut rng,
         )?;
@@ -54,7 +63,7 @@ impl Stage1Model {
             &config.colour,
             config.sdf.feature_dim,
             config.sdf.weight_norm,
-            config.learning_rate,
+            learning_rate,
             &mut params,
             &mut rng,
         )?;
@@ -77,8 +86,8 @@ impl Stage1Model {
         let background = if background {
             Some(BackgroundField::new(
                 &config.background,
-                config.learning_rate,
-                config.grid_learning_rate,
+                learning_rate,
+                grid_learning_rate,
                 &mut params,
                 &mut rng,
             )?)
@@ -221,5 +230,33 @@ mod tests {
         model.params[variance].data[0] = 0.3;
         model.clamp_variance();
         assert_eq!(model.params[variance].data[0], 0.3);
+    }
+
+    #[test]
+    fn runs_with_a_background_scale_every_network_rate_but_the_variance() {
+        let mut config = Config::preset("fast").unwrap().stage1;
+        config.sdf.hash_log2_table = 12;
+        config.background.learning_rate_scale = 0.25;
+        let plain = Stage1Model::new(&config, 0).unwrap();
+        let with_background = Stage1Model::with_background(&config, 0).unwrap();
+        for (a, b) in plain.params.iter().zip(&with_background.params) {
+            assert_eq!(a.name, b.name);
+            let want = if a.name == "variance" {
+                config.background.variance_learning_rate
+            } else {
+                0.25 * a.lr
+            };
+            assert_eq!(b.lr, want, "{}", a.name);
+        }
+        let background = &with_background.params[plain.params.len()..];
+        assert!(!background.is_empty());
+        for p in background {
+            assert!(
+                p.lr == 0.25 * config.learning_rate || p.lr == 0.25 * config.grid_learning_rate,
+                "{} at {}",
+                p.name,
+                p.lr
+            );
+        }
     }
 }

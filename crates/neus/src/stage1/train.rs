@@ -176,7 +176,8 @@ impl Trainer {
         let mut extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
             .map(|_| uniform_in_ball(&mut rng))
             .collect();
-        let boundary_weight = if config.boundary_points > 0 {
+        // Without masks the scene legitimately crosses the region of interest's sphere.
+        let boundary_weight = if config.boundary_points > 0 && self.options.use_masks {
             config.boundary_weight
         } else {
             0.0
