@@ -67,6 +67,14 @@ fn demo_runs_every_stage_relights_and_reports_them() {
     };
     assert_eq!(lines("log_stage2.jsonl"), 2);
     assert_eq!(lines("log_stage3.jsonl"), 3);
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert!(
+        meta["dataset"]["roi"]
+            .as_array()
+            .is_some_and(|r| r.len() == 4),
+        "the demo records its ROI: {meta}"
+    );
 
     let metrics: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();

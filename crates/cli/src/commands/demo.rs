@@ -80,7 +80,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let config = demo_config(&args)?;
     let out = free_folder(&args.out);
     let data = out.join("data");
-    let spec = DatasetSpec {
+    let mut spec = DatasetSpec {
         data: std::path::absolute(&data)?,
         format: Some("blender".into()),
         downscale: 1,
@@ -111,6 +111,16 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
 
     run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
     let dataset = spec.load()?;
+    // The scene exists only now: record the ROI it is normalised with, as `train` does.
+    spec.pin_roi(&dataset);
+    run.write_json(
+        "run.json",
+        &RunMeta {
+            dataset: spec.clone(),
+            ..meta
+        }
+        .to_json(),
+    )?;
     let options = Stage1Run {
         train: TrainOptions {
             seed: args.seed,
