@@ -81,6 +81,11 @@ pub fn parse_roi(text: &str) -> std::result::Result<Sphere, String> {
     }
 }
 
+/// A sphere as `run.json` stores it, [cx, cy, cz, r].
+fn roi_values(Sphere { center, radius }: Sphere) -> [f64; 4] {
+    [center.x, center.y, center.z, radius]
+}
+
 impl DatasetArgs {
     /// Resolves the options over `base` (a run's recorded spec), or from scratch when there is none.
     pub fn resolve(&self, base: Option<&DatasetSpec>) -> Result<DatasetSpec> {
@@ -92,7 +97,7 @@ impl DatasetArgs {
             (None, None) => bail!("--data DATASET_FOLDER is required"),
         };
         let roi = match self.roi {
-            Some(Sphere { center, radius }) => Some([center.x, center.y, center.z, radius]),
+            Some(sphere) => Some(roi_values(sphere)),
             None => base.and_then(|b| b.roi),
         };
         Ok(DatasetSpec {
@@ -122,8 +127,7 @@ impl DatasetSpec {
     /// them the dataset's own sphere: an `eval --masks on` of a run trained without masks would otherwise put the
     /// model in another frame).
     pub fn pin_roi(&mut self, dataset: &Dataset) {
-        let Sphere { center, radius } = dataset.roi();
-        self.roi = Some([center.x, center.y, center.z, radius]);
+        self.roi = Some(roi_values(dataset.roi()));
     }
 
     /// Loads the dataset.

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 
 /// Name of the marker file that identifies a directory as a factored-neus run.
-const MARKER: &str = "run.json";
+pub const MARKER: &str = "run.json";
 
 /// A run folder on disk.
 pub struct RunFolder {

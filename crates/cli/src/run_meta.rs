@@ -8,7 +8,7 @@ use neus::config::Config;
 use serde::{Deserialize, Serialize};
 
 use crate::dataset_args::DatasetSpec;
-use crate::run_folder::RunFolder;
+use crate::run_folder::{MARKER, RunFolder};
 
 /// The resolved configuration inside a run folder.
 pub const CONFIG: &str = "config.toml";
@@ -45,11 +45,16 @@ impl RunMeta {
 
     /// Reads `run.json` of `run`.
     pub fn read(run: &RunFolder) -> Result<Self> {
-        let path = run.path("run.json");
+        let path = run.path(MARKER);
         let text = std::fs::read_to_string(&path)
             .with_context(|| format!("cannot read {}", path.display()))?;
         serde_json::from_str(&text)
             .with_context(|| format!("{} is not a factored-neus run description", path.display()))
+    }
+
+    /// Replaces `run.json` of `run` with this description (atomically).
+    pub fn write(&self, run: &RunFolder) -> Result<()> {
+        run.write_json(MARKER, &self.to_json())
     }
 
     /// As JSON, for [`RunFolder::create`].

@@ -113,14 +113,11 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let dataset = spec.load()?;
     // The scene exists only now: record the ROI it is normalised with, as `train` does.
     spec.pin_roi(&dataset);
-    run.write_json(
-        "run.json",
-        &RunMeta {
-            dataset: spec.clone(),
-            ..meta
-        }
-        .to_json(),
-    )?;
+    RunMeta {
+        dataset: spec.clone(),
+        ..meta
+    }
+    .write(&run)?;
     let options = Stage1Run {
         train: TrainOptions {
             seed: args.seed,
