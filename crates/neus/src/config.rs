@@ -560,6 +560,14 @@ pub struct MaterialConfig {
     pub direction_levels: usize,
     /// Negative slope of the LeakyReLU hidden activations.
     pub leaky_slope: f32,
+    /// Roughness every point starts at, in (0.09, 0.99), set through the output bias of the BRDF network (or of
+    /// its decoder); absent: the bias is drawn like the others, so r starts near 0.54.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial_roughness: Option<f32>,
+    /// Specular albedo s every point starts at, in (0, 1), set through the output bias of the specular-albedo
+    /// network; absent: the bias is drawn like the others, so s starts near 0.5.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub initial_specular_albedo: Option<f32>,
 }
 
 impl Stage3Config {
@@ -640,6 +648,20 @@ impl Stage3Config {
         }
         if m.leaky_slope.is_nan() || m.leaky_slope < 0.0 {
             return Err("stage3.material.leaky_slope must be non-negative".into());
+        }
+        if let Some(r) = m.initial_roughness
+            && !(r > 0.09 && r < 0.99)
+        {
+            return Err(format!(
+                "stage3.material.initial_roughness must lie in (0.09, 0.99), got {r}"
+            ));
+        }
+        if let Some(s) = m.initial_specular_albedo
+            && !(s > 0.0 && s < 1.0)
+        {
+            return Err(format!(
+                "stage3.material.initial_specular_albedo must lie in (0, 1), got {s}"
+            ));
         }
         Ok(())
     }
@@ -772,6 +794,19 @@ mod tests {
                 .contains("stage1.background.learning_rate_scale must be positive"),
             "{err}"
         );
+        for (key, value, message) in [
+            ("initial_roughness", "0.05", "must lie in (0.09, 0.99), got 0.05"),
+            ("initial_specular_albedo", "1.0", "must lie in (0, 1), got 1"),
+        ] {
+            let text = format!("[stage3.material]\n{key} = {value}\n");
+            let err = Config::from_toml("fast", Some(("m.toml", &text)))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                err.contains(&format!("stage3.material.{key} {message}")),
+                "{err}"
+            );
+        }
     }
 
     #[test]

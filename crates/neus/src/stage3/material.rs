@@ -24,6 +24,8 @@ pub const ROUGHNESS_SCALE: f32 = 0.9;
 pub const ROUGHNESS_MIN: f32 = 0.09;
 /// Outputs of the BRDF network: albedo (3) and the roughness sigmoid (1).
 const BRDF_OUTPUTS: usize = 4;
+/// Index of the roughness sigmoid among the BRDF outputs (after the albedo's three).
+const ROUGHNESS_OUTPUT: usize = 3;
 /// The hash grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
 const GRID_BOUND: f32 = 1.0;
 /// Raw position channels in front of the hash features.
@@ -195,6 +197,17 @@ impl MaterialField {
         let brdf_param = push("material.brdf", &brdf);
         let decoder_param = decoder.as_ref().map(|d| push("material.decoder", d));
         let specular_param = push("material.specular", &specular);
+        if let Some(r) = config.initial_roughness {
+            let (net, param) = match (&decoder, decoder_param) {
+                (Some(d), Some(p)) => (d, p),
+                _ => (&brdf, brdf_param),
+            };
+            let sigmoid = (r - ROUGHNESS_MIN) / ROUGHNESS_SCALE;
+            params[param].data[net.output_bias_offset() + ROUGHNESS_OUTPUT] = logit(sigmoid);
+        }
+        if let Some(s) = config.initial_specular_albedo {
+            params[specular_param].data[specular.output_bias_offset()] = logit(s);
+        }
         Ok(Self {
             position,
             direction,
@@ -330,7 +343,7 @@ impl MaterialField {
         );
         for row in ws.brdf_out.chunks_exact(BRDF_OUTPUTS) {
             ws.albedo.extend_from_slice(&row[..3]);
-            ws.roughness.push(scale * row[3] + min);
+            ws.roughness.push(scale * row[ROUGHNESS_OUTPUT] + min);
         }
     }
 
@@ -487,6 +500,11 @@ impl MaterialField {
 }
 
 /// ρ̂_d = batch mean of latent channel d, guarded away from 0 and 1.
+/// The sigmoid's inverse: the pre-activation at which σ = `p`.
+fn logit(p: f32) -> f32 {
+    (p / (1.0 - p)).ln()
+}
+
 fn mean_rates<T: Real>(latent: &[T], dim: usize) -> Vec<f64> {
     let n = (latent.len() / dim).max(1) as f64;
     let mut rates = vec![0.0; dim];
@@ -691,6 +709,47 @@ mod tests {
                     ws.brdf_out[4 * i + 1],
                     ws.brdf_out[4 * i + 2]
                 ]
+            );
+        }
+    }
+
+    #[test]
+    fn initial_roughness_and_specular_albedo_set_where_the_outputs_start() {
+        let points: Vec<[f32; 3]> = (0..200)
+            .map(|i| {
+                let t = i as f32 * 0.37;
+                [0.8 * t.sin(), 0.8 * (1.3 * t).cos(), 0.6 * (0.7 * t).sin()]
+            })
+            .collect();
+        let dirs = vec![[0.0f32, 0.0, 1.0]; points.len()];
+        let median = |v: &[f32]| {
+            let mut v = v.to_vec();
+            v.sort_by(f32::total_cmp);
+            v[v.len() / 2]
+        };
+        for preset in ["fast", "paper"] {
+            let mut material = Config::preset(preset).unwrap().stage3.material;
+            let start = |material: &MaterialConfig| {
+                let mut params = Vec::new();
+                let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
+                let field =
+                    MaterialField::new(material, false, 1e-3, 1e-2, &mut params, &mut rng).unwrap();
+                let (mut out, mut ws) = (MaterialSamples::default(), MaterialWorkspace::default());
+                field.forward(&params, &points, &dirs, &mut out, &mut ws);
+                (median(&out.roughness), median(&out.specular_albedo))
+            };
+            let (r_drawn, s_drawn) = start(&material);
+            material.initial_roughness = Some(0.3);
+            material.initial_specular_albedo = Some(0.1);
+            let (r, s) = start(&material);
+            assert!((r - 0.3).abs() < 0.1, "{preset}: roughness starts at {r}");
+            assert!(
+                (s - 0.1).abs() < 0.05,
+                "{preset}: specular albedo starts at {s}"
+            );
+            assert!(
+                r_drawn > 0.4 && s_drawn > 0.3,
+                "{preset}: drawn {r_drawn}, {s_drawn}"
             );
         }
     }

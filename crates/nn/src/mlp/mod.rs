@@ -178,6 +178,12 @@ impl Mlp {
         self.layers.last().map_or(0, |l| l.out_dim)
     }
 
+    /// Offset in the parameter buffer of the last layer's bias (`output_dim` values): an initialisation can set it
+    /// so an output starts at a chosen value.
+    pub fn output_bias_offset(&self) -> usize {
+        self.layers.last().map_or(0, |l| l.bias)
+    }
+
     /// Number of f32 values in the parameter buffer.
     pub fn param_count(&self) -> usize {
         self.param_count
