@@ -138,8 +138,9 @@ fn training_from_the_default_init_recovers_the_albedo_up_to_scale() {
 #[test]
 #[ignore = "the full fast preset (minutes): cargo test -p neus --release --test stage3_sphere -- --ignored --nocapture"]
 fn the_full_fast_preset_explains_the_sphere() {
-    // Measured: L1 0.358 → 0.0019 and aligned RMSE 0.103 / 0.070 / 0.046 (15–18%): past a few hundred steps the
-    // hash-grid albedo keeps absorbing shading the light could explain, so the error grows again.
+    // Measured (1500 steps, s from 0.25): L1 0.771 → 0.0020 and aligned RMSE 0.083 / 0.048 / 0.028 (11–12 %; the
+    // 3000-step preset with s from 0.5 gave 15–18 %): past a few hundred steps the hash-grid albedo keeps absorbing
+    // shading the light could explain, so the error grows again.
     let config = Config::preset("fast").unwrap().stage3;
     let (first, last, rmse) = train(&config);
     assert!(last < 0.01 * first, "loss {first} → {last}");
