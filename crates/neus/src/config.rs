@@ -795,8 +795,16 @@ mod tests {
             "{err}"
         );
         for (key, value, message) in [
-            ("initial_roughness", "0.05", "must lie in (0.09, 0.99), got 0.05"),
-            ("initial_specular_albedo", "1.0", "must lie in (0, 1), got 1"),
+            (
+                "initial_roughness",
+                "0.05",
+                "must lie in (0.09, 0.99), got 0.05",
+            ),
+            (
+                "initial_specular_albedo",
+                "1.0",
+                "must lie in (0, 1), got 1",
+            ),
         ] {
             let text = format!("[stage3.material]\n{key} = {value}\n");
             let err = Config::from_toml("fast", Some(("m.toml", &text)))
