@@ -738,6 +738,8 @@ mod tests {
                 field.forward(&params, &points, &dirs, &mut out, &mut ws);
                 (median(&out.roughness), median(&out.specular_albedo))
             };
+            material.initial_roughness = None;
+            material.initial_specular_albedo = None;
             let (r_drawn, s_drawn) = start(&material);
             material.initial_roughness = Some(0.3);
             material.initial_specular_albedo = Some(0.1);
