@@ -499,12 +499,12 @@ impl MaterialField {
     }
 }
 
-/// ρ̂_d = batch mean of latent channel d, guarded away from 0 and 1.
 /// The sigmoid's inverse: the pre-activation at which σ = `p`.
 fn logit(p: f32) -> f32 {
     (p / (1.0 - p)).ln()
 }
 
+/// ρ̂_d = batch mean of latent channel d, guarded away from 0 and 1.
 fn mean_rates<T: Real>(latent: &[T], dim: usize) -> Vec<f64> {
     let n = (latent.len() / dim).max(1) as f64;
     let mut rates = vec![0.0; dim];
