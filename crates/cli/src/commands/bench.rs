@@ -2,7 +2,9 @@
 //!
 //! FLOP counts (the same in `bench/torch_reference.py`): an MLP forward is 2·Σ in·out per point, its weight
 //! gradient as much again, its input gradient as much again for every layer whose input gradient is needed. A hash
-//! grid forward is L·8·F multiply-adds per point (2 FLOPs each), its table backward as many.
+//! grid forward is L·8·F multiply-adds per point (2 FLOPs each), its table backward as many. The fan workload is
+//! stage 3's cone visibility: the stage-2 visibility network on every (point, direction) pair of a batch, through
+//! the split first layer (`Mlp::forward_pairs`) and, for comparison, on the gathered pair inputs.
 
 use std::time::Instant;
 
@@ -19,6 +21,9 @@ use serde::Serialize;
 const BATCH: usize = 65_536;
 /// Points per batch of the paper's SDF network (its activations for 65536 points would not fit in memory twice).
 const PAPER_BATCH: usize = 8_192;
+/// Points and directions of the fan workload (stage 3: a batch of points, 128 lobes × 8 cone samples).
+const FAN_POINTS: usize = 512;
+const FAN_DIRECTIONS: usize = 1024;
 /// Side of the square matrices of the sgemm ceiling, per thread.
 const SGEMM_SIZE: usize = 1024;
 /// Bytes copied per thread by the bandwidth probe.
@@ -59,6 +64,13 @@ struct Rate {
     gflops: f64,
 }
 
+/// Pairs per second of the fan workload both ways.
+#[derive(Serialize, Clone, Copy)]
+struct FanRate {
+    split_pairs_per_s: f64,
+    gathered_pairs_per_s: f64,
+}
+
 #[derive(Serialize)]
 struct Ceiling {
     sgemm_gflops: f64,
@@ -73,6 +85,7 @@ struct Report {
     grid: Rate,
     step: Rate,
     paper_sdf: Rate,
+    fan: FanRate,
     ceiling: Ceiling,
 }
 
@@ -296,6 +309,8 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     });
     let paper_rate = rate(PAPER_BATCH, mlp_flops(&paper, 39, 256, false), paper_s);
 
+    let fan = fan_rate(repeats, &mut rng)?;
+
     let ceiling = Ceiling {
         sgemm_gflops: sgemm_ceiling(repeats),
         copy_gbps: copy_bandwidth(repeats),
@@ -311,6 +326,7 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         grid: grid_rate,
         step: step_rate,
         paper_sdf: paper_rate,
+        fan,
         ceiling,
     };
     if args.json {
@@ -333,6 +349,12 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         );
     }
     println!(
+        "fan        {:>12.0} pairs/s split first layer, {:.0} pairs/s gathered ({:.2}×)",
+        fan.split_pairs_per_s,
+        fan.gathered_pairs_per_s,
+        fan.split_pairs_per_s / fan.gathered_pairs_per_s
+    );
+    println!(
         "ceiling    sgemm {:.1} GFLOP/s, copy {:.1} GB/s",
         report.ceiling.sgemm_gflops, report.ceiling.copy_gbps
     );
@@ -343,6 +365,51 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// Workload 5: the `fast` preset's stage-2 visibility network (hash features 3 + 16 and γ₄(ω) 27 → 64 → 64 → 1,
+/// sigmoid) on `FAN_POINTS` × `FAN_DIRECTIONS` pairs, half of them above the horizon, forward only.
+fn fan_rate(repeats: usize, rng: &mut Pcg64) -> Result<FanRate> {
+    let (p, e) = (19, 27);
+    let mlp = Mlp::new(MlpConfig {
+        input_dim: p + e,
+        layer_widths: vec![64, 64, 1],
+        hidden_activation: Activation::Relu,
+        output_activation: Activation::Sigmoid,
+        skip_layer: None,
+        weight_norm: false,
+    })?;
+    let params = mlp.init_params(MlpInit::Default, rng);
+    let points = uniform(FAN_POINTS * p, -1.0, 1.0, rng);
+    let dirs = uniform(FAN_DIRECTIONS * e, -1.0, 1.0, rng);
+    let keep: Vec<bool> = (0..FAN_POINTS * FAN_DIRECTIONS)
+        .map(|_| rng.random_range(0.0..1.0) < 0.5)
+        .collect();
+    let kept = keep.iter().filter(|k| **k).count();
+    let mut out = vec![0.0f32; FAN_POINTS * FAN_DIRECTIONS];
+    let mut ws = MlpWorkspace::new();
+    let split_s = median_seconds(repeats, || {
+        mlp.forward_pairs(&params, &points, &dirs, p, &keep, &mut out, &mut ws)
+    });
+    let (mut gathered, mut values) = (Vec::new(), vec![0.0f32; kept]);
+    let gathered_s = median_seconds(repeats, || {
+        gathered.clear();
+        for (i, point) in points.chunks_exact(p).enumerate() {
+            for (dir, _) in dirs
+                .chunks_exact(e)
+                .zip(&keep[i * FAN_DIRECTIONS..(i + 1) * FAN_DIRECTIONS])
+                .filter(|(_, k)| **k)
+            {
+                gathered.extend_from_slice(point);
+                gathered.extend_from_slice(dir);
+            }
+        }
+        mlp.forward(&params, &gathered, &mut values, &mut ws);
+    });
+    Ok(FanRate {
+        split_pairs_per_s: kept as f64 / split_s,
+        gathered_pairs_per_s: kept as f64 / gathered_s,
+    })
 }
 
 /// One `SGEMM_SIZE`³ sgemm per thread, all threads at once, through `matrixmultiply`.

@@ -38,10 +38,6 @@ pub struct FieldWorkspace {
     d_grid: Vec<f32>,
     mlp: MlpWorkspace<f32>,
     grid: HashGridWorkspace<f32>,
-    /// Position features of the points of a fan query.
-    fan_position: Vec<f32>,
-    /// V of the kept pairs of a fan query.
-    fan_values: Vec<f32>,
 }
 
 impl PositionEncoding {
@@ -267,8 +263,9 @@ impl VisibilityField {
 
     /// V at every kept pair of `n` points `x` (`n × 3`) and `m` directions `omega` (`m × 3`): for
     /// `keep[i·m + j]`, `out[i·m + j]` = V(x_i, ω_j); the other entries are left as they are. Same values as
-    /// [`Self::forward`] on the gathered pairs, but enc(x) is computed once per point and γ(ω) once per direction
-    /// instead of once per pair (stage 3 asks for hundreds of directions per point).
+    /// [`Self::forward`] on the gathered pairs (to rounding), but enc(x) and its share of the first layer are
+    /// computed once per point, and γ(ω) and its share once per direction, instead of once per pair
+    /// ([`Mlp::forward_pairs`]; stage 3 asks for hundreds of directions per point).
     pub fn forward_fan(
         &self,
         params: &[Parameter],
@@ -282,43 +279,19 @@ impl VisibilityField {
         debug_assert_eq!(keep.len(), n * m);
         debug_assert_eq!(out.len(), n * m);
         let (p, e) = (self.position.output_dim(), self.direction.output_dim());
-        let width = p + e;
         ws.mlp_in.resize(n * p, 0.0);
         self.position.forward(params, x, p, ws);
-        std::mem::swap(&mut ws.mlp_in, &mut ws.fan_position);
         ws.dir_enc.resize(m * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
-        ws.mlp_in.clear();
-        for (i, position) in ws.fan_position.chunks_exact(p).enumerate().take(n) {
-            for (direction, _) in ws
-                .dir_enc
-                .chunks_exact(e)
-                .zip(&keep[i * m..(i + 1) * m])
-                .filter(|(_, k)| **k)
-            {
-                ws.mlp_in.extend_from_slice(position);
-                ws.mlp_in.extend_from_slice(direction);
-            }
-        }
-        let kept = ws.mlp_in.len() / width;
-        if kept == 0 {
-            return;
-        }
-        ws.fan_values.resize(kept, 0.0);
-        self.mlp.forward(
+        self.mlp.forward_pairs(
             &params[self.mlp_param].data,
             &ws.mlp_in,
-            &mut ws.fan_values,
+            &ws.dir_enc,
+            p,
+            keep,
+            out,
             &mut ws.mlp,
         );
-        for ((o, _), &v) in out
-            .iter_mut()
-            .zip(keep)
-            .filter(|(_, k)| **k)
-            .zip(&ws.fan_values)
-        {
-            *o = v;
-        }
     }
 
     /// Accumulates parameter gradients for ∂L/∂V = `d_out` through the last [`Self::forward`] on the same `x`.

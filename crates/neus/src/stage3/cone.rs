@@ -23,8 +23,9 @@ const HELPER_AXIS: [f64; 3] = [0.0, 0.0, 1.0];
 /// Above this |ξ·helper| the frame would degenerate, so (1, 0, 0) is used instead; the cone's distribution is
 /// symmetric about ξ, so the choice of frame does not change it.
 const HELPER_PARALLEL: f64 = 0.999;
-/// Points whose queries are gathered into one call of the transport (bounds the scratch memory).
-const POINTS_PER_QUERY: usize = 32;
+/// Points whose queries are gathered into one call of the transport: bounds the scratch memory (a few bytes per
+/// pair) while keeping the per-direction work of each call, which is repeated per call, small beside the pairs'.
+const POINTS_PER_QUERY: usize = 128;
 
 /// The cone directions of one step and their normalised weights w_kj/(Σ_j w_kj + 1e-6).
 #[derive(Clone, Debug, Default)]

@@ -52,11 +52,106 @@ impl Mlp {
                     mlp: self,
                     params,
                     w_fwd,
-                    x,
+                    first: FirstLayer::Input(x),
                     acts,
                     y,
                 })
             });
+    }
+
+    /// The network on concat(left_i, right_j) for every pair (i, j) with `keep[i·m + j]`, where `left` is
+    /// `n × split` and `right` is `m × (input_dim − split)`: writes pair (i, j)'s outputs to row i·m + j of
+    /// `output` (`n·m × output_dim`) and leaves the rows of the other pairs as they were. Forward only: it keeps
+    /// nothing for [`Mlp::backward`], and the network must have no skip layer (which would need the whole input).
+    ///
+    /// The first layer splits, W·[a; b] + c = (W_a·a + c) + W_b·b, so each half is multiplied once per row of
+    /// its own and a pair costs one vector sum in place of the first layer's `input_dim × width` multiply-adds.
+    /// For a fan of points × directions (stage 3's cone visibility) that is most of the first layer's work.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward_pairs<T: Real>(
+        &self,
+        params: &[T],
+        left: &[T],
+        right: &[T],
+        split: usize,
+        keep: &[bool],
+        output: &mut [T],
+        ws: &mut MlpWorkspace<T>,
+    ) {
+        let (n_x, n_out) = (self.input_dim(), self.output_dim());
+        assert!(
+            self.config().skip_layer.is_none(),
+            "MLP forward_pairs: the network has a skip layer"
+        );
+        assert!(
+            0 < split && split < n_x,
+            "MLP forward_pairs: split {split} outside 1..{n_x}"
+        );
+        assert_eq!(
+            params.len(),
+            self.param_count(),
+            "MLP parameter buffer length"
+        );
+        let (n, m) = (left.len() / split, right.len() / (n_x - split));
+        assert_eq!(left.len(), n * split, "MLP forward_pairs: left length");
+        assert_eq!(
+            right.len(),
+            m * (n_x - split),
+            "MLP forward_pairs: right length"
+        );
+        assert_eq!(keep.len(), n * m, "MLP forward_pairs: keep length");
+        assert_eq!(
+            output.len(),
+            n * m * n_out,
+            "MLP forward_pairs: output length"
+        );
+        self.prepare_weights(params, ws);
+        let first = &self.layers[0];
+        let width = first.out_dim;
+        let (w_left, w_right) =
+            ws.w_fwd[first.eff..first.eff + n_x * width].split_at(split * width);
+        let bias = &params[first.bias..first.bias + width];
+        ensure_len(&mut ws.pair_left, n * width);
+        ensure_len(&mut ws.pair_right, m * width);
+        half_layer(left, split, w_left, Some(bias), width, &mut ws.pair_left);
+        half_layer(right, n_x - split, w_right, None, width, &mut ws.pair_right);
+        ws.pairs.clear();
+        ws.pairs.extend(
+            keep.iter()
+                .enumerate()
+                .filter(|(_, k)| **k)
+                .map(|(p, _)| [(p / m) as u32, (p % m) as u32]),
+        );
+        let kept = ws.pairs.len();
+        ensure_len(
+            &mut ws.acts,
+            kept.div_ceil(CHUNK_POINTS) * CHUNK_POINTS * self.act_width,
+        );
+        ensure_len(&mut ws.pair_out, kept * n_out);
+        ws.batch = 0;
+        let (w_fwd, pair_left, pair_right) = (&ws.w_fwd, &ws.pair_left, &ws.pair_right);
+        ws.acts
+            .par_chunks_mut(CHUNK_POINTS * self.act_width)
+            .zip(ws.pairs.par_chunks(CHUNK_POINTS))
+            .zip(ws.pair_out.par_chunks_mut(CHUNK_POINTS * n_out))
+            .for_each(|((acts, pairs), y)| {
+                dispatch(&mut ForwardChunk {
+                    mlp: self,
+                    params,
+                    w_fwd,
+                    first: FirstLayer::Pairs {
+                        left: pair_left,
+                        right: pair_right,
+                        pairs,
+                    },
+                    acts,
+                    y,
+                })
+            });
+        for (&[i, j], y) in ws.pairs.iter().zip(ws.pair_out.chunks_exact(n_out)) {
+            let row = i as usize * m + j as usize;
+            output[row * n_out..(row + 1) * n_out].copy_from_slice(y);
+        }
     }
 
     /// Back-propagates `d_output` (`points × output_dim`) through the last [`Mlp::forward`], which must have had
@@ -217,12 +312,82 @@ fn layer_param_grads<T: Real>(
     }
 }
 
+/// `y = x·w (+ bias)` for the rows of one input half of [`Mlp::forward_pairs`] (`x` is `rows × depth`, `w` is
+/// `depth × width`), chunk by chunk in parallel.
+fn half_layer<T: Real>(
+    x: &[T],
+    depth: usize,
+    w: &[T],
+    bias: Option<&[T]>,
+    width: usize,
+    y: &mut [T],
+) {
+    y.par_chunks_mut(CHUNK_POINTS * width)
+        .zip(x.par_chunks(CHUNK_POINTS * depth))
+        .for_each(|(y, x)| {
+            dispatch(&mut HalfLayerChunk {
+                x,
+                depth,
+                w,
+                bias,
+                width,
+                y,
+            })
+        });
+}
+
+/// One chunk of [`half_layer`].
+struct HalfLayerChunk<'a, T> {
+    x: &'a [T],
+    depth: usize,
+    w: &'a [T],
+    bias: Option<&'a [T]>,
+    width: usize,
+    y: &'a mut [T],
+}
+
+impl<T: Real> ChunkKernel for HalfLayerChunk<'_, T> {
+    #[inline(always)]
+    fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
+        let rows = self.x.len() / self.depth;
+        let x = StridedA {
+            data: self.x,
+            row_stride: self.depth,
+            col_stride: 1,
+        };
+        let (w, n) = (self.w, self.width);
+        match self.bias {
+            Some(bias) => {
+                gemm_bias::<T, FMA, MR, NR>(rows, n, self.depth, x, w, n, self.y, n, bias)
+            }
+            None => {
+                self.y.iter_mut().for_each(|v| *v = T::ZERO);
+                gemm_acc::<T, FMA, MR, NR>(rows, n, self.depth, x, w, n, self.y, n)
+            }
+        }
+    }
+}
+
+/// Where a forward chunk's first layer takes its input.
+#[derive(Clone, Copy)]
+enum FirstLayer<'a, T> {
+    /// The chunk's rows of the network input (`rows × input_dim`).
+    Input(&'a [T]),
+    /// Pairs (i, j) whose first-layer pre-activation is `left[i] + right[j]` (rows `width` wide, the bias in
+    /// `left`), from [`Mlp::forward_pairs`].
+    Pairs {
+        left: &'a [T],
+        right: &'a [T],
+        pairs: &'a [[u32; 2]],
+    },
+}
+
 /// Forward of one chunk through every layer.
 struct ForwardChunk<'a, T> {
     mlp: &'a Mlp,
     params: &'a [T],
     w_fwd: &'a [T],
-    x: &'a [T],
+    first: FirstLayer<'a, T>,
     acts: &'a mut [T],
     y: &'a mut [T],
 }
@@ -232,7 +397,10 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
     fn run<const FMA: bool, const MR: usize, const NR: usize>(&mut self) {
         let mlp = self.mlp;
         let n_x = mlp.input_dim();
-        let rows = self.x.len() / n_x;
+        let (input, rows): (&[T], usize) = match self.first {
+            FirstLayer::Input(x) => (x, x.len() / n_x),
+            FirstLayer::Pairs { pairs, .. } => (&[], pairs.len()),
+        };
         let last = mlp.layers.len() - 1;
         for (l, layer) in mlp.layers.iter().enumerate() {
             let (n_in, n_out) = (layer.in_dim, layer.out_dim);
@@ -241,12 +409,28 @@ impl<T: Real> ChunkKernel for ForwardChunk<'_, T> {
             let bias = &self.params[layer.bias..layer.bias + n_out];
             let w = &self.w_fwd[layer.eff..layer.eff + n_in * n_out];
             let x = StridedA {
-                data: self.x,
+                data: input,
                 row_stride: n_x,
                 col_stride: 1,
             };
             if l == 0 {
-                gemm_bias::<T, FMA, MR, NR>(rows, n_out, n_in, x, w, n_out, y, n_out, bias);
+                match self.first {
+                    FirstLayer::Input(_) => {
+                        gemm_bias::<T, FMA, MR, NR>(rows, n_out, n_in, x, w, n_out, y, n_out, bias)
+                    }
+                    FirstLayer::Pairs { left, right, pairs } => {
+                        for (y, &[i, j]) in y.chunks_exact_mut(n_out).zip(pairs) {
+                            let (i, j) = (i as usize * n_out, j as usize * n_out);
+                            for ((v, a), b) in y
+                                .iter_mut()
+                                .zip(&left[i..i + n_out])
+                                .zip(&right[j..j + n_out])
+                            {
+                                *v = *a + *b;
+                            }
+                        }
+                    }
+                }
             } else {
                 let prev = &mlp.layers[l - 1];
                 let h = StridedA {

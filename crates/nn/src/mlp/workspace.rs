@@ -30,6 +30,12 @@ pub struct MlpWorkspace<T> {
     pub(crate) slabs: Vec<Slab<T>>,
     /// Sum of the slabs' gradients, in fixed slab order.
     pub(crate) grad_sum: Vec<T>,
+    /// [`crate::Mlp::forward_pairs`]: first-layer pre-activations of the left rows (bias included) and of the
+    /// right rows, the kept pairs (i, j), and their outputs in that order.
+    pub(crate) pair_left: Vec<T>,
+    pub(crate) pair_right: Vec<T>,
+    pub(crate) pairs: Vec<[u32; 2]>,
+    pub(crate) pair_out: Vec<T>,
 }
 
 impl<T: Real> MlpWorkspace<T> {
@@ -43,6 +49,10 @@ impl<T: Real> MlpWorkspace<T> {
             batch: 0,
             slabs: Vec::new(),
             grad_sum: Vec::new(),
+            pair_left: Vec::new(),
+            pair_right: Vec::new(),
+            pairs: Vec::new(),
+            pair_out: Vec::new(),
         }
     }
 
