@@ -136,6 +136,24 @@ mod tests {
         assert_eq!(got, expected);
         assert!(got.iter().all(|v| (0.0..=1.0).contains(v)), "{got:?}");
 
+        // The fan (split first layer) against the per-pair query, with one pair dropped.
+        let keep = [true, true, false, true, true, true, true, false, true];
+        let mut fan = [-1.0f32; 9];
+        transport.visibility_fan(&points, &dirs, &keep, &mut fan);
+        for (k, (&v, &kept)) in fan.iter().zip(&keep).enumerate() {
+            if !kept {
+                assert_eq!(v, -1.0, "pair {k} was written");
+                continue;
+            }
+            let mut one = [0.0f32];
+            transport.visibility(&[points[k / 3]], &[dirs[k % 3]], &mut one);
+            assert!(
+                (v - one[0]).abs() < 1e-6,
+                "pair {k}: fan {v}, pair {}",
+                one[0]
+            );
+        }
+
         let mut raw = vec![0.0; points.len() * INDIRECT_RAW];
         fields
             .indirect
