@@ -268,9 +268,14 @@ impl Default for CameraDesc {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RenderDesc {
-    /// Samples per pixel.
+    /// Samples per pixel of the training views.
     #[serde(default = "defaults::spp")]
     pub spp: u32,
+    /// Samples per pixel of the test and relit test views, the references every metric compares with (`None`:
+    /// [`TEST_SPP_FACTOR`] × `spp`). Their own Monte Carlo noise bounds the PSNR any model can reach against them;
+    /// eight times the samples lower that noise by 9 dB.
+    #[serde(default)]
+    pub test_spp: Option<u32>,
     /// Surface interactions per path (≥ 4).
     #[serde(default = "defaults::max_bounces")]
     pub max_bounces: u32,
@@ -279,10 +284,22 @@ pub struct RenderDesc {
     pub roulette_depth: u32,
 }
 
+/// How many times the training views' samples per pixel the test views get when `render.test_spp` is not set.
+pub const TEST_SPP_FACTOR: u32 = 8;
+
+impl RenderDesc {
+    /// Samples per pixel of the test and relit test views.
+    pub fn test_spp(&self) -> u32 {
+        self.test_spp
+            .unwrap_or(self.spp.saturating_mul(TEST_SPP_FACTOR))
+    }
+}
+
 impl Default for RenderDesc {
     fn default() -> Self {
         RenderDesc {
             spp: defaults::spp(),
+            test_spp: None,
             max_bounces: defaults::max_bounces(),
             roulette_depth: defaults::roulette_depth(),
         }
@@ -587,8 +604,10 @@ impl SceneDesc {
             ));
         }
         let r = &self.render;
-        if r.spp == 0 || r.max_bounces < 4 {
-            return fail("render.spp must be > 0 and render.max_bounces ≥ 4".into());
+        if r.spp == 0 || r.test_spp == Some(0) || r.max_bounces < 4 {
+            return fail(
+                "render.spp and render.test_spp must be > 0 and render.max_bounces ≥ 4".into(),
+            );
         }
         Ok(())
     }
@@ -644,5 +663,20 @@ mod tests {
                 .contains("unknown preset")
         );
         assert!(SceneDesc::preset("glossy-mesh", None).is_err());
+    }
+
+    #[test]
+    fn test_views_default_to_eight_times_the_samples_and_zero_is_refused() {
+        let mut desc = SceneDesc::preset("diffuse", None).unwrap();
+        desc.render.spp = 16;
+        assert_eq!(desc.render.test_spp(), 128);
+        desc.render.test_spp = Some(24);
+        assert_eq!(desc.render.test_spp(), 24);
+        desc.render.test_spp = Some(0);
+        let message = desc.validate("scene.toml").unwrap_err().to_string();
+        assert!(
+            message.contains("scene.toml") && message.contains("test_spp"),
+            "{message}"
+        );
     }
 }

@@ -217,14 +217,27 @@ fn write_dataset(
     let train = render_all(&scene, &train_cameras, train_light, &settings, 0, false);
     let t_train = t0.elapsed().as_secs_f64();
     progress(&format!("rendering {n_test} test views with ground truth"));
-    let test = render_all(&scene, &test_cameras, train_light, &settings, n_train, true);
+    // The test views are the references of every metric: rendered with more samples, their noise stays below
+    // the models' errors.
+    let test_settings = RenderSettings {
+        spp: desc.render.test_spp(),
+        ..settings
+    };
+    let test = render_all(
+        &scene,
+        &test_cameras,
+        train_light,
+        &test_settings,
+        n_train,
+        true,
+    );
     let t_test = t0.elapsed().as_secs_f64() - t_train;
     progress(&format!("rendering {n_test} relit test views"));
     let relit = render_all(
         &scene,
         &test_cameras,
         relight_light,
-        &settings,
+        &test_settings,
         n_train + n_test,
         false,
     );
@@ -346,7 +359,7 @@ fn write_dataset(
             "relight": "gt/env_relight.exr",
             "mapping": "rows φ ∈ [0, π] from +z, columns θ from π to −π, d = (cos θ sin φ, sin θ sin φ, cos φ)",
         },
-        "counts": { "train": n_train, "test": n_test, "resolution": desc.cameras.resolution, "spp": desc.render.spp },
+        "counts": { "train": n_train, "test": n_test, "resolution": desc.cameras.resolution, "spp": desc.render.spp, "test_spp": desc.render.test_spp() },
         "timing_s": {
             "render_train": t_train,
             "render_test_with_truth": t_test,

@@ -255,6 +255,9 @@ fn written_cameras_in_every_layout_match_the_rendered_alpha() {
     let metadata: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("metadata.json")).unwrap()).unwrap();
     assert_eq!(metadata["seed"], 0);
+    // The references of the metrics get eight times the training views' samples (16 in tiny_scene).
+    assert_eq!(metadata["counts"]["spp"], 16);
+    assert_eq!(metadata["counts"]["test_spp"], 128);
     assert!(metadata["timing_s"]["total"].as_f64().unwrap() > 0.0);
     let relight: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(out.join("transforms_test_relight.json")).unwrap(),

@@ -90,21 +90,22 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     };
     let meta = RunMeta::new("fast", args.seed, true, spec.clone());
     let run = RunFolder::create(&out, &meta.to_json(), false)?;
-    println!(
-        "demo: rendering the `{}` scene ({} + {} views at {}², {} spp) into {}",
-        args.scene,
-        args.views,
-        args.test_views,
-        args.resolution,
-        args.spp,
-        data.display()
-    );
     let mut desc = SceneDesc::preset(&args.scene, None)?;
     desc.cameras.views = args.views;
     desc.cameras.test_views = args.test_views;
     desc.cameras.resolution = args.resolution;
     desc.render.spp = args.spp;
     desc.seed = args.seed;
+    println!(
+        "demo: rendering the `{}` scene ({} + {} views at {}², {} spp, test views {} spp) into {}",
+        args.scene,
+        args.views,
+        args.test_views,
+        args.resolution,
+        args.spp,
+        desc.render.test_spp(),
+        data.display()
+    );
     let synth = synth::synthesize(&desc, &data, &|line| tracing::info!("{line}"))
         .context("rendering the demo scene")?;
     println!("demo: scene rendered in {:.0} s", synth.seconds);

@@ -26,9 +26,12 @@ pub struct Args {
     /// Image width and height in pixels.
     #[arg(long)]
     pub resolution: Option<u32>,
-    /// Samples per pixel.
+    /// Samples per pixel of the training views.
     #[arg(long)]
     pub spp: Option<u32>,
+    /// Samples per pixel of the test and relit test views, the evaluation's references (default: 8 × --spp).
+    #[arg(long)]
+    pub test_spp: Option<u32>,
     /// Random seed.
     #[arg(long)]
     pub seed: Option<u64>,
@@ -62,6 +65,9 @@ pub fn run(args: Args) -> Result<()> {
     }
     if let Some(v) = args.spp {
         desc.render.spp = v;
+    }
+    if let Some(v) = args.test_spp {
+        desc.render.test_spp = Some(v);
     }
     if let Some(v) = args.seed {
         desc.seed = v;
