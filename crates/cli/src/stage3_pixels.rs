@@ -134,13 +134,16 @@ pub fn training_pixels(
         let frame = &dataset.frames[p.frame];
         let image = frame.image.as_ref().expect("checked above");
         let i = 3 * (p.y * image.width + p.x) as usize;
-        let rgb = [image.data[i], image.data[i + 1], image.data[i + 2]];
+        // Frames are recorded over a black backdrop (colour × coverage), but a ray that hits the surface sees the
+        // surface's own colour: the recorded value divided by the coverage (candidates have coverage > 0).
+        let m = coverage(p);
+        let rgb = [image.data[i], image.data[i + 1], image.data[i + 2]].map(|v| v / m);
         let target = if encode {
             rgb.map(|v| linear_to_srgb(v).clamp(0.0, 1.0))
         } else {
             rgb
         };
-        (target, coverage(p))
+        (target, m)
     });
     Ok(out)
 }

@@ -47,7 +47,8 @@ pub struct Frame {
     pub camera: Camera,
     /// The image file it came from.
     pub image_path: PathBuf,
-    /// Linear RGB at the loaded resolution; `None` only when loaded with `LoadOptions::pixels = false`.
+    /// Linear RGB at the loaded resolution as recorded over a black backdrop (a PNG's straight colour is
+    /// multiplied by its alpha); `None` only when loaded with `LoadOptions::pixels = false`.
     pub image: Option<RgbImage>,
     /// Foreground coverage (mask file, or the image's alpha), same size as the image.
     pub mask: Option<Mask>,
@@ -231,12 +232,16 @@ fn decode_frame(frame: &RawFrame, options: &LoadOptions) -> Result<Decoded> {
     let (image, alpha, size, colour_space) = if options.pixels || need_alpha {
         let d = image::read_image(&frame.image_path)?;
         let size = (d.rgb.width, d.rgb.height);
-        (
-            options.pixels.then_some(d.rgb),
-            d.alpha,
-            size,
-            d.colour_space,
-        )
+        // A frame holds what a camera records over a black backdrop, colour times coverage, as the NeuS layout
+        // and EXR (premultiplied) store it. PNG's alpha is straight: left so, every partly covered pixel would ask
+        // a volume renderer for the object's full colour, i.e. for full opacity, and fitted silhouettes would
+        // grow by a fraction of a pixel. Compositing comes before any downscale, which must average
+        // premultiplied colour.
+        let rgb = match (&d.alpha, d.colour_space) {
+            (Some(alpha), ColourSpace::Srgb) => d.rgb.composited(alpha, [0.0; 3]),
+            _ => d.rgb,
+        };
+        (options.pixels.then_some(rgb), d.alpha, size, d.colour_space)
     } else {
         let linear = frame
             .image_path

@@ -50,7 +50,7 @@ pub struct Mask {
 /// What [`read_image`] returns: the linear RGB, the alpha channel if the file had one, and the source encoding.
 #[derive(Clone, Debug)]
 pub struct DecodedImage {
-    /// Linear RGB (not premultiplied).
+    /// Linear RGB as the file stores it: straight for PNG, premultiplied for EXR (each format's convention).
     pub rgb: RgbImage,
     /// The alpha channel as coverage, when the file has one.
     pub alpha: Option<Mask>,
@@ -88,6 +88,18 @@ impl RgbImage {
             height,
             data,
         }
+    }
+
+    /// The straight colour of an image composited on black with coverage `mask`: c / m where m > 0, black
+    /// where nothing is covered (the inverse of `composited(mask, [0, 0, 0])` wherever m > 0).
+    pub fn uncomposited(&self, mask: &Mask) -> Self {
+        let mut out = self.clone();
+        for (px, &m) in out.data.chunks_exact_mut(3).zip(&mask.data) {
+            for c in px.iter_mut() {
+                *c = if m > 0.0 { *c / m } else { 0.0 };
+            }
+        }
+        out
     }
 
     /// Composites over a constant background using `mask` as coverage: c·m + bg·(1 − m).

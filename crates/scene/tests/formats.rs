@@ -32,11 +32,15 @@ fn pinhole_cameras_survive_every_format() {
                 "{format}"
             );
         }
-        // Pixels come back within one 8-bit sRGB step.
-        let (a, b) = (
-            source.frames[2].image.as_ref().unwrap(),
-            back.frames[2].image.as_ref().unwrap(),
-        );
+        // Pixels come back within one 8-bit sRGB step; the NeRF-synthetic layout stores the mask as the PNG's
+        // straight alpha, so its frames come back as recorded over black.
+        let frame = &source.frames[2];
+        let a = frame.image.as_ref().unwrap();
+        let a = match (format, &frame.mask) {
+            (DatasetFormat::Blender, Some(mask)) => a.composited(mask, [0.0; 3]),
+            _ => a.clone(),
+        };
+        let b = back.frames[2].image.as_ref().unwrap();
         let worst = a
             .data
             .iter()
@@ -191,5 +195,59 @@ fn distorted_rays_from_the_table_match_direct_undistortion() {
             "pixel ({x},{y})"
         );
         assert!((table.origin - direct.origin).length() < 1e-12);
+    }
+}
+
+#[test]
+fn straight_png_alpha_loads_composited_on_black_and_downscales_premultiplied() {
+    let source = dataset(4, None);
+    let dir = tempfile::tempdir().unwrap();
+    formats::write(&source, dir.path(), DatasetFormat::Blender).unwrap();
+    // Frame 2's file rewritten with straight colour `image` and a soft edge: alpha 0.5 on its first 40 pixels.
+    let image = source.frames[2].image.clone().unwrap();
+    let mut alpha = scene::image::Mask::filled(image.width, image.height, 1.0);
+    for v in alpha.data.iter_mut().take(40) {
+        *v = 0.5;
+    }
+    let path = Dataset::load(dir.path(), &LoadOptions::default())
+        .unwrap()
+        .frames[2]
+        .image_path
+        .clone();
+    scene::image::write_png(&path, &image, Some(&alpha)).unwrap();
+    let full = Dataset::load(dir.path(), &LoadOptions::default()).unwrap();
+    let loaded = full.frames[2].image.as_ref().unwrap();
+    for p in 0..50 {
+        for c in 0..3 {
+            let expected = image.data[3 * p + c] * alpha.data[p];
+            let got = loaded.data[3 * p + c];
+            assert!(
+                (expected - got).abs() < 0.01,
+                "pixel {p}: {got} against colour × coverage {expected}"
+            );
+        }
+    }
+    // Downscaling averages the premultiplied colour: a 2×2 block's mean of c·m, not mean(c)·mean(m).
+    let half = Dataset::load(
+        dir.path(),
+        &LoadOptions {
+            downscale: 2,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let half_image = half.frames[2].image.as_ref().unwrap();
+    let w = loaded.width as usize;
+    for c in 0..3 {
+        let block_mean = [(0, 0), (1, 0), (0, 1), (1, 1)]
+            .iter()
+            .map(|(dx, dy)| loaded.data[3 * (dy * w + dx) + c])
+            .sum::<f32>()
+            / 4.0;
+        assert!(
+            (half_image.data[c] - block_mean).abs() < 1e-5,
+            "{} against {block_mean}",
+            half_image.data[c]
+        );
     }
 }

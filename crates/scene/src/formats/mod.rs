@@ -182,12 +182,15 @@ pub(crate) fn write_frame_image(
     match dataset.colour_space {
         crate::image::ColourSpace::Srgb => {
             let name = format!("{stem}.png");
-            let alpha = if with_alpha {
-                frame.mask.as_ref()
-            } else {
-                None
-            };
-            crate::image::write_png(&dir.join(&name), image, alpha)?;
+            match frame.mask.as_ref().filter(|_| with_alpha) {
+                // PNG alpha is straight: undo the compositing on black the loader applies to it.
+                Some(alpha) => crate::image::write_png(
+                    &dir.join(&name),
+                    &image.uncomposited(alpha),
+                    Some(alpha),
+                )?,
+                None => crate::image::write_png(&dir.join(&name), image, None)?,
+            }
             Ok(name)
         }
         crate::image::ColourSpace::Linear => {
