@@ -76,7 +76,11 @@ pub fn visibility_metrics(
             trained.grid.as_ref(),
             stage,
             inv_s,
-            dataset.colour_space,
+            trained
+                .model
+                .config
+                .colour
+                .volume_space(dataset.colour_space),
             &hits,
             &mut rng,
         );

@@ -39,7 +39,12 @@ impl Stage2Renderer {
             return Ok(None);
         };
         let indirect_linear = config.stage2.indirect_space == IndirectSpace::Linear
-            || trained.dataset.colour_space == ColourSpace::Linear;
+            || trained
+                .model
+                .config
+                .colour
+                .volume_space(trained.dataset.colour_space)
+                == ColourSpace::Linear;
         Ok(Some(Self {
             fields,
             indirect_linear,

@@ -148,6 +148,22 @@ pub struct ColourConfig {
     pub direction_levels: usize,
     /// The direction the volume colour sees: the ray's (NeuS) or its reflection about the normal.
     pub volume_direction: VolumeDirection,
+    /// The volume colour is linear light, composited in linear light and put through the sRGB curve per pixel
+    /// (sRGB data), as a camera integrates a pixel; off, sRGB values are composited (NeuS). Decides only where a
+    /// ray is partly opaque: at a silhouette half covered, compositing sRGB values needs ~0.73 opacity for the
+    /// recorded colour, so the fitted surface grows outward.
+    pub linear_volume: bool,
+}
+
+impl ColourConfig {
+    /// The space of the volume colour head's values for data in `data` space.
+    pub fn volume_space(&self, data: scene::image::ColourSpace) -> scene::image::ColourSpace {
+        if self.linear_volume {
+            scene::image::ColourSpace::Linear
+        } else {
+            data
+        }
+    }
 }
 
 /// The direction input of the volume colour c_vol.

@@ -34,6 +34,32 @@ pub fn display_srgb(x: f32) -> f32 {
     SurfaceCurve::Srgb.eval(x).0
 }
 
+/// Pixel colours of rays composited in linear light (`stage1.colour.linear_volume`): clip(γ(C), 0, 1) per channel
+/// through `curve`, in place, keeping each value's slope dγ/dC in `slope` for [`pixel_curve_backward`].
+pub fn pixel_curve_forward(
+    curve: SurfaceCurve,
+    colour: &mut [[f32; 3]],
+    slope: &mut Vec<[f32; 3]>,
+) {
+    slope.clear();
+    slope.extend(colour.iter_mut().map(|c| {
+        let mut d = [0.0; 3];
+        for (v, dv) in c.iter_mut().zip(&mut d) {
+            (*v, *dv) = curve.eval(*v);
+        }
+        d
+    }));
+}
+
+/// Backward of [`pixel_curve_forward`]: dL/dC = dL/dγ · dγ/dC, in place.
+pub fn pixel_curve_backward(slope: &[[f32; 3]], d_colour: &mut [[f32; 3]]) {
+    for (d, k) in d_colour.iter_mut().zip(slope) {
+        for ch in 0..3 {
+            d[ch] *= k[ch];
+        }
+    }
+}
+
 /// Surface colour of every point from its linear diffuse colour (3) and grey specular value (1).
 pub fn surface_colour_forward(
     curve: SurfaceCurve,
@@ -130,5 +156,42 @@ mod tests {
         assert_eq!(display_srgb(2.0), 1.0);
         assert_eq!(display_srgb(-0.5), 0.0);
         assert!((display_srgb(0.5) - linear_to_srgb(0.5)).abs() < 1e-7);
+    }
+
+    #[test]
+    fn pixel_curve_backward_matches_finite_differences() {
+        // The linear knee's segment, the power segment, and a clipped value.
+        let linear = [[0.002, 0.15, 0.6], [0.9, 0.03, 1.2]];
+        let d_out = [[0.5, -1.0, 2.0], [1.0, 0.7, -0.3]];
+        let loss = |c: &[[f32; 3]]| {
+            let mut c = c.to_vec();
+            let mut slope = Vec::new();
+            pixel_curve_forward(SurfaceCurve::Srgb, &mut c, &mut slope);
+            (0..2)
+                .flat_map(|r| (0..3).map(move |ch| (r, ch)))
+                .map(|(r, ch)| d_out[r][ch] as f64 * c[r][ch] as f64)
+                .sum::<f64>()
+        };
+        let mut encoded = linear;
+        let mut slope = Vec::new();
+        pixel_curve_forward(SurfaceCurve::Srgb, &mut encoded, &mut slope);
+        assert!((encoded[0][2] - linear_to_srgb(0.6)).abs() < 1e-7);
+        assert_eq!(encoded[1][2], 1.0);
+        let mut d = d_out;
+        pixel_curve_backward(&slope, &mut d);
+        for r in 0..2 {
+            for ch in 0..3 {
+                let fd = central_difference(
+                    |x| {
+                        let mut c = linear;
+                        c[r][ch] = x as f32;
+                        loss(&c)
+                    },
+                    linear[r][ch] as f64,
+                    1e-4,
+                );
+                assert_close(d[r][ch] as f64, fd, 2e-3, &format!("dL/dC[{r}][{ch}]"));
+            }
+        }
     }
 }

@@ -7,6 +7,7 @@ use super::model::Stage1Model;
 use super::trace::{ExtraPoints, TraceOptions, Tracer};
 use super::train::composite_background;
 use crate::occupancy::OccupancyGrid;
+use crate::render::srgb::pixel_curve_forward;
 
 /// Rays traced per batch while rendering an image.
 const RENDER_BATCH: usize = 4096;
@@ -50,6 +51,7 @@ pub fn render_image(
     let mut tracer = Tracer::default();
     let mut background_ws = crate::field::BackgroundWorkspace::default();
     let mut background_colour = Vec::with_capacity(RENDER_BATCH);
+    let mut pixel_slope = Vec::with_capacity(RENDER_BATCH);
     let (mut origins, mut dirs) = (
         Vec::with_capacity(RENDER_BATCH),
         Vec::with_capacity(RENDER_BATCH),
@@ -86,6 +88,9 @@ pub fn render_image(
                 &mut background_ws,
             );
             composite_background(&mut image.colour[first..], &out.opacity, &background_colour);
+        }
+        if model.encodes_pixels(options.curve) {
+            pixel_curve_forward(options.curve, &mut image.colour[first..], &mut pixel_slope);
         }
         image.opacity.extend_from_slice(&out.opacity);
         image.normal.extend_from_slice(&out.normal);

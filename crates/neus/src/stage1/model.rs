@@ -8,6 +8,7 @@ use crate::config::Stage1Config;
 use crate::error::Result;
 use crate::field::{BackgroundField, ColourHeads, SdfField};
 use crate::render::alpha::InvS;
+use crate::render::srgb::SurfaceCurve;
 
 /// Everything stage 1 trains.
 #[derive(Clone, Debug)]
@@ -136,6 +137,12 @@ impl Stage1Model {
             grid.update_from_sdf(&values, sampler.occupancy_band / self.inv_s().value);
             grid
         })
+    }
+
+    /// Whether a rendered pixel goes through `curve` after compositing: the volume colour is linear light
+    /// (`stage1.colour.linear_volume`) and the data sRGB.
+    pub fn encodes_pixels(&self, curve: SurfaceCurve) -> bool {
+        self.config.colour.linear_volume && curve == SurfaceCurve::Srgb
     }
 
     /// inv_s = exp(10 v) (clipped) and its derivative with respect to v.

@@ -25,7 +25,7 @@ use crate::render::loss::{
     colour_l1_backward, colour_l1_loss, mask_bce_backward, mask_bce_loss, surface_l1_backward,
     surface_l1_loss,
 };
-use crate::render::srgb::SurfaceCurve;
+use crate::render::srgb::{SurfaceCurve, pixel_curve_backward, pixel_curve_forward};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -89,6 +89,7 @@ pub struct Trainer {
     background_ws: BackgroundWorkspace,
     background_colour: Vec<[f32; 3]>,
     colour: Vec<[f32; 3]>,
+    pixel_slope: Vec<[f32; 3]>,
 }
 
 impl Trainer {
@@ -120,6 +121,7 @@ impl Trainer {
             background_ws: BackgroundWorkspace::default(),
             background_colour: Vec::new(),
             colour: Vec::new(),
+            pixel_slope: Vec::new(),
         })
     }
 
@@ -232,6 +234,10 @@ impl Trainer {
             );
             composite_background(&mut self.colour, &out.opacity, &self.background_colour);
         }
+        let encodes_pixels = self.model.encodes_pixels(options.curve);
+        if encodes_pixels {
+            pixel_curve_forward(options.curve, &mut self.colour, &mut self.pixel_slope);
+        }
         let colour = &self.colour;
         let brackets = self.tracer.brackets();
         let loss_volume = colour_l1_loss(colour, &batch.targets, &batch.mask);
@@ -277,6 +283,9 @@ impl Trainer {
         }
         let mut d_colour = vec![[0.0f32; 3]; rays];
         colour_l1_backward(colour, &batch.targets, &batch.mask, 1.0, &mut d_colour);
+        if encodes_pixels {
+            pixel_curve_backward(&self.pixel_slope, &mut d_colour);
+        }
         let mut d_surface = vec![[0.0f32; 3]; rays];
         if self.options.surface_branch {
             surface_l1_backward(

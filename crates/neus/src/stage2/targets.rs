@@ -101,13 +101,16 @@ pub fn start_offset(config: &Stage2Config, inv_s: f32) -> f32 {
 }
 
 /// Builds the pool from `config.pool_rays` camera rays drawn from the training images, calling `progress(done,
-/// total)` after every chunk of rays.
+/// total)` after every chunk of rays. `stage1_space` is the space of the probe's radiance (stage 1's volume colour,
+/// [`crate::config::ColourConfig::volume_space`]).
+#[allow(clippy::too_many_arguments)]
 pub fn build_pool<P: RadianceProbe + ?Sized>(
     probe: &mut P,
     grid: Option<&OccupancyGrid>,
     rays: &TrainingRays,
     config: &Stage2Config,
     inv_s: f32,
+    stage1_space: ColourSpace,
     seed: u64,
     mut progress: impl FnMut(usize, usize),
 ) -> TargetPool {
@@ -129,15 +132,7 @@ pub fn build_pool<P: RadianceProbe + ?Sized>(
         .into_iter()
         .flatten()
         .collect();
-        pool.extend(
-            probe,
-            grid,
-            config,
-            inv_s,
-            rays.colour_space,
-            &hits,
-            &mut rng,
-        );
+        pool.extend(probe, grid, config, inv_s, stage1_space, &hits, &mut rng);
         done += count;
         progress(done, total);
     }
