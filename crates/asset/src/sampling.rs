@@ -25,6 +25,18 @@ pub fn sample_surface(
     count: usize,
     seed: u64,
 ) -> Result<Vec<DVec3>, SamplingError> {
+    Ok(sample_surface_triangles(mesh, count, seed)?
+        .into_iter()
+        .map(|(point, _)| point)
+        .collect())
+}
+
+/// [`sample_surface`]'s points, each with the index of the triangle it lies on (for its normal).
+pub fn sample_surface_triangles(
+    mesh: &TriMesh,
+    count: usize,
+    seed: u64,
+) -> Result<Vec<(DVec3, usize)>, SamplingError> {
     let mut cumulative = Vec::with_capacity(mesh.triangles.len());
     let mut total = 0.0;
     for t in 0..mesh.triangles.len() {
@@ -47,7 +59,7 @@ pub fn sample_surface(
             let [a, b, c] = triangle_corners(mesh, t);
             let (u, v): (f64, f64) = (rng.random(), rng.random());
             let su = u.sqrt();
-            a * (1.0 - su) + b * (su * (1.0 - v)) + c * (su * v)
+            (a * (1.0 - su) + b * (su * (1.0 - v)) + c * (su * v), t)
         })
         .collect();
     Ok(points)

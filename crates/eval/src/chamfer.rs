@@ -60,6 +60,14 @@ pub struct MeshChamfer {
 
 /// Distance from each query point to its nearest target point (kd-tree, queries in parallel).
 pub fn nearest_distances(queries: &[DVec3], targets: &[DVec3]) -> Result<Vec<f64>, EvalError> {
+    Ok(nearest(queries, targets)?
+        .into_iter()
+        .map(|(_, d)| d)
+        .collect())
+}
+
+/// Index of each query point's nearest target point and the distance to it.
+fn nearest(queries: &[DVec3], targets: &[DVec3]) -> Result<Vec<(usize, f64)>, EvalError> {
     check_points("nearest-distance queries", queries)?;
     check_points("nearest-distance targets", targets)?;
     let coordinates: Vec<[f64; 3]> = targets.iter().map(|p| p.to_array()).collect();
@@ -68,13 +76,74 @@ pub fn nearest_distances(queries: &[DVec3], targets: &[DVec3]) -> Result<Vec<f64
     Ok(queries
         .par_iter()
         .map(|p| {
-            tree.query(&p.to_array())
+            let hit = tree
+                .query(&p.to_array())
                 .nearest_one::<SquaredEuclidean<f64>>()
-                .execute()
-                .distance
-                .sqrt()
+                .execute();
+            (hit.item as usize, hit.distance.sqrt())
         })
         .collect())
+}
+
+/// Whether the prediction sits outside or inside the ground truth: each predicted point's distance to its nearest
+/// ground-truth sample, signed by that sample's outward normal (positive outside). A surface grown (or shrunk)
+/// everywhere shows as a mean offset near its Chamfer distance and an outside fraction near 1 (or 0); noise about
+/// the right surface as a mean near 0 and a fraction near ½.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SurfaceOffset {
+    /// Mean signed distance.
+    pub mean: f64,
+    /// Median signed distance.
+    pub median: f64,
+    /// Fraction of predicted points outside the ground truth.
+    pub outside_fraction: f64,
+}
+
+impl SurfaceOffset {
+    /// The same offsets divided by `unit`.
+    pub fn in_units_of(&self, unit: f64) -> Self {
+        Self {
+            mean: self.mean / unit,
+            median: self.median / unit,
+            ..*self
+        }
+    }
+}
+
+/// [`SurfaceOffset`] of `prediction` against ground-truth samples `truth` with outward unit normals
+/// `truth_normals`.
+pub fn surface_offset(
+    prediction: &[DVec3],
+    truth: &[DVec3],
+    truth_normals: &[DVec3],
+) -> Result<SurfaceOffset, EvalError> {
+    if truth_normals.len() != truth.len() {
+        return Err(EvalError::BadParameter {
+            what: "ground-truth normals per sample",
+            rule: "one per ground-truth sample",
+            value: truth_normals.len() as f64,
+        });
+    }
+    let mut signed: Vec<f64> = nearest(prediction, truth)?
+        .into_iter()
+        .zip(prediction)
+        .map(|((i, d), p)| {
+            if (*p - truth[i]).dot(truth_normals[i]) >= 0.0 {
+                d
+            } else {
+                -d
+            }
+        })
+        .collect();
+    let n = signed.len() as f64;
+    let mean = signed.iter().sum::<f64>() / n;
+    let outside_fraction = signed.iter().filter(|&&d| d > 0.0).count() as f64 / n;
+    signed.sort_unstable_by(f64::total_cmp);
+    Ok(SurfaceOffset {
+        mean,
+        median: signed[signed.len() / 2],
+        outside_fraction,
+    })
 }
 
 /// Chamfer distance and F-score at `threshold` between two point sets.
@@ -154,6 +223,37 @@ fn check_points(what: &'static str, points: &[DVec3]) -> Result<(), EvalError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `n` points on the sphere of `radius` about the origin (a Fibonacci spiral) and their outward normals.
+    fn sphere_points(n: usize, radius: f64) -> (Vec<DVec3>, Vec<DVec3>) {
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let normals: Vec<DVec3> = (0..n)
+            .map(|i| {
+                let z = 1.0 - 2.0 * (i as f64 + 0.5) / n as f64;
+                let r = (1.0 - z * z).sqrt();
+                let a = golden * i as f64;
+                DVec3::new(r * a.cos(), r * a.sin(), z)
+            })
+            .collect();
+        (normals.iter().map(|n| *n * radius).collect(), normals)
+    }
+
+    #[test]
+    fn surface_offset_tells_a_grown_surface_from_a_shrunk_one() {
+        let (truth, normals) = sphere_points(200_000, 1.0);
+        let (grown, _) = sphere_points(3_000, 1.02);
+        let offset = surface_offset(&grown, &truth, &normals).unwrap();
+        assert!((offset.mean - 0.02).abs() < 2e-3, "{offset:?}");
+        assert!((offset.median - 0.02).abs() < 2e-3, "{offset:?}");
+        assert_eq!(offset.outside_fraction, 1.0);
+        let (shrunk, _) = sphere_points(3_000, 0.97);
+        let offset = surface_offset(&shrunk, &truth, &normals).unwrap();
+        assert!((offset.mean + 0.03).abs() < 2e-3, "{offset:?}");
+        assert_eq!(offset.outside_fraction, 0.0);
+        assert_eq!(offset.in_units_of(0.5).mean, 2.0 * offset.mean);
+        let err = surface_offset(&grown, &truth, &normals[1..]).unwrap_err();
+        assert!(err.to_string().contains("normals"), "{err}");
+    }
 
     /// A regular 3-D lattice with spacing `step`.
     fn lattice(n: usize, step: f64) -> Vec<DVec3> {

@@ -3,7 +3,8 @@
 //! * test views: PSNR and SSIM of the rendered colour against the photo, both sRGB-encoded (the photo's own
 //!   space), over the whole image and over the mask;
 //! * mesh: Chamfer distance to a ground-truth mesh (`--gt-mesh`, or `DATA/gt/mesh.ply` as `synth` writes it),
-//!   10⁵ area-uniform samples each way, in world units and divided by the ground-truth bounding-sphere radius;
+//!   10⁵ area-uniform samples each way, in world units and divided by the ground-truth bounding-sphere radius,
+//!   and the signed offset of the predicted samples (positive outside the truth: a grown surface);
 //! * silhouettes: IoU between the rasterised mesh and each view's mask;
 //! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval);
 //! * with a stage-3 checkpoint and `synth`'s ground-truth maps: albedo, roughness, light and relighting
@@ -15,9 +16,10 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
+use asset::measure::{enclosed_volume, triangle_corners};
 use asset::raster::rasterise_silhouette;
-use asset::sampling::sample_surface;
-use eval::chamfer::mesh_chamfer;
+use asset::sampling::{sample_surface, sample_surface_triangles};
+use eval::chamfer::{mesh_chamfer, surface_offset};
 use eval::image_metrics::{
     ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou,
 };
@@ -148,13 +150,17 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
         if let Some(gt_path) = gt_path {
             let gt = TriMesh::load(&gt_path)?;
             let predicted = sample_surface(&mesh, CHAMFER_SAMPLES, 1)?;
-            let truth = sample_surface(&gt, CHAMFER_SAMPLES, 2)?;
+            let (truth, truth_normals) = outward_samples(&gt, CHAMFER_SAMPLES, 2)?;
             let chamfer = mesh_chamfer(&predicted, &truth, &gt.positions, F_SCORE_FRACTION)?;
+            let offset = surface_offset(&predicted, &truth, &truth_normals)?;
+            let radius = chamfer.gt_bounding_sphere.radius;
             metrics["chamfer"] = json!({
                 "gt_mesh": gt_path,
                 "world": chamfer.world,
                 "fraction_of_gt_radius": chamfer.normalised,
-                "gt_radius": chamfer.gt_bounding_sphere.radius,
+                "gt_radius": radius,
+                "offset_world": offset,
+                "offset_fraction_of_gt_radius": offset.in_units_of(radius),
             });
             if let Some((config, fields)) = crate::stage2_run::load_fields(trained)? {
                 metrics["visibility"] =
@@ -173,6 +179,23 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
     }
     write_turntable(trained)?;
     Ok(metrics)
+}
+
+/// Area-uniform samples of `mesh` with the outward unit normal of the triangle each lies on (the winding is
+/// flipped for a mesh wound inward, whose enclosed volume is negative).
+fn outward_samples(mesh: &TriMesh, count: usize, seed: u64) -> Result<(Vec<DVec3>, Vec<DVec3>)> {
+    let outward = if enclosed_volume(mesh) < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    Ok(sample_surface_triangles(mesh, count, seed)?
+        .into_iter()
+        .map(|(point, t)| {
+            let [a, b, c] = triangle_corners(mesh, t);
+            (point, outward * (b - a).cross(c - a).normalize_or_zero())
+        })
+        .unzip())
 }
 
 fn encode(v: f32) -> f32 {
