@@ -835,11 +835,25 @@ mod tests {
 
     #[test]
     fn the_shipped_example_configs_merge_over_both_presets() {
-        let text = include_str!("../../../configs/smooth-glossy.toml");
-        for preset in ["fast", "paper"] {
-            let c = Config::from_toml(preset, Some(("configs/smooth-glossy.toml", text))).unwrap();
-            assert_eq!(c.stage1.normal_consistency_weight, 2.0);
-            assert_eq!(c.stage1.colour.volume_direction, VolumeDirection::Both);
+        for (name, text, surface) in [
+            (
+                "configs/smooth-glossy.toml",
+                include_str!("../../../configs/smooth-glossy.toml"),
+                false,
+            ),
+            (
+                "configs/glossy-surface.toml",
+                include_str!("../../../configs/glossy-surface.toml"),
+                true,
+            ),
+        ] {
+            for preset in ["fast", "paper"] {
+                let c = Config::from_toml(preset, Some((name, text))).unwrap();
+                assert_eq!(c.stage1.normal_consistency_weight, 2.0, "{name}");
+                assert_eq!(c.stage1.colour.volume_direction, VolumeDirection::Both);
+                assert_eq!(c.stage1.colour.linear_volume, surface, "{name}");
+                assert_eq!(c.stage1.batch_rays == 2048, surface, "{name}");
+            }
         }
     }
 

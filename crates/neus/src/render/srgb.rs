@@ -160,38 +160,30 @@ mod tests {
 
     #[test]
     fn pixel_curve_backward_matches_finite_differences() {
-        // The linear knee's segment, the power segment, and a clipped value.
+        // The linear knee's segment, the power segment, and a clipped value; the curve acts per value, so each
+        // value's slope against a central difference is the whole gradient check.
         let linear = [[0.002, 0.15, 0.6], [0.9, 0.03, 1.2]];
-        let d_out = [[0.5, -1.0, 2.0], [1.0, 0.7, -0.3]];
-        let loss = |c: &[[f32; 3]]| {
-            let mut c = c.to_vec();
-            let mut slope = Vec::new();
-            pixel_curve_forward(SurfaceCurve::Srgb, &mut c, &mut slope);
-            (0..2)
-                .flat_map(|r| (0..3).map(move |ch| (r, ch)))
-                .map(|(r, ch)| d_out[r][ch] as f64 * c[r][ch] as f64)
-                .sum::<f64>()
-        };
         let mut encoded = linear;
         let mut slope = Vec::new();
         pixel_curve_forward(SurfaceCurve::Srgb, &mut encoded, &mut slope);
         assert!((encoded[0][2] - linear_to_srgb(0.6)).abs() < 1e-7);
         assert_eq!(encoded[1][2], 1.0);
+        let values = linear.iter().flatten().zip(slope.iter().flatten());
+        for (i, (&x, &k)) in values.enumerate() {
+            let curve = |x: f64| SurfaceCurve::Srgb.eval(x as f32).0 as f64;
+            let fd = central_difference(curve, x as f64, 1e-4);
+            assert_close(k as f64, fd, 2e-3, &format!("dγ/dC of value {i}"));
+        }
+        let d_out = [[0.5, -1.0, 2.0], [1.0, 0.7, -0.3]];
         let mut d = d_out;
         pixel_curve_backward(&slope, &mut d);
-        for r in 0..2 {
-            for ch in 0..3 {
-                let fd = central_difference(
-                    |x| {
-                        let mut c = linear;
-                        c[r][ch] = x as f32;
-                        loss(&c)
-                    },
-                    linear[r][ch] as f64,
-                    1e-4,
-                );
-                assert_close(d[r][ch] as f64, fd, 2e-3, &format!("dL/dC[{r}][{ch}]"));
-            }
+        for ((g, o), k) in d
+            .iter()
+            .flatten()
+            .zip(d_out.iter().flatten())
+            .zip(slope.iter().flatten())
+        {
+            assert_eq!(*g, o * k);
         }
     }
 }
