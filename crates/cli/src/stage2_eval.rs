@@ -76,11 +76,7 @@ pub fn visibility_metrics(
             trained.grid.as_ref(),
             stage,
             inv_s,
-            trained
-                .model
-                .config
-                .colour
-                .volume_space(dataset.colour_space),
+            trained.volume_space(),
             &hits,
             &mut rng,
         );

@@ -39,12 +39,7 @@ impl Stage2Renderer {
             return Ok(None);
         };
         let indirect_linear = config.stage2.indirect_space == IndirectSpace::Linear
-            || trained
-                .model
-                .config
-                .colour
-                .volume_space(trained.dataset.colour_space)
-                == ColourSpace::Linear;
+            || trained.volume_space() == ColourSpace::Linear;
         Ok(Some(Self {
             fields,
             indirect_linear,

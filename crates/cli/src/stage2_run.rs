@@ -111,11 +111,7 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
         &rays,
         stage,
         inv_s,
-        trained
-            .model
-            .config
-            .colour
-            .volume_space(trained.dataset.colour_space),
+        trained.volume_space(),
         trained.meta.seed,
         |done, _| bar.set_position(done as u64),
     );

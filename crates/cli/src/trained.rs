@@ -6,6 +6,7 @@ use anyhow::{Context, Result, bail};
 use neus::occupancy::OccupancyGrid;
 use neus::stage1::Stage1Model;
 use scene::dataset::Dataset;
+use scene::image::ColourSpace;
 
 use crate::dataset_args::DatasetArgs;
 use crate::run_folder::RunFolder;
@@ -27,6 +28,15 @@ pub struct Trained {
 }
 
 impl Trained {
+    /// The space of the stage-1 volume colour's values (what stage 2 marches): linear light with
+    /// `stage1.colour.linear_volume`, else the dataset's.
+    pub fn volume_space(&self) -> ColourSpace {
+        self.model
+            .config
+            .colour
+            .volume_space(self.dataset.colour_space)
+    }
+
     /// Opens `root`, loading the dataset with `overrides` applied over the recorded options.
     pub fn open(root: &Path, overrides: &DatasetArgs) -> Result<Self> {
         let run = RunFolder::open(root)?;
