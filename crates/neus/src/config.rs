@@ -835,24 +835,36 @@ mod tests {
 
     #[test]
     fn the_shipped_example_configs_merge_over_both_presets() {
-        for (name, text, surface) in [
+        // (file, its text, normal-consistency weight, volume direction, linear volume and 2048 rays)
+        for (name, text, consistency, direction, linear) in [
             (
                 "configs/smooth-glossy.toml",
                 include_str!("../../../configs/smooth-glossy.toml"),
+                2.0,
+                VolumeDirection::Both,
                 false,
             ),
             (
                 "configs/glossy-surface.toml",
                 include_str!("../../../configs/glossy-surface.toml"),
+                2.0,
+                VolumeDirection::Both,
+                true,
+            ),
+            (
+                "configs/real-capture.toml",
+                include_str!("../../../configs/real-capture.toml"),
+                0.0,
+                VolumeDirection::View,
                 true,
             ),
         ] {
             for preset in ["fast", "paper"] {
                 let c = Config::from_toml(preset, Some((name, text))).unwrap();
-                assert_eq!(c.stage1.normal_consistency_weight, 2.0, "{name}");
-                assert_eq!(c.stage1.colour.volume_direction, VolumeDirection::Both);
-                assert_eq!(c.stage1.colour.linear_volume, surface, "{name}");
-                assert_eq!(c.stage1.batch_rays == 2048, surface, "{name}");
+                assert_eq!(c.stage1.normal_consistency_weight, consistency, "{name}");
+                assert_eq!(c.stage1.colour.volume_direction, direction, "{name}");
+                assert_eq!(c.stage1.colour.linear_volume, linear, "{name}");
+                assert_eq!(c.stage1.batch_rays == 2048, linear, "{name}");
             }
         }
     }
