@@ -66,6 +66,7 @@ fn sphere_rays() -> SphereRays {
         .run(n0, 4, 16, &origins, &dirs, &t0, &f0, |p, out| {
             out.iter_mut().zip(p).for_each(|(o, &p)| *o = sphere_sdf(p));
         })
+        .0
         .to_vec();
     let n = N_INNER;
     let (mut delta, mut mid) = (vec![0.0; rays * n], vec![0.0; rays * n]);

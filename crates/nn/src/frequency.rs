@@ -51,14 +51,17 @@ impl FrequencyEncoding {
             .for_each(|(out, inp)| {
                 for (o, x) in out.chunks_exact_mut(w).zip(inp.chunks_exact(d)) {
                     o[..d].copy_from_slice(x);
-                    let mut freq = T::ONE;
-                    for k in 0..self.n_freqs {
-                        let base = d * (1 + 2 * k);
-                        for (j, &xj) in x.iter().enumerate() {
-                            o[base + j] = (xj * freq).sin();
-                            o[base + d + j] = (xj * freq).cos();
+                    for (j, &xj) in x.iter().enumerate() {
+                        // One sine and cosine per input, then the double-angle formulas: the library calls were
+                        // most of this function's time, and each doubling only doubles the absolute error (test:
+                        // `doubling_stays_within_the_bound_of_direct_evaluation`).
+                        let (mut sin, mut cos) = (xj.sin(), xj.cos());
+                        for k in 0..self.n_freqs {
+                            let base = d * (1 + 2 * k);
+                            o[base + j] = sin;
+                            o[base + d + j] = cos;
+                            (sin, cos) = ((sin + sin) * cos, (cos - sin) * (cos + sin));
                         }
-                        freq = freq + freq;
                     }
                 }
             });
@@ -103,5 +106,36 @@ impl FrequencyEncoding {
                     }
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn doubling_stays_within_the_bound_of_direct_evaluation() {
+        // Ten frequencies (the largest any preset uses), f32, inputs over the unit cube's range.
+        let enc = FrequencyEncoding::new(1, 10).unwrap();
+        let xs: Vec<f32> = (0..2001).map(|i| -1.0 + i as f32 * 1e-3).collect();
+        let mut out = vec![0.0f32; xs.len() * enc.output_dim()];
+        enc.forward(&xs, &mut out);
+        let mut worst = [0.0f64; 10];
+        for (x, o) in xs.iter().zip(out.chunks_exact(enc.output_dim())) {
+            for (k, w) in worst.iter_mut().enumerate() {
+                let arg = f64::from(*x) * f64::from(1u32 << k);
+                let err = (f64::from(o[1 + 2 * k]) - arg.sin())
+                    .abs()
+                    .max((f64::from(o[2 + 2 * k]) - arg.cos()).abs());
+                *w = w.max(err);
+            }
+        }
+        // Rounding of f32 is 6e-8; after k doublings the error may reach about 2^k times that.
+        for (k, &w) in worst.iter().enumerate() {
+            assert!(
+                w < 3e-7 * f64::from(1u32 << k),
+                "frequency 2^{k}: worst error {w:e}"
+            );
+        }
     }
 }

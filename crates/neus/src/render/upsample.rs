@@ -4,6 +4,8 @@
 //! sampling of the weights that a conservative (min-cos) NeuS alpha gives. [`merge_sorted`] and [`gather_merged`]
 //! merge the new samples in and carry values (the SDF) along; [`HierarchicalSampler`] runs the whole 4-step loop.
 
+use rayon::prelude::*;
+
 use super::composite::TRANSMITTANCE_EPS;
 use super::math::sigmoid;
 use super::sphere::{ROI_RADIUS, sample_points};
@@ -26,8 +28,11 @@ pub fn step_inv_s(step: u32) -> f32 {
     BASE_INV_S * (1u32 << step) as f32
 }
 
+/// Rays per parallel task of [`upsample_step`]: a ray is a few hundred operations, so tasks must hold many.
+const CHUNK_RAYS: usize = 64;
+
 /// One up-sampling step for every ray: from `n` sorted `t` and their `sdf` values to `n_new` new sorted samples
-/// written to `t_new` (`n_new` per ray). `scratch` holds one ray's CDF and needs at least `n` entries.
+/// written to `t_new` (`n_new` per ray). Rays are independent and run on the thread pool.
 #[allow(clippy::too_many_arguments)]
 pub fn upsample_step(
     n: usize,
@@ -37,19 +42,23 @@ pub fn upsample_step(
     t: &[f32],
     sdf: &[f32],
     inv_s: f32,
-    scratch: &mut [f32],
     t_new: &mut [f32],
 ) {
-    let cdf = &mut scratch[..n];
-    for (ray, ((t_ray, f_ray), new_ray)) in t
-        .chunks_exact(n)
-        .zip(sdf.chunks_exact(n))
-        .zip(t_new.chunks_exact_mut(n_new))
+    t_new
+        .par_chunks_mut(CHUNK_RAYS * n_new)
         .enumerate()
-    {
-        section_cdf(origins[ray], dirs[ray], t_ray, f_ray, inv_s, cdf);
-        invert_cdf(t_ray, cdf, new_ray);
-    }
+        .for_each_init(
+            || vec![0.0f32; n],
+            |cdf, (chunk, new_chunk)| {
+                let first = chunk * CHUNK_RAYS;
+                for (r, new_ray) in new_chunk.chunks_exact_mut(n_new).enumerate() {
+                    let ray = first + r;
+                    let (t_ray, f_ray) = (&t[ray * n..(ray + 1) * n], &sdf[ray * n..(ray + 1) * n]);
+                    section_cdf(origins[ray], dirs[ray], t_ray, f_ray, inv_s, cdf);
+                    invert_cdf(t_ray, cdf, new_ray);
+                }
+            },
+        );
 }
 
 /// The normalised CDF over the n − 1 sections of one ray (cdf[0] = 0, cdf[n − 1] = 1).
@@ -181,13 +190,13 @@ pub struct HierarchicalSampler {
     sdf_new: Vec<f32>,
     points: Vec<[f32; 3]>,
     source: Vec<u32>,
-    scratch: Vec<f32>,
 }
 
 impl HierarchicalSampler {
     /// Runs `steps` up-sampling steps of `per_step` new samples each on the `n` sorted samples `t` (with their `sdf`)
-    /// of every ray, at inv_s = 64·2^i, calling `eval_sdf(points, out)` for the new points after every step but the
-    /// last (METHOD.md §1.6). Returns the `n + steps·per_step` sorted t values per ray.
+    /// of every ray, at inv_s = 64·2^i, calling `eval_sdf(points, out)` for the new points after every step
+    /// (METHOD.md §1.6; the reference skips the last step's). Returns the `n + steps·per_step` sorted t values per
+    /// ray and the SDF at each.
     #[allow(clippy::too_many_arguments)]
     pub fn run(
         &mut self,
@@ -199,7 +208,7 @@ impl HierarchicalSampler {
         t: &[f32],
         sdf: &[f32],
         mut eval_sdf: impl FnMut(&[[f32; 3]], &mut [f32]),
-    ) -> &[f32] {
+    ) -> (&[f32], &[f32]) {
         let rays = origins.len();
         let total = n + steps as usize * per_step;
         for buf in [&mut self.t, &mut self.sdf] {
@@ -209,7 +218,6 @@ impl HierarchicalSampler {
         self.sdf_new.resize(rays * per_step, 0.0);
         self.points.resize(rays * per_step, [0.0; 3]);
         self.source.resize(rays * total, 0);
-        self.scratch.resize(total, 0.0);
         // Ping-pong halves of t/sdf: [0, rays·total) and [rays·total, 2·rays·total).
         let half = rays * total;
         self.t[..rays * n].copy_from_slice(t);
@@ -229,7 +237,6 @@ impl HierarchicalSampler {
                 t_cur,
                 f_cur,
                 step_inv_s(step),
-                &mut self.scratch,
                 t_new,
             );
             let next = half - cur;
@@ -249,28 +256,44 @@ impl HierarchicalSampler {
                 &mut dst_t[..rays * merged],
                 source,
             );
-            if step + 1 < steps {
-                sample_points(per_step, origins, dirs, &self.t_new, &mut self.points);
-                eval_sdf(&self.points, &mut self.sdf_new);
-                let (lo, hi) = self.sdf.split_at_mut(half);
-                let (src_f, dst_f) = if cur == 0 {
-                    (&lo[..], &mut hi[..])
-                } else {
-                    (&hi[..], &mut lo[..])
-                };
-                gather_merged(
-                    count,
-                    per_step,
-                    &src_f[..rays * count],
-                    &self.sdf_new,
-                    source,
-                    &mut dst_f[..rays * merged],
-                );
-            }
+            sample_points(per_step, origins, dirs, &self.t_new, &mut self.points);
+            eval_sdf(&self.points, &mut self.sdf_new);
+            let (lo, hi) = self.sdf.split_at_mut(half);
+            let (src_f, dst_f) = if cur == 0 {
+                (&lo[..], &mut hi[..])
+            } else {
+                (&hi[..], &mut lo[..])
+            };
+            gather_merged(
+                count,
+                per_step,
+                &src_f[..rays * count],
+                &self.sdf_new,
+                source,
+                &mut dst_f[..rays * merged],
+            );
             cur = next;
             count = merged;
         }
-        &self.t[cur..cur + rays * count]
+        (
+            &self.t[cur..cur + rays * count],
+            &self.sdf[cur..cur + rays * count],
+        )
+    }
+}
+
+/// The SDF at each section midpoint (see [`crate::render::sphere::sections`]) interpolated from the values at the
+/// samples: the mean of the section's two ends, and the last sample's value for the last section (it lies at the far
+/// end of the chord, where nothing is rendered). This is the value NeuS's own up-sampler gives a section.
+pub fn midpoint_sdf(n: usize, sdf: &[f32], out: &mut [f32]) {
+    for (f_ray, out_ray) in sdf.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
+        for k in 0..n {
+            out_ray[k] = if k + 1 < n {
+                0.5 * (f_ray[k] + f_ray[k + 1])
+            } else {
+                f_ray[k]
+            };
+        }
     }
 }
 
@@ -301,16 +324,24 @@ mod tests {
         let sdf: Vec<f32> = points.iter().map(|&p| sphere_sdf(p)).collect();
         let mut sampler = HierarchicalSampler::default();
         let mut evaluated = 0;
-        let all = sampler
-            .run(n, 4, 16, &origins, &dirs, &t, &sdf, |p, out| {
-                evaluated += 1;
-                for (o, &p) in out.iter_mut().zip(p) {
-                    *o = sphere_sdf(p);
-                }
-            })
-            .to_vec();
-        assert_eq!(evaluated, 3, "SDF evaluated after every step but the last");
+        let (all, all_sdf) = sampler.run(n, 4, 16, &origins, &dirs, &t, &sdf, |p, out| {
+            evaluated += 1;
+            for (o, &p) in out.iter_mut().zip(p) {
+                *o = sphere_sdf(p);
+            }
+        });
+        let (all, all_sdf) = (all.to_vec(), all_sdf.to_vec());
+        assert_eq!(evaluated, 4, "SDF evaluated after every step");
         assert_eq!(all.len(), rays * 128);
+        let mut all_points = vec![[0.0; 3]; rays * 128];
+        sample_points(128, &origins, &dirs, &all, &mut all_points);
+        for (k, (p, f)) in all_points.iter().zip(&all_sdf).enumerate() {
+            assert!(
+                (sphere_sdf(*p) - f).abs() < 1e-5,
+                "sample {k}: carried SDF {f} vs {}",
+                sphere_sdf(*p)
+            );
+        }
         for ray in 0..rays {
             let t_ray = &all[ray * 128..(ray + 1) * 128];
             assert!(
@@ -380,6 +411,27 @@ mod tests {
     }
 
     #[test]
+    fn midpoint_sdf_is_exact_for_a_field_linear_along_the_ray() {
+        let t = [[0.0f32, 0.1, 0.25, 0.3], [1.0, 1.5, 1.6, 2.0]].concat();
+        let f: Vec<f32> = t.iter().map(|&t| 0.4 - 0.8 * t).collect();
+        let (mut delta, mut mid) = ([0.0; 8], [0.0; 8]);
+        crate::render::sphere::sections(4, &t, 0.05, &mut delta, &mut mid);
+        let mut f_mid = [0.0; 8];
+        midpoint_sdf(4, &f, &mut f_mid);
+        for k in [0, 1, 2, 4, 5, 6] {
+            assert!(
+                (f_mid[k] - (0.4 - 0.8 * mid[k])).abs() < 1e-6,
+                "section {k}"
+            );
+        }
+        assert_eq!(
+            (f_mid[3], f_mid[7]),
+            (f[3], f[7]),
+            "last sections take the last value"
+        );
+    }
+
+    #[test]
     fn merge_keeps_order_and_gather_follows_it() {
         let (a, b) = ([0.0, 1.0, 3.0], [0.5, 3.0]);
         let (mut m, mut s) = ([0.0; 5], [0u32; 5]);
@@ -407,7 +459,6 @@ mod tests {
             &t,
             &sdf,
             64.0,
-            &mut [0.0; 9],
             &mut out,
         );
         for (j, &x) in out.iter().enumerate() {

@@ -2,11 +2,14 @@
 //! rendering (forward), and the matching backward.
 //!
 //! Sampling (METHOD.md §1.6, plus empty-space skipping): uniform samples over the unit-sphere chord, NeuS
-//! up-sampling near the surface, then the SDF (forward only) at every section midpoint. Samples in cells the
-//! occupancy grid marks empty take the grid's stored SDF instead of a network evaluation.
+//! up-sampling near the surface, with the SDF (forward only) at every sample point, the last up-sampling step's
+//! included. Samples in cells the occupancy grid marks empty take the grid's stored SDF instead of a network
+//! evaluation. The SDF at a section midpoint, where the fields are evaluated, is first estimated as the mean of the
+//! section's two ends (the up-sampler's own estimate): the reference queries the network at every midpoint, and
+//! those queries were a third of a step's forward-only ones.
 //!
-//! Selective evaluation, the rule: from the forward-only SDF a conservative NeuS alpha (section slope, as in the
-//! up-sampler) gives each sample an estimated weight. A sample gets the full evaluation — finite-difference normal,
+//! Selective evaluation, the rule: from the estimated midpoint SDF a conservative NeuS alpha (section slope, as in
+//! the up-sampler) gives each sample an estimated weight. A sample gets the full evaluation — finite-difference normal,
 //! colour heads, exact alpha, backward — when its estimated weight is at least `weight_threshold`, and always when
 //! it is one of the two samples bracketing the first sign change (the surface branch needs both). Other samples keep
 //! their estimated alpha as a constant and contribute no colour: their weight is below the threshold by
@@ -36,7 +39,7 @@ use crate::render::srgb::{
     SurfaceCurve, display_srgb, surface_colour_backward, surface_colour_forward,
 };
 use crate::render::surface::{surface_blend_backward, surface_blend_forward};
-use crate::render::upsample::HierarchicalSampler;
+use crate::render::upsample::{HierarchicalSampler, midpoint_sdf};
 use crate::stencil::{stencil_backward, stencil_forward, stencil_points};
 
 /// The conservative slope bound of the estimated alpha (the up-sampler's clip, METHOD.md §1.6).
@@ -177,9 +180,13 @@ fn refill<T: Copy>(v: &mut Vec<T>, len: usize, value: T) {
     v.resize(len, value);
 }
 
+/// Points per parallel task of the occupancy lookups: each is a multiply and a (likely uncached) load.
+const CHUNK_POINTS: usize = 1024;
+
 /// SDF evaluation that answers from the occupancy grid in empty space and asks the network elsewhere.
 #[derive(Default)]
 struct SkipEvaluator {
+    needs_network: Vec<bool>,
     index: Vec<usize>,
     points: Vec<f32>,
     values: Vec<f32>,
@@ -194,15 +201,27 @@ impl SkipEvaluator {
         points: &[[f32; 3]],
         out: &mut [f32],
     ) {
+        // The lookups on the pool (they were a fifth of the main thread's serial work), the gather serially.
+        refill(&mut self.needs_network, points.len(), true);
+        if let Some(grid) = grid {
+            out.par_chunks_mut(CHUNK_POINTS)
+                .zip(self.needs_network.par_chunks_mut(CHUNK_POINTS))
+                .zip(points.par_chunks(CHUNK_POINTS))
+                .for_each(|((out, needs), points)| {
+                    for ((o, need), p) in out.iter_mut().zip(needs).zip(points) {
+                        if let Some(v) = grid.empty_space_sdf(*p) {
+                            *o = v;
+                            *need = false;
+                        }
+                    }
+                });
+        }
         self.index.clear();
         self.points.clear();
         for (i, p) in points.iter().enumerate() {
-            match grid.and_then(|g| g.empty_space_sdf(*p)) {
-                Some(v) => out[i] = v,
-                None => {
-                    self.index.push(i);
-                    self.points.extend_from_slice(p);
-                }
+            if self.needs_network[i] {
+                self.index.push(i);
+                self.points.extend_from_slice(p);
             }
         }
         if self.index.is_empty() {
@@ -247,7 +266,7 @@ impl Tracer {
         self.skip
             .eval(model, grid, &self.points, &mut self.f_coarse);
         let skip = &mut self.skip;
-        let t = self.sampler.run(
+        let (t, f) = self.sampler.run(
             nc,
             sampler_config.upsample_steps,
             sampler_config.samples_per_step,
@@ -260,6 +279,8 @@ impl Tracer {
         let n = nc + sampler_config.upsample_steps as usize * sampler_config.samples_per_step;
         self.t.clear();
         self.t.extend_from_slice(t);
+        self.f_mid.resize(rays * n, 0.0);
+        midpoint_sdf(n, f, &mut self.f_mid);
         self.n = n;
         self.rays = rays;
         self.options = Some(options);
@@ -274,9 +295,6 @@ impl Tracer {
         );
         self.mid_points.resize(rays * n, [0.0; 3]);
         sample_points(n, origins, dirs, &self.mid, &mut self.mid_points);
-        self.f_mid.resize(rays * n, 0.0);
-        self.skip
-            .eval(model, grid, &self.mid_points, &mut self.f_mid);
         self.inside.clear();
         self.inside.extend(
             self.mid_points
@@ -289,34 +307,37 @@ impl Tracer {
         self.render(rays, n, options);
     }
 
-    /// The estimated alpha of every sample from the forward-only SDF (see the module docs).
+    /// The estimated alpha of every sample from the estimated midpoint SDF (see the module docs).
     fn estimate_alpha(&mut self, inv_s: f32) {
         let n = self.n;
         self.alpha.resize(self.rays * n, 0.0);
-        for ray in 0..self.rays {
-            let (f, mid, delta) = (
-                &self.f_mid[ray * n..(ray + 1) * n],
-                &self.mid[ray * n..(ray + 1) * n],
-                &self.delta[ray * n..(ray + 1) * n],
-            );
-            let alpha = &mut self.alpha[ray * n..(ray + 1) * n];
-            for k in 0..n {
-                let (a, b) = if k + 1 < n {
-                    (k, k + 1)
-                } else {
-                    (k.saturating_sub(1), k)
-                };
-                let slope = if b > a {
-                    ((f[b] - f[a]) / (mid[b] - mid[a]).max(1e-6)).clamp(SLOPE_MIN, 0.0)
-                } else {
-                    0.0
-                };
-                let prev = f[k] - slope * delta[k] * 0.5;
-                let next = f[k] + slope * delta[k] * 0.5;
-                let (cp, cn) = (sigmoid(prev * inv_s), sigmoid(next * inv_s));
-                alpha[k] = ((cp - cn + ALPHA_EPS) / (cp + ALPHA_EPS)).clamp(0.0, 1.0);
-            }
-        }
+        let (f_mid, mid, delta) = (&self.f_mid, &self.mid, &self.delta);
+        self.alpha
+            .par_chunks_mut(n)
+            .enumerate()
+            .for_each(|(ray, alpha)| {
+                let (f, mid, delta) = (
+                    &f_mid[ray * n..(ray + 1) * n],
+                    &mid[ray * n..(ray + 1) * n],
+                    &delta[ray * n..(ray + 1) * n],
+                );
+                for k in 0..n {
+                    let (a, b) = if k + 1 < n {
+                        (k, k + 1)
+                    } else {
+                        (k.saturating_sub(1), k)
+                    };
+                    let slope = if b > a {
+                        ((f[b] - f[a]) / (mid[b] - mid[a]).max(1e-6)).clamp(SLOPE_MIN, 0.0)
+                    } else {
+                        0.0
+                    };
+                    let prev = f[k] - slope * delta[k] * 0.5;
+                    let next = f[k] + slope * delta[k] * 0.5;
+                    let (cp, cn) = (sigmoid(prev * inv_s), sigmoid(next * inv_s));
+                    alpha[k] = ((cp - cn + ALPHA_EPS) / (cp + ALPHA_EPS)).clamp(0.0, 1.0);
+                }
+            });
         self.trans.resize(self.rays * n, 0.0);
         self.weights.resize(self.rays * n, 0.0);
         weights_forward(n, &self.alpha, &mut self.trans, &mut self.weights);

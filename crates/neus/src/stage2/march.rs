@@ -99,8 +99,7 @@ fn paper_march<P: SdfProbe + ?Sized>(
     let mut f = vec![0.0; rays * n];
     probe.sdf(&points, &mut f);
     let mut t_new = vec![0.0; rays * m];
-    let mut scratch = vec![0.0; n];
-    upsample_step(n, m, starts, dirs, &t, &f, inv_s, &mut scratch, &mut t_new);
+    upsample_step(n, m, starts, dirs, &t, &f, inv_s, &mut t_new);
     let (mut delta, mut mid) = (vec![0.0; rays * m], vec![0.0; rays * m]);
     sections(m, &t_new, config.last_section, &mut delta, &mut mid);
     let samples = evaluate_samples(probe, starts, dirs, m, &mid, &delta, inv_s);
