@@ -153,6 +153,17 @@ pub struct ColourConfig {
     /// ray is partly opaque: at a silhouette half covered, compositing sRGB values needs ~0.73 opacity for the
     /// recorded colour, so the fitted surface grows outward.
     pub linear_volume: bool,
+    /// Levels of the colour heads' own hash grid of x, whose features join z in every head's input (0: none, the
+    /// paper and NeuS: the colour sees the position only through x and the SDF's features).
+    pub hash_levels: usize,
+    /// Features per level of that grid.
+    pub hash_features: usize,
+    /// log2 of its largest table size per level.
+    pub hash_log2_table: u32,
+    /// Its coarsest resolution.
+    pub hash_base_resolution: u32,
+    /// Its finest resolution.
+    pub hash_finest_resolution: u32,
 }
 
 impl ColourConfig {

@@ -7,8 +7,16 @@
 //!
 //! g is the raw (unnormalised) SDF gradient, z the SDF feature vector, d the ray direction and ω_r the reflection
 //! of −d about n̂ = g/|g|. Gradients flow back to g (so to the SDF through the finite-difference stencil) and to z.
+//!
+//! Optionally (`hash_levels` > 0) the heads have a hash grid of their own, and its features of x extend z in every
+//! head's input: z ← [z, grid(x)]. Texture then need not pass through the SDF network, whose features are shaped
+//! by the eikonal term and the finite-difference normals as well; the grid is evaluated once per sample (the SDF's
+//! is evaluated on four stencil points), so it adds little to a step.
 
-use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
+use nn::{
+    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
+    MlpInit, MlpWorkspace, Parameter, RowLayout,
+};
 use rand::Rng;
 
 use super::reflect::{reflect_backward, reflect_forward};
@@ -22,10 +30,24 @@ pub struct ColourHeads {
     volume: Mlp,
     diffuse: Mlp,
     specular: Mlp,
+    /// Width of the SDF's feature vector z.
+    sdf_feature_dim: usize,
+    /// Width of the heads' feature input: z, then the colour grid's features.
     feature_dim: usize,
     volume_direction: VolumeDirection,
     params: [usize; 3],
+    grid: Option<ColourGrid>,
 }
+
+/// The heads' own hash grid of x and where its table is.
+#[derive(Clone, Debug)]
+struct ColourGrid {
+    grid: HashGrid,
+    param: usize,
+}
+
+/// The colour grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube (as the SDF's does).
+const GRID_BOUND: f32 = 1.0;
 
 /// Outputs for a batch of points (row-major).
 #[derive(Debug, Default)]
@@ -53,6 +75,12 @@ pub struct HeadWorkspace {
     /// ∂L/∂γ(ω_r), summed over the heads that see it.
     d_enc_r: Vec<f32>,
     d_dir: Vec<f32>,
+    /// [z, grid(x)] rows (with a colour grid).
+    z_ext: Vec<f32>,
+    /// ∂L/∂[z, grid(x)] (with a colour grid).
+    d_z_ext: Vec<f32>,
+    grid_ws: HashGridWorkspace<f32>,
+    x: Vec<f32>,
     vol_ws: MlpWorkspace<f32>,
     diff_ws: MlpWorkspace<f32>,
     spec_ws: MlpWorkspace<f32>,
@@ -60,17 +88,33 @@ pub struct HeadWorkspace {
 }
 
 impl ColourHeads {
-    /// Builds the heads for features of width `feature_dim` and appends their parameters to `params`.
+    /// Builds the heads for SDF features of width `sdf_feature_dim` and appends their parameters to `params` (the
+    /// colour grid's table, if any, last, at rate `grid_lr`).
     pub fn new(
         config: &ColourConfig,
-        feature_dim: usize,
+        sdf_feature_dim: usize,
         weight_norm_volume: bool,
         lr: f32,
+        grid_lr: f32,
         params: &mut Vec<Parameter>,
         rng: &mut impl Rng,
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.colour: {e}"));
         let encoding = FrequencyEncoding::new(3, config.direction_levels).map_err(nn_err)?;
+        let grid = (config.hash_levels > 0)
+            .then(|| {
+                HashGrid::new(HashGridConfig::from_resolutions(
+                    config.hash_levels,
+                    config.hash_features,
+                    config.hash_log2_table,
+                    config.hash_base_resolution,
+                    config.hash_finest_resolution,
+                    GRID_BOUND,
+                ))
+            })
+            .transpose()
+            .map_err(nn_err)?;
+        let feature_dim = sdf_feature_dim + grid.as_ref().map_or(0, HashGrid::output_dim);
         let e = encoding.output_dim();
         let make = |input: usize, output: usize, weight_norm: bool| {
             let mut widths = vec![config.hidden_width; config.hidden_layers];
@@ -105,15 +149,127 @@ impl ColourHeads {
             params.push(Parameter::dense(name, weights, mlp.tensor_views(), lr));
             indices[slot] = params.len() - 1;
         }
+        let grid = grid.map(|grid| {
+            params.push(Parameter::sparse_rows(
+                "colour.grid",
+                grid.init_table(rng),
+                grid.tensor_views(),
+                grid_lr,
+                config.hash_features,
+            ));
+            ColourGrid {
+                grid,
+                param: params.len() - 1,
+            }
+        });
         Ok(Self {
             encoding,
             volume,
             diffuse,
             specular,
+            sdf_feature_dim,
             feature_dim,
             volume_direction: config.volume_direction,
             params: indices,
+            grid,
         })
+    }
+
+    /// Where the colour grid's features sit in the [z, grid(x)] rows.
+    fn grid_columns(&self) -> RowLayout {
+        RowLayout {
+            stride: self.feature_dim,
+            offset: self.sdf_feature_dim,
+        }
+    }
+
+    /// Evaluates the heads at `n` points with positions `x`, ray directions `d`, SDF gradients `g` (all `n × 3`)
+    /// and SDF features `z` (`n × sdf_feature_dim`). With `surface` false only the volume colour is computed.
+    #[allow(clippy::too_many_arguments)]
+    pub fn forward(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        d: &[f32],
+        g: &[f32],
+        z: &[f32],
+        surface: bool,
+        out: &mut HeadOutputs,
+        ws: &mut HeadWorkspace,
+    ) {
+        let Some(colour_grid) = &self.grid else {
+            self.forward_rows(params, x, d, g, z, surface, out, ws);
+            return;
+        };
+        let (f, fe) = (self.sdf_feature_dim, self.feature_dim);
+        let mut z_ext = std::mem::take(&mut ws.z_ext);
+        z_ext.resize(x.len() / 3 * fe, 0.0);
+        colour_grid.grid.forward_into_rows(
+            &params[colour_grid.param].data,
+            x,
+            &mut z_ext,
+            self.grid_columns(),
+            &mut ws.grid_ws,
+        );
+        for (row, zi) in z_ext.chunks_exact_mut(fe).zip(z.chunks_exact(f)) {
+            row[..f].copy_from_slice(zi);
+        }
+        // The grid's backward needs the positions again.
+        ws.x.clear();
+        ws.x.extend_from_slice(x);
+        self.forward_rows(params, x, d, g, &z_ext, surface, out, ws);
+        ws.z_ext = z_ext;
+    }
+
+    /// Back-propagates output gradients through the last [`Self::forward`], accumulating parameter gradients (the
+    /// colour grid's included) and adding ∂L/∂g into `d_g` (`n × 3`) and ∂L/∂z into `d_z` (`n × sdf_feature_dim`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn backward(
+        &self,
+        params: &mut [Parameter],
+        d: &[f32],
+        g: &[f32],
+        d_volume: &[f32],
+        d_diffuse: &[f32],
+        d_specular: &[f32],
+        d_g: &mut [f32],
+        d_z: &mut [f32],
+        ws: &mut HeadWorkspace,
+    ) {
+        let Some(colour_grid) = &self.grid else {
+            self.backward_rows(params, d, g, d_volume, d_diffuse, d_specular, d_g, d_z, ws);
+            return;
+        };
+        let (f, fe) = (self.sdf_feature_dim, self.feature_dim);
+        let mut d_z_ext = std::mem::take(&mut ws.d_z_ext);
+        d_z_ext.clear();
+        d_z_ext.resize(d.len() / 3 * fe, 0.0);
+        self.backward_rows(
+            params,
+            d,
+            g,
+            d_volume,
+            d_diffuse,
+            d_specular,
+            d_g,
+            &mut d_z_ext,
+            ws,
+        );
+        for (dz, row) in d_z.chunks_exact_mut(f).zip(d_z_ext.chunks_exact(fe)) {
+            add(dz, &row[..f]);
+        }
+        let table = params[colour_grid.param].split();
+        colour_grid.grid.backward_from_rows(
+            table.data,
+            &ws.x,
+            &d_z_ext,
+            self.grid_columns(),
+            table.grad,
+            table.touched,
+            None,
+            &mut ws.grid_ws,
+        );
+        ws.d_z_ext = d_z_ext;
     }
 
     /// Where c_vol's row [x, γ(d)?, γ(ω_r)?, g, z] holds γ(d) and γ(ω_r) (`None`: not fed), and the width of
@@ -130,10 +286,9 @@ impl ColourHeads {
         )
     }
 
-    /// Evaluates the heads at `n` points with positions `x`, ray directions `d`, SDF gradients `g` (all `n × 3`)
-    /// and features `z` (`n × feature_dim`). With `surface` false only the volume colour is computed.
+    /// [`Self::forward`] with the heads' feature rows `z` (`n × feature_dim`) already assembled.
     #[allow(clippy::too_many_arguments)]
-    pub fn forward(
+    fn forward_rows(
         &self,
         params: &[Parameter],
         x: &[f32],
@@ -216,10 +371,9 @@ impl ColourHeads {
         );
     }
 
-    /// Back-propagates output gradients through the last [`Self::forward`], accumulating parameter gradients and
-    /// adding ∂L/∂g into `d_g` (`n × 3`) and ∂L/∂z into `d_z` (`n × feature_dim`).
+    /// [`Self::backward`] into the gradient of the assembled feature rows, `d_z` (`n × feature_dim`).
     #[allow(clippy::too_many_arguments)]
-    pub fn backward(
+    fn backward_rows(
         &self,
         params: &mut [Parameter],
         d: &[f32],
@@ -364,12 +518,32 @@ mod tests {
         check_gradients(VolumeDirection::Both, false);
     }
 
+    #[test]
+    fn with_a_colour_grid_gradients_to_g_z_and_its_table_match_finite_differences() {
+        check_gradients_with(VolumeDirection::View, true, 3);
+        check_gradients_with(VolumeDirection::View, false, 3);
+    }
+
     fn check_gradients(volume_direction: VolumeDirection, surface: bool) {
+        check_gradients_with(volume_direction, surface, 0);
+    }
+
+    fn check_gradients_with(volume_direction: VolumeDirection, surface: bool, grid_levels: usize) {
         let mut config = Config::preset("fast").unwrap().stage1.colour;
         config.volume_direction = volume_direction;
+        // A small grid with hashed levels: 2^6 rows per level < 17³ vertices.
+        (config.hash_levels, config.hash_log2_table) = (grid_levels, 6);
+        (config.hash_base_resolution, config.hash_finest_resolution) = (4, 16);
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
-        let heads = ColourHeads::new(&config, 4, false, 1e-3, &mut params, &mut rng).unwrap();
+        let heads = ColourHeads::new(&config, 4, false, 1e-3, 1e-2, &mut params, &mut rng).unwrap();
+        if let Some(colour_grid) = &heads.grid {
+            // Away from the tiny initial values, so the grid's features matter to the heads.
+            let table = &mut params[colour_grid.param].data;
+            for (i, v) in table.iter_mut().enumerate() {
+                *v = 0.5 * ((i * 37 % 11) as f32 / 11.0 - 0.5);
+            }
+        }
         let n = 3;
         let x: Vec<f32> = (0..3 * n).map(|i| 0.1 * i as f32 - 0.3).collect();
         let d: Vec<f32> = [0.0f32, 0.0, -1.0, 0.6, 0.0, -0.8, 0.0, 0.6, 0.8].to_vec();
@@ -380,10 +554,10 @@ mod tests {
         let wv: Vec<f32> = (0..3 * n).map(|i| 1.0 - 0.3 * (i % 4) as f32).collect();
         let wd: Vec<f32> = (0..3 * n).map(|i| 0.5 - 0.2 * (i % 3) as f32).collect();
         let ws_: Vec<f32> = (0..n).map(|i| 0.8 - 0.5 * i as f32).collect();
-        let loss = |g: &[f32], z: &[f32]| {
+        let loss_with = |params: &[Parameter], g: &[f32], z: &[f32]| {
             let mut out = HeadOutputs::default();
             heads.forward(
-                &params,
+                params,
                 &x,
                 &d,
                 g,
@@ -405,6 +579,7 @@ mod tests {
             };
             dot(&out.volume, &wv) + surface_terms
         };
+        let loss = |g: &[f32], z: &[f32]| loss_with(&params, g, z);
         let mut ws = HeadWorkspace::default();
         let mut out = HeadOutputs::default();
         heads.forward(&params, &x, &d, &g, &z, surface, &mut out, &mut ws);
@@ -434,6 +609,33 @@ mod tests {
                 (numeric - d_z[i] as f64).abs() < 5e-3 * (1.0 + numeric.abs()),
                 "z[{i}]: {numeric} vs {}",
                 d_z[i]
+            );
+        }
+        let Some(colour_grid) = &heads.grid else {
+            return;
+        };
+        let table_grad = &grads[colour_grid.param].grad;
+        let touched: Vec<usize> = (0..table_grad.len())
+            .filter(|&i| table_grad[i] != 0.0)
+            .collect();
+        assert!(
+            touched.len() >= 8 * grid_levels,
+            "the grid receives gradient at every level: {} entries",
+            touched.len()
+        );
+        let original = params.clone();
+        for &i in touched.iter().step_by(5) {
+            let mut shifted = |s: f32| {
+                params[colour_grid.param].data[i] = original[colour_grid.param].data[i] + s;
+                let value = loss_with(&params, &g, &z);
+                params[colour_grid.param].data[i] = original[colour_grid.param].data[i];
+                value
+            };
+            let numeric = (shifted(h) - shifted(-h)) / (2.0 * h as f64);
+            assert!(
+                (numeric - table_grad[i] as f64).abs() < 5e-3 * (1.0 + numeric.abs()),
+                "table[{i}]: {numeric} vs {}",
+                table_grad[i]
             );
         }
     }

@@ -65,6 +65,7 @@ impl Stage1Model {
             config.sdf.feature_dim,
             config.sdf.weight_norm,
             learning_rate,
+            grid_learning_rate,
             &mut params,
             &mut rng,
         )?;
