@@ -5,8 +5,8 @@
 //! up-sampling near the surface, with the SDF (forward only) at every sample point, the last up-sampling step's
 //! included. Samples in cells the occupancy grid marks empty take the grid's stored SDF instead of a network
 //! evaluation. The SDF at a section midpoint, where the fields are evaluated, is first estimated as the mean of the
-//! section's two ends (the up-sampler's own estimate): the reference queries the network at every midpoint, and
-//! those queries were a third of a step's forward-only ones.
+//! section's two ends (the up-sampler's own estimate), where the reference queries the network at every midpoint:
+//! 16 queries per ray instead of up to 96 (docs/PERF.md, "A hash grid for the colour heads; a cheaper sampler").
 //!
 //! Selective evaluation, the rule: from the estimated midpoint SDF a conservative NeuS alpha (section slope, as in
 //! the up-sampler) gives each sample an estimated weight. A sample gets the full evaluation — finite-difference normal,
