@@ -846,14 +846,15 @@ mod tests {
 
     #[test]
     fn the_shipped_example_configs_merge_over_both_presets() {
-        // (file, its text, normal-consistency weight, volume direction, linear volume and 2048 rays)
-        for (name, text, consistency, direction, linear) in [
+        // (file, its text, normal-consistency weight, volume direction, linear volume, rays a step)
+        for (name, text, consistency, direction, linear, rays) in [
             (
                 "configs/smooth-glossy.toml",
                 include_str!("../../../configs/smooth-glossy.toml"),
                 2.0,
                 VolumeDirection::Both,
                 false,
+                512,
             ),
             (
                 "configs/glossy-surface.toml",
@@ -861,6 +862,7 @@ mod tests {
                 2.0,
                 VolumeDirection::Both,
                 true,
+                2048,
             ),
             (
                 "configs/real-capture.toml",
@@ -868,6 +870,15 @@ mod tests {
                 0.0,
                 VolumeDirection::View,
                 true,
+                1024,
+            ),
+            (
+                "configs/real-capture-unmasked.toml",
+                include_str!("../../../configs/real-capture-unmasked.toml"),
+                0.0,
+                VolumeDirection::View,
+                true,
+                2048,
             ),
         ] {
             for preset in ["fast", "paper"] {
@@ -875,7 +886,7 @@ mod tests {
                 assert_eq!(c.stage1.normal_consistency_weight, consistency, "{name}");
                 assert_eq!(c.stage1.colour.volume_direction, direction, "{name}");
                 assert_eq!(c.stage1.colour.linear_volume, linear, "{name}");
-                assert_eq!(c.stage1.batch_rays == 2048, linear, "{name}");
+                assert_eq!(c.stage1.batch_rays, rays, "{name}");
             }
         }
     }
