@@ -55,6 +55,11 @@ pub struct Stage1Config {
     pub eikonal_weight: f64,
     /// Weight of the mask BCE loss (used only when training with masks).
     pub mask_weight: f64,
+    /// With masks, what a partly covered pixel sees behind the object: off, nothing (NeuS: the pixel is Σ wᵢcᵢ,
+    /// over black); on, one learned colour b for the whole capture, C = Σ wᵢcᵢ + (1 − O)·b, for captures whose
+    /// backdrop shows through the silhouette pixels the masks keep (DTU's white table). Renders of such a run are
+    /// over b. Ignored without masks, where the background field plays this part.
+    pub learned_backdrop: bool,
     /// Initial value of the variance parameter v (inv_s = exp(10 v)).
     pub variance_init: f32,
     /// Extra uniform points in the unit sphere per step that get the eikonal loss (keeps unseen space regular).

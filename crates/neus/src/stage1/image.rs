@@ -77,16 +77,13 @@ pub fn render_image(
         let out = &tracer.out;
         let first = image.colour.len();
         image.colour.extend_from_slice(&out.colour);
-        if let Some(background) = &model.background {
-            background_colour.resize(origins.len(), [0.0; 3]);
-            background.forward(
-                &model.params,
-                &origins,
-                &dirs,
-                None,
-                &mut background_colour,
-                &mut background_ws,
-            );
+        if model.behind_object(
+            &origins,
+            &dirs,
+            None,
+            &mut background_colour,
+            &mut background_ws,
+        ) {
             composite_background(&mut image.colour[first..], &out.opacity, &background_colour);
         }
         if model.encodes_pixels(options.curve) {

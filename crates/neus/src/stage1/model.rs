@@ -21,6 +21,8 @@ pub struct Stage1Model {
     pub heads: ColourHeads,
     /// What lies outside the unit sphere, for runs trained without masks (`None` with masks).
     pub background: Option<BackgroundField>,
+    /// The learned backdrop colour's parameter (`stage1.learned_backdrop`, runs with masks only).
+    backdrop: Option<usize>,
     /// All trainable values, in a fixed order (the checkpoint and optimiser order).
     pub params: Vec<Parameter>,
     variance: usize,
@@ -85,6 +87,21 @@ impl Stage1Model {
             },
         ));
         let variance = params.len() - 1;
+        let backdrop = (config.learned_backdrop && !background).then(|| {
+            let view = TensorView {
+                name: "rgb".into(),
+                shape: vec![3],
+                offset: 0,
+            };
+            // Logits of b: 0 starts it at mid-grey.
+            params.push(Parameter::dense(
+                "backdrop",
+                vec![0.0; 3],
+                vec![view],
+                learning_rate,
+            ));
+            params.len() - 1
+        });
         let background = if background {
             Some(BackgroundField::new(
                 &config.background,
@@ -101,6 +118,7 @@ impl Stage1Model {
             sdf,
             heads,
             background,
+            backdrop,
             params,
             variance,
         };
@@ -144,6 +162,47 @@ impl Stage1Model {
     /// (`stage1.colour.linear_volume`) and the data sRGB.
     pub fn encodes_pixels(&self, curve: SurfaceCurve) -> bool {
         self.config.colour.linear_volume && curve == SurfaceCurve::Srgb
+    }
+
+    /// The learned backdrop colour b = sigmoid(θ), in the volume colour's space (`None` when the run has none).
+    pub fn backdrop_colour(&self) -> Option<[f32; 3]> {
+        self.backdrop.map(|i| {
+            std::array::from_fn(|ch| crate::render::math::sigmoid(self.params[i].data[ch]))
+        })
+    }
+
+    /// Adds ∂L/∂θ of the backdrop to its gradient, from ∂L/∂b of every ray that saw it: Σ_rays ∂L/∂b · b(1 − b).
+    pub fn add_backdrop_grad(&mut self, d_backdrop: &[[f32; 3]]) {
+        let (Some(index), Some(b)) = (self.backdrop, self.backdrop_colour()) else {
+            return;
+        };
+        for ch in 0..3 {
+            let sum: f64 = d_backdrop.iter().map(|d| f64::from(d[ch])).sum();
+            self.params[index].grad[ch] += (sum * f64::from(b[ch] * (1.0 - b[ch]))) as f32;
+        }
+    }
+
+    /// The per-ray colour behind the object for rays `origins`/`dirs` (`None`: black): the background field's,
+    /// or the learned backdrop's.
+    pub fn behind_object(
+        &self,
+        origins: &[[f32; 3]],
+        dirs: &[[f32; 3]],
+        jitter: Option<&[f32]>,
+        out: &mut Vec<[f32; 3]>,
+        ws: &mut crate::field::BackgroundWorkspace,
+    ) -> bool {
+        out.clear();
+        out.resize(origins.len(), [0.0; 3]);
+        if let Some(background) = &self.background {
+            background.forward(&self.params, origins, dirs, jitter, out, ws);
+            true
+        } else if let Some(b) = self.backdrop_colour() {
+            out.fill(b);
+            true
+        } else {
+            false
+        }
     }
 
     /// inv_s = exp(10 v) (clipped) and its derivative with respect to v.

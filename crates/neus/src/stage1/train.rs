@@ -219,19 +219,23 @@ impl Trainer {
         let rays = batch.origins.len();
         self.colour.clear();
         self.colour.extend_from_slice(&out.colour);
-        if let Some(background) = &self.model.background {
-            let jitter: Vec<f32> = (0..rays * background.samples())
-                .map(|_| rng.random::<f32>())
-                .collect();
-            self.background_colour.resize(rays, [0.0; 3]);
-            background.forward(
-                &self.model.params,
-                &batch.origins,
-                &batch.dirs,
-                Some(&jitter),
-                &mut self.background_colour,
-                &mut self.background_ws,
-            );
+        let jitter: Vec<f32> = self
+            .model
+            .background
+            .as_ref()
+            .map_or_else(Vec::new, |background| {
+                (0..rays * background.samples())
+                    .map(|_| rng.random::<f32>())
+                    .collect()
+            });
+        let behind = self.model.behind_object(
+            &batch.origins,
+            &batch.dirs,
+            Some(&jitter),
+            &mut self.background_colour,
+            &mut self.background_ws,
+        );
+        if behind {
             composite_background(&mut self.colour, &out.opacity, &self.background_colour);
         }
         let encodes_pixels = self.model.encodes_pixels(options.curve);
@@ -304,7 +308,7 @@ impl Trainer {
         let mut d_extra_value = vec![0.0f32; config.eikonal_random_points];
         d_extra_value.extend(boundary_loss_backward(boundary_values, boundary_weight));
         let psnr = batch_psnr(colour, &batch.targets, &batch.mask);
-        let d_background = self.model.background.as_ref().map(|_| {
+        let d_background = behind.then(|| {
             composite_background_backward(
                 &out.opacity,
                 &self.background_colour,
@@ -324,12 +328,16 @@ impl Trainer {
                 normal_consistency: config.normal_consistency_weight,
             },
         );
-        if let (Some(background), Some(d_background)) = (&self.model.background, d_background) {
-            background.backward(
-                &mut self.model.params,
-                &d_background,
-                &mut self.background_ws,
-            );
+        if let Some(d_background) = d_background {
+            if let Some(background) = &self.model.background {
+                background.backward(
+                    &mut self.model.params,
+                    &d_background,
+                    &mut self.background_ws,
+                );
+            } else {
+                self.model.add_backdrop_grad(&d_background);
+            }
         }
         let lr_factor = self.adam.lr_factor();
         self.adam
@@ -476,6 +484,71 @@ mod tests {
             );
         }
         assert_eq!(boundary_loss(&[]), 0.0);
+    }
+
+    #[test]
+    fn the_learned_backdrop_gradient_matches_finite_differences() {
+        let mut config = crate::config::Config::preset("fast").unwrap().stage1;
+        (config.sdf.hash_log2_table, config.learned_backdrop) = (10, true);
+        let mut model = Stage1Model::new(&config, 0).unwrap();
+        let index = model
+            .params
+            .iter()
+            .position(|p| p.name == "backdrop")
+            .unwrap();
+        model.params[index].data.copy_from_slice(&[0.4, -1.2, 2.0]);
+        // Two rays, one half covered and one nearly opaque; L = Σ (C − target)².
+        let (opacity, object) = ([0.5f32, 0.9], [[0.2f32, 0.1, 0.3], [0.6, 0.5, 0.05]]);
+        let target = [[0.7f32, 0.2, 0.9], [0.6, 0.45, 0.1]];
+        let loss = |model: &Stage1Model| {
+            let mut c = object;
+            composite_background(&mut c, &opacity, &[model.backdrop_colour().unwrap(); 2]);
+            let (c, t) = (c.as_flattened(), target.as_flattened());
+            c.iter()
+                .zip(t)
+                .map(|(a, b)| f64::from(a - b).powi(2))
+                .sum::<f64>()
+        };
+        let mut c = object;
+        let behind = [model.backdrop_colour().unwrap(); 2];
+        composite_background(&mut c, &opacity, &behind);
+        let d_colour: Vec<[f32; 3]> = c
+            .iter()
+            .zip(&target)
+            .map(|(c, t)| [0, 1, 2].map(|i| 2.0 * (c[i] - t[i])))
+            .collect();
+        let mut d_opacity = [0.0f32; 2];
+        let d_backdrop =
+            composite_background_backward(&opacity, &behind, &d_colour, &mut d_opacity);
+        model.add_backdrop_grad(&d_backdrop);
+        let analytic = model.params[index].grad.clone();
+        let h = 1e-3;
+        for (ch, &grad) in analytic.iter().enumerate() {
+            let mut probe = model.clone();
+            probe.params[index].data[ch] += h;
+            let up = loss(&probe);
+            probe.params[index].data[ch] -= 2.0 * h;
+            let numeric = (up - loss(&probe)) / (2.0 * f64::from(h));
+            assert!(
+                (f64::from(grad) - numeric).abs() < 1e-3 * (1.0 + numeric.abs()),
+                "channel {ch}: {grad} vs {numeric}"
+            );
+        }
+        // Without the key, or with a background field, there is no backdrop.
+        config.learned_backdrop = false;
+        assert!(
+            Stage1Model::new(&config, 0)
+                .unwrap()
+                .backdrop_colour()
+                .is_none()
+        );
+        config.learned_backdrop = true;
+        assert!(
+            Stage1Model::with_background(&config, 0)
+                .unwrap()
+                .backdrop_colour()
+                .is_none()
+        );
     }
 
     #[test]
