@@ -71,36 +71,25 @@ impl Stage1Model {
             &mut params,
             &mut rng,
         )?;
-        let view = TensorView {
-            name: "value".into(),
-            shape: vec![1],
-            offset: 0,
+        let variance_rate = if background {
+            config.background.variance_learning_rate
+        } else {
+            config.variance_learning_rate
         };
-        params.push(Parameter::dense(
-            "variance",
+        let variance = push_vector(
+            &mut params,
+            ("variance", "value"),
             vec![config.variance_init],
-            vec![view],
-            if background {
-                config.background.variance_learning_rate
-            } else {
-                config.variance_learning_rate
-            },
-        ));
-        let variance = params.len() - 1;
+            variance_rate,
+        );
+        // Logits of b: 0 starts it at mid-grey.
         let backdrop = (config.learned_backdrop && !background).then(|| {
-            let view = TensorView {
-                name: "rgb".into(),
-                shape: vec![3],
-                offset: 0,
-            };
-            // Logits of b: 0 starts it at mid-grey.
-            params.push(Parameter::dense(
-                "backdrop",
+            push_vector(
+                &mut params,
+                ("backdrop", "rgb"),
                 vec![0.0; 3],
-                vec![view],
                 learning_rate,
-            ));
-            params.len() - 1
+            )
         });
         let background = if background {
             Some(BackgroundField::new(
@@ -261,6 +250,22 @@ impl Stage1Model {
             self.config.sdf.normal_step,
         )
     }
+}
+
+/// Appends a dense parameter of one tensor, named (parameter, tensor), and returns its index.
+fn push_vector(
+    params: &mut Vec<Parameter>,
+    (name, tensor): (&str, &str),
+    values: Vec<f32>,
+    lr: f32,
+) -> usize {
+    let view = TensorView {
+        name: tensor.into(),
+        shape: vec![values.len()],
+        offset: 0,
+    };
+    params.push(Parameter::dense(name, values, vec![view], lr));
+    params.len() - 1
 }
 
 #[cfg(test)]
