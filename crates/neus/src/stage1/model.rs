@@ -161,7 +161,7 @@ impl Stage1Model {
     }
 
     /// Adds ∂L/∂θ of the backdrop to its gradient, from ∂L/∂b of every ray that saw it: Σ_rays ∂L/∂b · b(1 − b).
-    pub fn add_backdrop_grad(&mut self, d_backdrop: &[[f32; 3]]) {
+    fn add_backdrop_grad(&mut self, d_backdrop: &[[f32; 3]]) {
         let (Some(index), Some(b)) = (self.backdrop, self.backdrop_colour()) else {
             return;
         };
@@ -171,8 +171,8 @@ impl Stage1Model {
         }
     }
 
-    /// The per-ray colour behind the object for rays `origins`/`dirs` (`None`: black): the background field's,
-    /// or the learned backdrop's.
+    /// Writes into `out` the per-ray colour behind the object for rays `origins`/`dirs`: the background field's,
+    /// or the learned backdrop's. Returns false, leaving `out` alone, when there is neither (black).
     pub fn behind_object(
         &self,
         origins: &[[f32; 3]],
@@ -181,16 +181,30 @@ impl Stage1Model {
         out: &mut Vec<[f32; 3]>,
         ws: &mut crate::field::BackgroundWorkspace,
     ) -> bool {
-        out.clear();
-        out.resize(origins.len(), [0.0; 3]);
         if let Some(background) = &self.background {
+            out.resize(origins.len(), [0.0; 3]);
             background.forward(&self.params, origins, dirs, jitter, out, ws);
             true
         } else if let Some(b) = self.backdrop_colour() {
-            out.fill(b);
+            out.clear();
+            out.resize(origins.len(), b);
             true
         } else {
             false
+        }
+    }
+
+    /// Backward of [`Self::behind_object`]: accumulates the parameter gradients of whatever it evaluated from
+    /// ∂L/∂(colour behind) per ray.
+    pub fn behind_object_backward(
+        &mut self,
+        d_behind: &[[f32; 3]],
+        ws: &mut crate::field::BackgroundWorkspace,
+    ) {
+        if let Some(background) = &self.background {
+            background.backward(&mut self.params, d_behind, ws);
+        } else {
+            self.add_backdrop_grad(d_behind);
         }
     }
 

@@ -329,15 +329,8 @@ impl Trainer {
             },
         );
         if let Some(d_background) = d_background {
-            if let Some(background) = &self.model.background {
-                background.backward(
-                    &mut self.model.params,
-                    &d_background,
-                    &mut self.background_ws,
-                );
-            } else {
-                self.model.add_backdrop_grad(&d_background);
-            }
+            self.model
+                .behind_object_backward(&d_background, &mut self.background_ws);
         }
         let lr_factor = self.adam.lr_factor();
         self.adam
@@ -520,7 +513,7 @@ mod tests {
         let mut d_opacity = [0.0f32; 2];
         let d_backdrop =
             composite_background_backward(&opacity, &behind, &d_colour, &mut d_opacity);
-        model.add_backdrop_grad(&d_backdrop);
+        model.behind_object_backward(&d_backdrop, &mut BackgroundWorkspace::default());
         let analytic = model.params[index].grad.clone();
         let h = 1e-3;
         for (ch, &grad) in analytic.iter().enumerate() {
