@@ -3,6 +3,7 @@
 mod commands;
 mod dataset_args;
 mod envmap_preview;
+mod ground_truth;
 mod images;
 mod machine;
 mod mesh_export;

@@ -2,7 +2,10 @@
 //!
 //! * albedo: PSNR over the ground-truth masks of all test views together, unaligned and after one per-channel
 //!   scale (least squares and median ratio) for the whole test set, on **linear** albedo;
+//!   with the mean predicted and true albedo (a metal's should be near zero);
 //! * roughness: MSE over the masks (the BRDF parameter r, no encoding);
+//! * specular reflectance: PSNR of F₀ (fresnel_f0 × s, the reflectance at normal incidence) against
+//!   `NNN_specular_albedo.exr`, both sRGB-encoded, with no scale;
 //! * light: solid-angle-weighted error of the learned lat-long map against `gt/env_train.exr` after per-channel
 //!   scale alignment, linear radiance;
 //! * relighting: PSNR/SSIM of the test cameras relit under the map of `transforms_test_relight.json` against
@@ -20,12 +23,16 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use eval::albedo::{albedo_metrics, roughness_mse};
 use eval::envmap::envmap_error;
-use eval::image_metrics::{ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics};
+use eval::image_metrics::{
+    ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, psnr,
+};
 use neus::stage3::export::light_image;
 use scene::colour::linear_to_srgb;
 use scene::dataset::Split;
 use scene::envmap::EnvMap;
 use scene::image::{RgbImage, read_image, write_png};
+
+use crate::ground_truth::{GroundTruth, first_channel, pixels_of};
 use serde_json::json;
 
 use crate::commands::relight::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
@@ -34,28 +41,56 @@ use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::stage3_pixels::ViewPixels;
 use crate::trained::Trained;
 
-/// Ground-truth mask values above this are foreground.
-const MASK_THRESHOLD: f32 = 0.5;
+/// Predicted and true values of one figure over the test views that have its ground truth.
+struct Paired<T> {
+    predicted: Vec<T>,
+    truth: Vec<T>,
+    mask: Vec<bool>,
+}
+
+impl<T> Default for Paired<T> {
+    fn default() -> Self {
+        Self {
+            predicted: Vec::new(),
+            truth: Vec::new(),
+            mask: Vec::new(),
+        }
+    }
+}
+
+impl<T> Paired<T> {
+    fn push(&mut self, predicted: Vec<T>, truth: impl Iterator<Item = T>, mask: &[bool]) {
+        self.predicted.extend(predicted);
+        self.truth.extend(truth);
+        self.mask.extend_from_slice(mask);
+    }
+
+    fn is_empty(&self) -> bool {
+        self.predicted.is_empty()
+    }
+}
 
 /// The stage-3 entry of `metrics.json`, or `None` when the dataset has no `gt/test` maps; the relit test views go
-/// to `relit_dir`.
+/// to `relit_dir`. A missing map drops the figures that need it (listed under `missing`), not the others.
 pub fn material_metrics(
     trained: &Trained,
     renderer: &Stage3Renderer,
     relit_dir: &Path,
 ) -> Result<Option<serde_json::Value>> {
-    let root = &trained.dataset.root;
-    let gt = root.join("gt/test");
-    if !gt.is_dir() {
+    let Some(gt) = GroundTruth::open(trained) else {
         return Ok(None);
-    }
+    };
+    let root = &trained.dataset.root;
     let tests = trained.dataset.indices(Split::Test);
-    let (mut albedo, mut albedo_gt, mut rough, mut rough_gt, mut mask) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut albedo, mut rough, mut f0) = (Paired::default(), Paired::default(), Paired::default());
     let mut masks = Vec::with_capacity(tests.len());
+    // The effective reflectance at normal incidence: F₀·s whether s scales the lobe or sets F₀ (sg::ggx).
+    let f0_scale = renderer.model.config.fresnel_f0 as f32;
     for (k, &index) in tests.iter().enumerate() {
-        let read = |map: &str| read_sized(&gt.join(format!("{k:03}_{map}.exr")), trained, index);
-        let (a, r, m) = (read("diffuse_albedo")?, read("roughness")?, read("mask")?);
+        let Some(mask) = gt.mask(k, index, "every material figure of this view")? else {
+            masks.push(None);
+            continue;
+        };
         let view = ViewPixels::trace(
             trained,
             &renderer.rays,
@@ -63,22 +98,62 @@ pub fn material_metrics(
             renderer.model.config.shading_normal_scale,
         );
         let materials = renderer.model.materials(&view.pixels);
-        albedo.extend(view.scatter(materials.albedo.into_iter(), [0.0; 3]));
-        rough.extend(view.scatter(materials.roughness.into_iter(), 0.0));
-        albedo_gt.extend(pixels_of(&a));
-        rough_gt.extend(a_channel(&r));
-        let view_mask: Vec<bool> = a_channel(&m).map(|v| v > MASK_THRESHOLD).collect();
-        mask.extend_from_slice(&view_mask);
-        masks.push(view_mask);
+        if let Some(a) = gt.map(k, index, "diffuse_albedo", "albedo PSNR")? {
+            albedo.push(
+                view.scatter(materials.albedo.into_iter(), [0.0; 3]),
+                pixels_of(&a),
+                &mask,
+            );
+        }
+        if let Some(r) = gt.map(k, index, "roughness", "roughness MSE")? {
+            rough.push(
+                view.scatter(materials.roughness.into_iter(), 0.0),
+                first_channel(&r),
+                &mask,
+            );
+        }
+        if let Some(s) = gt.map(k, index, "specular_albedo", "F0 PSNR")? {
+            let predicted = materials.specular_albedo.iter().map(|&s| [s * f0_scale; 3]);
+            f0.push(view.scatter(predicted, [0.0; 3]), pixels_of(&s), &mask);
+        }
+        masks.push(Some(mask));
     }
-    let report = albedo_metrics(&albedo, &albedo_gt, Some(&mask), MetricSpace::Linear)
+    let mut metrics = json!({ "albedo_views": tests.len() });
+    let mut albedo_scale = None;
+    if !albedo.is_empty() {
+        let report = albedo_metrics(
+            &albedo.predicted,
+            &albedo.truth,
+            Some(&albedo.mask),
+            MetricSpace::Linear,
+        )
         .context("albedo metrics")?;
-    let mut metrics = json!({
-        "albedo": report,
-        "albedo_views": tests.len(),
-        "roughness_mse": roughness_mse(&rough, &rough_gt, Some(&mask)).context("roughness MSE")?,
-        "roughness_colour_space": "none (the BRDF roughness r)",
-    });
+        albedo_scale = Some(report.least_squares_scale.map(|s| s as f32));
+        metrics["albedo"] = serde_json::to_value(report)?;
+        metrics["albedo_mean"] = json!({
+            "predicted": masked_mean(&albedo.predicted, &albedo.mask),
+            "truth": masked_mean(&albedo.truth, &albedo.mask),
+            "colour_space": "linear",
+        });
+    }
+    if !rough.is_empty() {
+        metrics["roughness_mse"] = roughness_mse(&rough.predicted, &rough.truth, Some(&rough.mask))
+            .context("roughness MSE")?
+            .into();
+        metrics["roughness_colour_space"] = "none (the BRDF roughness r)".into();
+    }
+    if !f0.is_empty() {
+        let encoded =
+            |v: &[[f32; 3]]| -> Vec<[f32; 3]> { v.iter().map(|c| c.map(encode)).collect() };
+        let (p, t) = (encoded(&f0.predicted), encoded(&f0.truth));
+        metrics["specular_reflectance"] = json!({
+            "psnr": psnr(&p, &t, Some(&f0.mask)).context("F0 PSNR")?,
+            "colour_space": "srgb, no scale",
+            "mean_predicted": masked_mean(&f0.predicted, &f0.mask),
+            "mean_truth": masked_mean(&f0.truth, &f0.mask),
+            "definition": "reflectance at normal incidence, fresnel_f0 × s",
+        });
+    }
     let env_gt = root.join("gt/env_train.exr");
     let mut light_scale = None;
     if env_gt.is_file() {
@@ -97,36 +172,59 @@ pub fn material_metrics(
         metrics["envmap"] = env;
     }
     if let Some(map) = dataset_relight_map(root)? {
-        let scale = report.least_squares_scale.map(|s| s as f32);
-        let relit = RelitViews {
-            map: &map,
-            tests: &tests,
-            masks: &masks,
-            dir: relit_dir,
-        };
-        let mut variants = vec![
-            ("raw", RelitScale::NONE),
-            (
-                "albedo_aligned",
-                RelitScale {
-                    diffuse: scale,
-                    specular: [1.0; 3],
-                },
+        let masks: Option<Vec<Vec<bool>>> = masks.into_iter().collect();
+        match masks {
+            Some(masks) => {
+                let mut variants = vec![("raw", RelitScale::NONE)];
+                if let Some(scale) = albedo_scale {
+                    variants.push((
+                        "albedo_aligned",
+                        RelitScale {
+                            diffuse: scale,
+                            specular: [1.0; 3],
+                        },
+                    ));
+                }
+                if let Some(light) = light_scale.filter(|l| l.iter().all(|&v| v > 0.0)) {
+                    let inverse = light.map(|v| 1.0 / v);
+                    variants.push((
+                        "light_aligned",
+                        RelitScale {
+                            diffuse: inverse,
+                            specular: inverse,
+                        },
+                    ));
+                }
+                let relit = RelitViews {
+                    map: &map,
+                    tests: &tests,
+                    masks: &masks,
+                    dir: relit_dir,
+                };
+                metrics["relit"] = relit_metrics(trained, renderer, &relit, &variants)?;
+            }
+            None => eprintln!(
+                "warning: relit views not measured: a test view has neither a mask map nor a mask of its own"
             ),
-        ];
-        if let Some(light) = light_scale.filter(|l| l.iter().all(|&v| v > 0.0)) {
-            let inverse = light.map(|v| 1.0 / v);
-            variants.push((
-                "light_aligned",
-                RelitScale {
-                    diffuse: inverse,
-                    specular: inverse,
-                },
-            ));
         }
-        metrics["relit"] = relit_metrics(trained, renderer, &relit, &variants)?;
+    }
+    let missing = gt.missing();
+    if !missing.is_empty() {
+        metrics["missing"] = missing.into();
     }
     Ok(Some(metrics))
+}
+
+/// Mean of the masked pixels, per channel.
+fn masked_mean(pixels: &[[f32; 3]], mask: &[bool]) -> [f64; 3] {
+    let (mut sum, mut n) = ([0.0f64; 3], 0usize);
+    for (p, _) in pixels.iter().zip(mask).filter(|(_, m)| **m) {
+        for c in 0..3 {
+            sum[c] += f64::from(p[c]);
+        }
+        n += 1;
+    }
+    sum.map(|s| s / n.max(1) as f64)
 }
 
 /// What the relit test views are compared over and where they are written.
@@ -274,32 +372,6 @@ fn relit_image_path(
         .map(|ext| stem.with_extension(ext))
         .find(|p| p.is_file())
         .with_context(|| format!("{}: no relit image (.png or .exr)", stem.display()))
-}
-
-/// Reads a ground-truth map and checks it has the size of test frame `index`.
-fn read_sized(path: &Path, trained: &Trained, index: usize) -> Result<RgbImage> {
-    let image = read_image(path)?.rgb;
-    let k = trained.dataset.normalized_camera(index).intrinsics;
-    if (image.width, image.height) != (k.width, k.height) {
-        bail!(
-            "{}: {}×{}, but the test view is {}×{}",
-            path.display(),
-            image.width,
-            image.height,
-            k.width,
-            k.height
-        );
-    }
-    Ok(image)
-}
-
-fn pixels_of(image: &RgbImage) -> impl Iterator<Item = [f32; 3]> + '_ {
-    image.data.chunks_exact(3).map(|c| [c[0], c[1], c[2]])
-}
-
-/// The first channel of each pixel (single-channel maps repeat their value in R, G, B).
-fn a_channel(image: &RgbImage) -> impl Iterator<Item = f32> + '_ {
-    image.data.chunks_exact(3).map(|c| c[0])
 }
 
 /// sRGB-encoded values of `rgb` multiplied by its coverage (the relit renders have a black background).

@@ -10,4 +10,5 @@ pub mod chamfer;
 pub mod envmap;
 pub mod error;
 pub mod image_metrics;
+pub mod normals;
 pub mod ssim;

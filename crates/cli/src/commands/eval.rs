@@ -6,6 +6,8 @@
 //!   10⁵ area-uniform samples each way, in world units and divided by the ground-truth bounding-sphere radius,
 //!   and the signed offset of the predicted samples (positive outside the truth: a grown surface);
 //! * silhouettes: IoU between the rasterised mesh and each view's mask;
+//! * normals: the angular error of the rendered normal against `gt/test/NNN_normal.exr` over the ground-truth
+//!   masks of all test views (median, mean, fraction within 5°; `eval::normals`);
 //! * with a stage-2 checkpoint and a ground-truth mesh: the visibility MAE (crate::stage2_eval);
 //! * with a stage-3 checkpoint and `synth`'s ground-truth maps: albedo, roughness, light and relighting
 //!   (crate::stage3_eval).
@@ -23,6 +25,7 @@ use eval::chamfer::{mesh_chamfer, surface_offset};
 use eval::image_metrics::{
     ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou,
 };
+use eval::normals::normal_errors;
 use glam::{DMat4, DVec3};
 use scene::camera::look_at_pose;
 use scene::colour::linear_to_srgb;
@@ -33,6 +36,7 @@ use serde_json::json;
 
 use crate::commands::render::StageRenderers;
 use crate::dataset_args::DatasetArgs;
+use crate::ground_truth::{GroundTruth, pixels_of};
 use crate::images::{display_image, render_view, write_view_set};
 use crate::summary;
 use crate::trained::Trained;
@@ -84,7 +88,9 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
     let stages = StageRenderers::open(trained)?;
     let mut views = Vec::new();
     let (mut psnr_sum, mut masked_sum, mut ssim_sum, mut masked_count) = (0.0, 0.0, 0.0, 0usize);
-    for index in dataset.indices(Split::Test) {
+    let gt = GroundTruth::open(trained);
+    let (mut normals, mut normals_gt, mut normals_mask) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, index) in dataset.indices(Split::Test).into_iter().enumerate() {
         let frame = &dataset.frames[index];
         let view = render_view(
             &trained.model,
@@ -95,6 +101,14 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             u32::MAX,
         );
         write_view_set(&renders, &frame.name, &view, dataset)?;
+        if let Some(gt) = &gt
+            && let Some(truth) = gt.map(k, index, "normal", "the normal error")?
+            && let Some(mask) = gt.mask(k, index, "the normal error")?
+        {
+            normals.extend_from_slice(&view.normal);
+            normals_gt.extend(pixels_of(&truth));
+            normals_mask.extend(mask);
+        }
         stages.write_view(trained, index, &renders, &frame.name)?;
         let image = frame.image.as_ref().context("test frame without pixels")?;
         write_png(&renders.join(format!("{}_gt.png", frame.name)), image, None)?;
@@ -141,6 +155,16 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
         "mean_ssim": ssim_sum / n,
         "mean_masked_psnr": (masked_count > 0).then(|| masked_sum / masked_count as f64),
     });
+    if !normals.is_empty() {
+        let mut report =
+            serde_json::to_value(normal_errors(&normals, &normals_gt, &normals_mask)?)?;
+        report["source"] =
+            "stage 1: the volume-rendered SDF normal against gt/test/NNN_normal.exr".into();
+        metrics["normals"] = report;
+    }
+    if let Some(missing) = gt.map(|gt| gt.missing()).filter(|m| !m.is_empty()) {
+        metrics["missing"] = missing.into();
+    }
     let mesh_path = trained.run.path("mesh.ply");
     if mesh_path.is_file() {
         let mesh = TriMesh::load(&mesh_path)?;
