@@ -6,7 +6,7 @@
 //! included. Samples in cells the occupancy grid marks empty take the grid's stored SDF instead of a network
 //! evaluation. The SDF at a section midpoint, where the fields are evaluated, is first estimated as the mean of the
 //! section's two ends (the up-sampler's own estimate), where the reference queries the network at every midpoint:
-//! 16 queries per ray instead of up to 96 (docs/PERF.md, "A hash grid for the colour heads; a cheaper sampler").
+//! 16 queries per ray instead of up to 96 (docs/NOTEBOOK.md, "A hash grid for the colour heads; a cheaper sampler").
 //!
 //! Selective evaluation, the rule: from the estimated midpoint SDF a conservative NeuS alpha (section slope, as in
 //! the up-sampler) gives each sample an estimated weight. A sample gets the full evaluation — finite-difference normal,
