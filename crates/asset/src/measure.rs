@@ -14,13 +14,6 @@ pub fn triangle_area(mesh: &TriMesh, triangle: usize) -> f64 {
     0.5 * (b - a).cross(c - a).length()
 }
 
-/// Total surface area.
-pub fn surface_area(mesh: &TriMesh) -> f64 {
-    (0..mesh.triangles.len())
-        .map(|t| triangle_area(mesh, t))
-        .sum()
-}
-
 /// Signed volume enclosed by a closed, outward-wound mesh (divergence theorem); negative when wound inward.
 pub fn enclosed_volume(mesh: &TriMesh) -> f64 {
     (0..mesh.triangles.len())

@@ -29,7 +29,7 @@ pub struct DatasetArgs {
     #[arg(long)]
     pub data: Option<PathBuf>,
     /// Read the folder as this format instead of detecting it: neus, blender, ngp, colmap.
-    #[arg(long)]
+    #[arg(long = "data-format")]
     pub format: Option<String>,
     /// Box-filter images down by this integer factor.
     #[arg(long)]
@@ -135,7 +135,7 @@ impl DatasetSpec {
         let format = match &self.format {
             Some(name) => Some(
                 name.parse::<DatasetFormat>()
-                    .map_err(|e| anyhow::anyhow!("--format: {e}"))?,
+                    .map_err(|e| anyhow::anyhow!("--data-format: {e}"))?,
             ),
             None => None,
         };

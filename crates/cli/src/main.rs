@@ -1,5 +1,6 @@
 //! `factored-neus`: photos of a (possibly glossy) object in, a relightable 3D asset out.
 
+mod choices;
 mod commands;
 mod dataset_args;
 mod envmap_preview;

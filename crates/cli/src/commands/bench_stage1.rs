@@ -13,6 +13,7 @@ use neus::config::Config;
 use neus::stage1::{TrainOptions, Trainer};
 use serde::Serialize;
 
+use crate::choices::PresetChoice;
 use crate::dataset_args::{DatasetSpec, MaskMode};
 
 /// Options of `bench stage1`.
@@ -22,8 +23,8 @@ pub struct Args {
     #[arg(long)]
     data: Option<PathBuf>,
     /// Configuration preset.
-    #[arg(long, default_value = "fast")]
-    preset: String,
+    #[arg(long, value_enum, default_value = "fast")]
+    preset: PresetChoice,
     /// Untimed steps first.
     #[arg(long, default_value_t = 300)]
     warmup: u64,
@@ -84,7 +85,7 @@ fn run_in_pool(args: &Args) -> Result<()> {
         roi: None,
     };
     let dataset = spec.load()?;
-    let config = Config::preset(&args.preset)?;
+    let config = Config::preset(args.preset.name())?;
     let stage = &config.stage1;
     let options = TrainOptions {
         seed: 0,
@@ -109,7 +110,7 @@ fn run_in_pool(args: &Args) -> Result<()> {
     let rates = Stage1Rates {
         cpu: crate::machine::cpu_name(),
         threads: rayon::current_num_threads(),
-        preset: args.preset.clone(),
+        preset: args.preset.name().into(),
         batch_rays: stage.batch_rays,
         ms_per_step: 1e3 * seconds / steps,
         rays_per_s,

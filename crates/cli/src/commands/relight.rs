@@ -9,7 +9,7 @@ use neus::stage3::relight::fit_environment;
 use scene::envmap::EnvMap;
 use scene::image::write_png;
 
-use crate::commands::render::parse_split;
+use crate::choices::SplitChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::trained::Trained;
@@ -32,8 +32,8 @@ pub struct Args {
     #[command(flatten)]
     pub dataset: DatasetArgs,
     /// Which cameras: train, val or test.
-    #[arg(long, default_value = "test")]
-    pub split: String,
+    #[arg(long, value_enum, default_value = "test")]
+    pub split: SplitChoice,
     /// Output folder for `<frame>.png`.
     #[arg(long)]
     pub out: PathBuf,
@@ -72,7 +72,7 @@ pub fn load_lights(path: &Path, rotate: f32, lobes: usize) -> Result<Vec<Sg<f32>
 
 /// Runs `relight`.
 pub fn run(args: Args) -> Result<()> {
-    let split = parse_split(&args.split)?;
+    let split = scene::dataset::Split::from(args.split);
     let trained = Trained::open(&args.run, &args.dataset)?;
     let Some(renderer) = Stage3Renderer::open(&trained)? else {
         bail!(

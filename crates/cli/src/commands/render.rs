@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use scene::dataset::Split;
 
+use crate::choices::SplitChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::images::{render_view, write_view_set};
 use crate::stage2_images::Stage2Renderer;
@@ -19,8 +20,8 @@ pub struct Args {
     #[command(flatten)]
     pub dataset: DatasetArgs,
     /// Which views: train, val or test.
-    #[arg(long, default_value = "test")]
-    pub split: String,
+    #[arg(long, value_enum, default_value = "test")]
+    pub split: SplitChoice,
     /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions (and
     /// `_visibility`, `_indirect` when the run has stage 2; `_albedo`, `_roughness`, `_specular_albedo`,
     /// `_diffuse_shading`, `_specular_shading`, `_rerender` when it has stage 3).
@@ -28,19 +29,9 @@ pub struct Args {
     pub out: PathBuf,
 }
 
-/// Parses a split name.
-pub fn parse_split(name: &str) -> Result<Split> {
-    Ok(match name {
-        "train" => Split::Train,
-        "val" => Split::Val,
-        "test" => Split::Test,
-        other => bail!("unknown split `{other}` (train, val or test)"),
-    })
-}
-
 /// Runs `render`.
 pub fn run(args: Args) -> Result<()> {
-    let split = parse_split(&args.split)?;
+    let split = Split::from(args.split);
     let trained = Trained::open(&args.run, &args.dataset)?;
     let indices = trained.dataset.indices(split);
     if indices.is_empty() {

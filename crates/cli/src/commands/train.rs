@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use neus::stage1::TrainOptions;
 
+use crate::choices::PresetChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::MeshArgs;
 use crate::run_folder::RunFolder;
@@ -29,8 +30,8 @@ pub struct Args {
     #[arg(long, conflicts_with = "stage")]
     pub stages: Option<String>,
     /// Named configuration: fast (hash grid, minutes on a CPU) or paper (the original networks).
-    #[arg(long, default_value = "fast")]
-    pub preset: String,
+    #[arg(long, value_enum, default_value = "fast")]
+    pub preset: PresetChoice,
     /// A TOML file whose keys override the preset's (see docs/CONFIG.md).
     #[arg(long)]
     pub config: Option<PathBuf>,
@@ -148,14 +149,14 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             dataset,
         )
     } else {
-        let mut config = preset_with_overrides(&args.preset, args.config.as_deref())?;
+        let mut config = preset_with_overrides(args.preset.name(), args.config.as_deref())?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
         }
         let mut spec = args.dataset.resolve(None)?;
         let dataset = spec.load()?;
         spec.pin_roi(&dataset);
-        let meta = RunMeta::new(&args.preset, args.seed, !args.no_surface_branch, spec);
+        let meta = RunMeta::new(args.preset.name(), args.seed, !args.no_surface_branch, spec);
         let run = RunFolder::create(&args.out, &meta.to_json(), false)?;
         run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
         (run, meta, config, dataset)
