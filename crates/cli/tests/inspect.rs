@@ -1,4 +1,8 @@
-//! `factored-neus inspect` end to end on a tiny instant-ngp dataset written by the test.
+//! `factored-neus inspect` end to end on a tiny instant-ngp dataset written by the test, and the dataset warnings
+//! and refusals it shares with `train`.
+
+#[allow(dead_code, reason = "these tests only need the shrunk configuration")]
+mod common;
 
 use std::path::Path;
 use std::process::Command;
@@ -51,12 +55,16 @@ fn write_dataset(dir: &Path) -> Vec<Camera> {
     cameras
 }
 
-fn inspect(args: &[&str]) -> std::process::Output {
+/// Runs `factored-neus ARGS` without `--quiet`, so that its warnings are on stderr.
+fn factored_neus(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_factored-neus"))
-        .arg("inspect")
         .args(args)
         .output()
         .unwrap()
+}
+
+fn inspect(args: &[&str]) -> std::process::Output {
+    factored_neus(&[&["inspect"], args].concat())
 }
 
 #[test]
@@ -134,4 +142,60 @@ fn summary_and_errors_go_where_they_belong() {
         err.contains("nothing-here") && err.contains("does not exist"),
         "{err}"
     );
+}
+
+#[test]
+fn odd_cameras_are_warned_of_and_degenerate_ones_refused_by_inspect_and_train() {
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("data");
+    write_dataset(&data);
+    let json_path = data.join("transforms.json");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json_path).unwrap()).unwrap();
+    let write_with = |key: &str, value: f64| {
+        let mut edited = json.clone();
+        edited[key] = value.into();
+        std::fs::write(&json_path, edited.to_string()).unwrap();
+    };
+    let config = dir.path().join("tiny.toml");
+    std::fs::write(&config, common::tiny_config("")).unwrap();
+    let data = data.to_str().unwrap();
+    let train = |out: &str| {
+        let out = dir.path().join(out);
+        factored_neus(&[
+            "train",
+            "--stage",
+            "1",
+            "--data",
+            data,
+            "--out",
+            out.to_str().unwrap(),
+            "--config",
+            config.to_str().unwrap(),
+            "--iters",
+            "1",
+            "--mesh-resolution",
+            "8",
+        ])
+    };
+
+    // cx 20.5 in the corner convention puts the principal point 8.5 px right of the centre of a 24-px-wide image.
+    write_with("cx", 20.5);
+    let warning = "the principal point lies more than a quarter of the image from its centre in 3 of 3 frames \
+                   (0: cx 20, cy 7.25 px in a 24×16 image, OpenCV pixel centres)";
+    let output = inspect(&[data]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(output.status.success() && text.contains(warning), "{text}");
+    let output = train("run");
+    let err = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success() && err.contains(warning), "{err}");
+
+    write_with("camera_angle_x", 0.0);
+    let refusal =
+        "transforms.json: frame 0 (images/0.png): camera_angle_x = 0 is not a field of view";
+    for output in [inspect(&[data]), train("refused")] {
+        let err = String::from_utf8_lossy(&output.stderr);
+        assert!(!output.status.success() && err.contains(refusal), "{err}");
+    }
+    assert!(!dir.path().join("refused").exists());
 }

@@ -149,6 +149,41 @@ impl Intrinsics {
             && p.y < f64::from(self.height) - 0.5
     }
 
+    /// Checks that an image can come from these intrinsics: finite positive focal lengths and a principal point no
+    /// more than one image size beyond an edge. No lens puts it further out; such values are a unit or resolution
+    /// slip, and every ray of the image would leave at a grazing angle.
+    pub fn check(&self) -> std::result::Result<(), String> {
+        if !(self.fx.is_finite() && self.fy.is_finite() && self.fx > 0.0 && self.fy > 0.0) {
+            return Err(format!(
+                "focal length fx = {}, fy = {} px is not positive",
+                self.fx, self.fy
+            ));
+        }
+        // The image's edges lie half a pixel beyond the first and last pixel centres.
+        let far = |c: f64, size: u32| {
+            let size = f64::from(size);
+            !(c >= -0.5 - size && c <= 2.0 * size - 0.5)
+        };
+        if far(self.cx, self.width) || far(self.cy, self.height) {
+            return Err(format!(
+                "principal point cx = {}, cy = {} px (OpenCV pixel centres) lies more than one image size outside \
+                 the {}×{} image",
+                self.cx, self.cy, self.width, self.height
+            ));
+        }
+        Ok(())
+    }
+
+    /// True when the principal point lies more than a quarter of the image from its centre: a shifted crop can
+    /// put it there, but so can cx, cy given for another resolution or as fractions of the image.
+    pub fn principal_point_off_centre(&self) -> bool {
+        let off = |c: f64, size: u32| {
+            let size = f64::from(size);
+            (c - 0.5 * (size - 1.0)).abs() > 0.25 * size
+        };
+        off(self.cx, self.width) || off(self.cy, self.height)
+    }
+
     /// The 3×3 matrix K (no skew).
     pub fn matrix(&self) -> DMat3 {
         DMat3::from_cols(

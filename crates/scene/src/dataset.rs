@@ -118,6 +118,9 @@ struct Decoded {
 
 /// Extensions that can carry an alpha channel (JPEG cannot, so it is never decoded just to look for one).
 const ALPHA_CAPABLE: [&str; 2] = ["png", "exr"];
+/// Camera centres whose RMS spread is at most this fraction of their mean distance to the ROI count as one point:
+/// there is no baseline to triangulate from.
+const MIN_CAMERA_SPREAD: f64 = 1e-3;
 
 impl Dataset {
     /// Loads the dataset in `root`.
@@ -159,16 +162,18 @@ impl Dataset {
             })?;
             frame.split = Split::Test;
         }
+        warnings.extend(principal_point_warning(&frames));
         let cameras: Vec<Camera> = frames.iter().map(|f| f.camera).collect();
-        let (sphere, roi_source) = choose_roi(
+        let roi = choose_roi(
             options.roi,
             &frames,
             &cameras,
             raw.scale_mat,
             &raw.sparse_points,
             &mut warnings,
-        )
-        .ok_or_else(|| {
+        );
+        check_camera_layout(root, &cameras, roi)?;
+        let (sphere, roi_source) = roi.ok_or_else(|| {
             SceneError::new(
                 root,
                 "cannot estimate a region of interest (cameras are parallel); pass --roi",
@@ -283,7 +288,7 @@ fn decode_frame(frame: &RawFrame, options: &LoadOptions) -> Result<Decoded> {
     })
 }
 
-/// Checks the camera against the image size and applies the downscale.
+/// Checks the camera against the image size and for intrinsics no image comes from, and applies the downscale.
 fn finish_frame(raw: RawFrame, d: Decoded, k: u32) -> Result<Frame> {
     let mut camera = raw.camera;
     let intrinsics = &mut camera.intrinsics;
@@ -298,6 +303,10 @@ fn finish_frame(raw: RawFrame, d: Decoded, k: u32) -> Result<Frame> {
             ),
         ));
     }
+    camera
+        .intrinsics
+        .check()
+        .map_err(|e| SceneError::new(&raw.intrinsics_file, format!("frame {}: {e}", raw.name)))?;
     if d.size.0 < k || d.size.1 < k {
         return Err(SceneError::new(
             &raw.image_path,
@@ -321,6 +330,82 @@ fn finish_frame(raw: RawFrame, d: Decoded, k: u32) -> Result<Frame> {
         image,
         mask,
     })
+}
+
+/// Refuses cameras no reconstruction can come from: all at one point, judged against their distance to the ROI
+/// (or, when none was found, the size of their coordinates: axes that start from one point meet only there, so
+/// the look-at estimate fails for them as for parallel axes), or none seeing any of the ROI.
+fn check_camera_layout(
+    root: &Path,
+    cameras: &[Camera],
+    roi: Option<(Sphere, RoiSource)>,
+) -> Result<()> {
+    let (mean, spread) = roi::centre_spread(cameras);
+    let distance = match roi {
+        Some((sphere, _)) => {
+            cameras
+                .iter()
+                .map(|c| (c.centre() - sphere.center).length())
+                .sum::<f64>()
+                / cameras.len() as f64
+        }
+        None => mean.length().max(1.0),
+    };
+    if spread <= MIN_CAMERA_SPREAD * distance {
+        let point = format!("({:.4}, {:.4}, {:.4})", mean.x, mean.y, mean.z);
+        let what = match cameras.len() {
+            1 => format!("the dataset has a single camera, at {point}"),
+            n => format!(
+                "all {n} cameras are at one point, {point} (their centres lie within {spread:.2e} of it)"
+            ),
+        };
+        return Err(SceneError::new(
+            root,
+            format!("{what}; a reconstruction needs views from different places"),
+        ));
+    }
+    if let Some((sphere, source)) = roi
+        && !cameras.iter().any(|c| roi::sees_any(c, sphere))
+    {
+        let c = sphere.center;
+        return Err(SceneError::new(
+            root,
+            format!(
+                "none of the {} cameras sees any of the region of interest ({}: centre ({:.4}, {:.4}, {:.4}), radius \
+                 {:.4}); pass --roi to place it where the cameras look",
+                cameras.len(),
+                source.describe(),
+                c.x,
+                c.y,
+                c.z,
+                sphere.radius
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A warning naming the frames whose principal point lies far from the image centre, if any.
+fn principal_point_warning(frames: &[Frame]) -> Option<String> {
+    let off: Vec<&Frame> = frames
+        .iter()
+        .filter(|f| f.camera.intrinsics.principal_point_off_centre())
+        .collect();
+    let first = off.first()?;
+    let k = first.camera.intrinsics;
+    let names: Vec<&str> = off.iter().map(|f| f.name.as_str()).collect();
+    Some(format!(
+        "the principal point lies more than a quarter of the image from its centre in {} of {} frames ({}: cx {}, \
+         cy {} px in a {}×{} image, OpenCV pixel centres); check that cx and cy are pixels of these images: {}",
+        off.len(),
+        frames.len(),
+        first.name,
+        k.cx,
+        k.cy,
+        k.width,
+        k.height,
+        names.join(", ")
+    ))
 }
 
 /// Picks the ROI by the documented order of preference.

@@ -186,9 +186,43 @@ pub fn look_at_sphere(cameras: &[Camera]) -> Option<Sphere> {
     (radius.is_finite() && radius > 0.0).then_some(Sphere { center, radius })
 }
 
-/// Warnings about an ROI: cameras that do not see its centre, and an ROI that reaches past most image borders.
+/// The mean of the camera centres and their root-mean-square distance from it.
+pub fn centre_spread(cameras: &[Camera]) -> (DVec3, f64) {
+    let n = cameras.len().max(1) as f64;
+    let mean = cameras.iter().map(Camera::centre).sum::<DVec3>() / n;
+    let variance = cameras
+        .iter()
+        .map(|c| (c.centre() - mean).length_squared())
+        .sum::<f64>()
+        / n;
+    (mean, variance.sqrt())
+}
+
+/// True when some of the sphere falls inside the camera's image (always, from inside the sphere).
+pub fn sees_any(camera: &Camera, sphere: Sphere) -> bool {
+    silhouette_circle(camera, sphere).is_none()
+        || camera.sees(sphere.center)
+        || disc_in_view(camera, sphere) > 0.0
+}
+
+/// Warnings about an ROI: cameras that see none of it or not its centre, and an ROI that reaches past most image
+/// borders.
 pub fn roi_warnings(names: &[&str], cameras: &[Camera], roi: Sphere) -> Vec<String> {
     let mut warnings = Vec::new();
+    let blind: Vec<&str> = names
+        .iter()
+        .zip(cameras)
+        .filter(|(_, c)| !sees_any(c, roi))
+        .map(|(n, _)| *n)
+        .collect();
+    if !blind.is_empty() {
+        warnings.push(format!(
+            "{} of {} cameras see nothing of the region of interest (it lies wholly outside their image): {}",
+            blind.len(),
+            cameras.len(),
+            blind.join(", ")
+        ));
+    }
     let away: Vec<&str> = names
         .iter()
         .zip(cameras)

@@ -5,8 +5,11 @@ mod common;
 use std::path::Path;
 
 use common::*;
+use glam::DVec3;
+use scene::camera::Camera;
 use scene::dataset::{Dataset, LoadOptions};
 use scene::formats::{self, DatasetFormat, colmap};
+use scene::roi::Sphere;
 
 fn load_error(dir: &Path, options: &LoadOptions) -> String {
     Dataset::load(dir, options)
@@ -15,9 +18,33 @@ fn load_error(dir: &Path, options: &LoadOptions) -> String {
 }
 
 fn written(format: DatasetFormat) -> tempfile::TempDir {
+    written_with(format, 3, |_, _| {})
+}
+
+/// The `n`-frame test dataset with frame i's camera changed by `edit(i, camera)` (images and masks rendered from
+/// the changed cameras), written in `format`.
+fn written_with(
+    format: DatasetFormat,
+    n: usize,
+    edit: impl Fn(usize, &mut Camera),
+) -> tempfile::TempDir {
+    let mut source = dataset(n, None);
+    for (i, frame) in source.frames.iter_mut().enumerate() {
+        edit(i, &mut frame.camera);
+        let (image, mask) = render(&frame.camera);
+        (frame.image, frame.mask) = (Some(image), Some(mask));
+    }
     let dir = tempfile::tempdir().unwrap();
-    formats::write(&dataset(3, None), dir.path(), format).unwrap();
+    formats::write(&source, dir.path(), format).unwrap();
     dir
+}
+
+/// Loading options without masks: the ROI then comes from the cameras or the camera file alone.
+fn without_masks() -> LoadOptions {
+    LoadOptions {
+        masks: false,
+        ..Default::default()
+    }
 }
 
 fn truncate(path: &Path) {
@@ -311,4 +338,162 @@ fn bad_options_are_errors() {
         },
     );
     assert!(err.contains("downscale"), "{err}");
+}
+
+#[test]
+fn fields_of_view_outside_zero_to_pi_are_errors() {
+    // NeRF-synthetic files carry fl_x beside camera_angle_x; a bad angle is refused even then.
+    let dir = written(DatasetFormat::Blender);
+    let path = dir.path().join("transforms_train.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    for angle in [0.0, std::f64::consts::PI, 4.0] {
+        let mut value: serde_json::Value = serde_json::from_str(&text).unwrap();
+        value["camera_angle_x"] = angle.into();
+        std::fs::write(&path, value.to_string()).unwrap();
+        assert_names(
+            &load_error(dir.path(), &LoadOptions::default()),
+            "transforms_train.json",
+            &format!(
+                "frame 0 (./train/f00): camera_angle_x = {angle} is not a field of view (radians, between 0 and π)"
+            ),
+        );
+    }
+}
+
+#[test]
+fn zero_and_negative_focal_lengths_are_errors_naming_the_frame() {
+    let dir = written_with(DatasetFormat::Ngp, 3, |i, c| {
+        if i == 1 {
+            c.intrinsics.fx = 0.0;
+        }
+    });
+    assert_names(
+        &load_error(dir.path(), &LoadOptions::default()),
+        "transforms.json",
+        "frame f01: focal length fx = 0, fy = 40.75 px is not positive",
+    );
+    let dir = written_with(DatasetFormat::Colmap, 3, |i, c| {
+        if i == 2 {
+            c.intrinsics.fy = -40.75;
+        }
+    });
+    assert_names(
+        &load_error(dir.path(), &LoadOptions::default()),
+        "cameras.txt",
+        "frame f02: focal length fx = 41.25, fy = -40.75 px is not positive",
+    );
+}
+
+#[test]
+fn a_principal_point_far_outside_the_image_is_an_error_and_an_off_centre_one_a_warning() {
+    // 40 pixels wide: more than one image size beyond the right edge (at 39.5) is past 79.5.
+    let far = |i: usize, c: &mut Camera| {
+        if i == 2 {
+            c.intrinsics.cx = 80.25;
+        }
+    };
+    assert_names(
+        &load_error(
+            written_with(DatasetFormat::Ngp, 3, far).path(),
+            &LoadOptions::default(),
+        ),
+        "transforms.json",
+        "frame f02: principal point cx = 80.25, cy = 14.75 px (OpenCV pixel centres) lies more than one image size \
+         outside the 40×30 image",
+    );
+    // The same check covers the cameras decomposed from NeuS's world_mat_i.
+    assert_names(
+        &load_error(
+            written_with(DatasetFormat::Neus, 3, far).path(),
+            &LoadOptions::default(),
+        ),
+        "cameras_sphere.npz",
+        "lies more than one image size outside the 40×30 image",
+    );
+    let off = written_with(DatasetFormat::Ngp, 3, |i, c| {
+        if i == 1 {
+            c.intrinsics.cx = 32.0;
+        }
+    });
+    let d = Dataset::load(off.path(), &LoadOptions::default()).unwrap();
+    assert!(
+        d.warnings.iter().any(|w| w
+            == "the principal point lies more than a quarter of the image from its centre in 1 of 3 frames (f01: \
+                cx 32, cy 14.75 px in a 40×30 image, OpenCV pixel centres); check that cx and cy are pixels of \
+                these images: f01"),
+        "{:?}",
+        d.warnings
+    );
+    let plain = Dataset::load(written(DatasetFormat::Ngp).path(), &LoadOptions::default()).unwrap();
+    assert!(plain.warnings.is_empty(), "{:?}", plain.warnings);
+}
+
+#[test]
+fn cameras_all_at_one_point_are_an_error() {
+    let centre = cameras(3, None)[0].centre();
+    // ngp: no ROI can be found from such cameras; NeuS: the scale_mat gives one, and the centres' spread is nothing
+    // against their distance to it.
+    for format in [DatasetFormat::Ngp, DatasetFormat::Neus] {
+        let dir = written_with(format, 3, |_, c| {
+            c.camera_to_world.w_axis = centre.extend(1.0);
+        });
+        let err = load_error(dir.path(), &without_masks());
+        assert_names(
+            &err,
+            &dir.path().display().to_string(),
+            "all 3 cameras are at one point, (4.5000, -0.2500, 1.1250)",
+        );
+        assert!(
+            err.ends_with("a reconstruction needs views from different places"),
+            "{format}: {err}"
+        );
+    }
+    let single = written_with(DatasetFormat::Ngp, 1, |_, _| {});
+    assert_names(
+        &load_error(single.path(), &without_masks()),
+        &single.path().display().to_string(),
+        "the dataset has a single camera, at (4.5000, -0.2500, 1.1250); a reconstruction needs views from different \
+         places",
+    );
+}
+
+#[test]
+fn cameras_that_see_nothing_of_the_roi_warn_and_none_seeing_it_is_an_error() {
+    // Frame 1 turns round (x and z axes negated: still a rotation) and faces away from the object.
+    let dir = written_with(DatasetFormat::Ngp, 4, |i, c| {
+        if i == 1 {
+            c.camera_to_world.x_axis = -c.camera_to_world.x_axis;
+            c.camera_to_world.z_axis = -c.camera_to_world.z_axis;
+        }
+    });
+    let d = Dataset::load(
+        dir.path(),
+        &LoadOptions {
+            roi: Some(OBJECT),
+            ..without_masks()
+        },
+    )
+    .unwrap();
+    assert!(
+        d.warnings.iter().any(|w| w
+            == "1 of 4 cameras see nothing of the region of interest (it lies wholly outside their image): f01"),
+        "{:?}",
+        d.warnings
+    );
+    let above = Sphere {
+        center: DVec3::new(0.0, 0.0, 100.0),
+        radius: 0.1,
+    };
+    assert_names(
+        &load_error(
+            dir.path(),
+            &LoadOptions {
+                roi: Some(above),
+                ..without_masks()
+            },
+        ),
+        &dir.path().display().to_string(),
+        "none of the 4 cameras sees any of the region of interest (given by the user: centre (0.0000, 0.0000, \
+         100.0000), radius 0.1000); pass --roi to place it where the cameras look",
+    );
 }

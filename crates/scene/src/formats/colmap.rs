@@ -114,10 +114,9 @@ fn camera_from_params(
         ),
         other => return Err(format!("camera model {other} is not supported")),
     };
-    if p.iter().any(|v| !v.is_finite()) || fx <= 0.0 || fy <= 0.0 {
-        return Err(format!(
-            "camera parameters {p:?} are not finite positive focal lengths"
-        ));
+    // Focal lengths and the principal point are checked with every format's once the image size is known.
+    if p.iter().any(|v| !v.is_finite()) {
+        return Err(format!("camera parameters {p:?} are not all finite"));
     }
     let (width, height) = (
         u32::try_from(width).map_err(|_| "width too large")?,
@@ -214,6 +213,7 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             },
             image_path: image_dir.join(&image.name),
             mask_path,
+            intrinsics_file: cameras_path.clone(),
         });
     }
     raw.frames.sort_by(|a, b| a.image_path.cmp(&b.image_path));

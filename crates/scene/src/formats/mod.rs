@@ -95,6 +95,8 @@ pub(crate) struct RawFrame {
     pub camera: Camera,
     pub image_path: PathBuf,
     pub mask_path: Option<PathBuf>,
+    /// The file the camera's intrinsics were read from, which errors about them name.
+    pub intrinsics_file: PathBuf,
 }
 
 /// What a reader returns.

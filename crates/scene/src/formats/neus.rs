@@ -117,6 +117,7 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             camera,
             image_path: image_path.clone(),
             mask_path: masks.get(i).cloned(),
+            intrinsics_file: npz_path.clone(),
         });
     }
     if differing_scale_mats > 0 {

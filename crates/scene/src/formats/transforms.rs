@@ -80,7 +80,8 @@ impl JsonIntrinsics {
         }
     }
 
-    /// Resolves to the internal intrinsics; `image_size` is read when `w`/`h` are absent.
+    /// Resolves to the internal intrinsics; `image_size` is read when `w`/`h` are absent. Focal lengths and the
+    /// principal point are checked once the image is known to exist ([`Intrinsics::check`]).
     fn resolve(
         &self,
         image_size: impl FnOnce() -> Option<(u32, u32)>,
@@ -94,6 +95,16 @@ impl JsonIntrinsics {
             }
             _ => image_size().unwrap_or((0, 0)),
         };
+        for (key, angle) in [
+            ("camera_angle_x", self.camera_angle_x),
+            ("camera_angle_y", self.camera_angle_y),
+        ] {
+            if let Some(a) = angle.filter(|a| !(*a > 0.0 && *a < std::f64::consts::PI)) {
+                return Err(format!(
+                    "{key} = {a} is not a field of view (radians, between 0 and π)"
+                ));
+            }
+        }
         let (w, h) = (f64::from(width), f64::from(height));
         let from_angle = |size: f64, angle: f64| 0.5 * size / (0.5 * angle).tan();
         let fx = self.fl_x.or(self.camera_angle_x.map(|a| from_angle(w, a)));
@@ -107,9 +118,6 @@ impl JsonIntrinsics {
                 );
             }
         };
-        if !(fx.is_finite() && fy.is_finite() && fx > 0.0 && fy > 0.0) {
-            return Err(format!("focal length fx = {fx}, fy = {fy} is not positive"));
-        }
         let intrinsics = Intrinsics {
             fx,
             fy,
@@ -206,6 +214,7 @@ pub(crate) fn read_file(
             },
             image_path,
             mask_path: frame.mask_path.as_ref().map(|m| base.join(m)),
+            intrinsics_file: path.to_path_buf(),
         });
     }
     Ok(frames)
