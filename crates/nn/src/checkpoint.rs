@@ -5,10 +5,13 @@
 //! u32 per row for sparse parameters. Metadata: `adam.step` (steps taken) and `format`. Save after a step, when
 //! gradients are zero: gradients are not stored.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
+use std::io::Write;
 use std::path::Path;
 
-use safetensors::{Dtype, SafeTensors, tensor::TensorView as StView};
+use safetensors::tensor::{TensorInfo, TensorView as StView};
+use safetensors::{Dtype, SafeTensors};
+use serde::Serialize;
 
 use crate::adam::Adam;
 use crate::error::{NnError, Result};
@@ -54,19 +57,71 @@ pub fn save(path: &Path, params: &[Parameter], adam: &Adam) -> Result<()> {
             ));
         }
     }
-    let metadata = HashMap::from([
-        ("adam.step".to_string(), adam.step.to_string()),
-        ("format".to_string(), FORMAT.to_string()),
+    let metadata = BTreeMap::from([
+        ("adam.step", adam.step.to_string()),
+        ("format", FORMAT.to_string()),
     ]);
     let mut tmp = path.as_os_str().to_owned();
     tmp.push(".tmp");
     let tmp = std::path::PathBuf::from(tmp);
-    safetensors::serialize_to_file(entries, Some(metadata), &tmp)
-        .map_err(|e| ck_err(&tmp, e.to_string()))?;
+    write_safetensors(&tmp, entries, metadata)?;
     std::fs::rename(&tmp, path).map_err(|source| NnError::Io {
         path: path.to_path_buf(),
         source,
     })
+}
+
+/// A safetensors header: the metadata, then every tensor by name.
+#[derive(Serialize)]
+struct Header<'a> {
+    #[serde(rename = "__metadata__")]
+    metadata: BTreeMap<&'a str, String>,
+    #[serde(flatten)]
+    tensors: BTreeMap<&'a str, TensorInfo>,
+}
+
+/// Writes `entries` and `metadata` to `path` as a safetensors file whose bytes depend on nothing else.
+///
+/// `safetensors::serialize_to_file` takes the metadata as a `HashMap` and writes it in that map's iteration
+/// order, which is drawn afresh for every map: two identical runs would write checkpoints that differ in their
+/// header. Here every key is sorted. The data keep that crate's layout (by descending alignment, then by name),
+/// so readers that map the file find every tensor aligned.
+fn write_safetensors(
+    path: &Path,
+    mut entries: Vec<(String, StView<'_>)>,
+    metadata: BTreeMap<&str, String>,
+) -> Result<()> {
+    entries.sort_by(|(a, x), (b, y)| y.dtype().cmp(&x.dtype()).then_with(|| a.cmp(b)));
+    let mut offset = 0;
+    let mut tensors = BTreeMap::new();
+    for (name, view) in &entries {
+        let end = offset + view.data().len();
+        tensors.insert(
+            name.as_str(),
+            TensorInfo {
+                dtype: view.dtype(),
+                shape: view.shape().to_vec(),
+                data_offsets: (offset, end),
+            },
+        );
+        offset = end;
+    }
+    let mut header = serde_json::to_vec(&Header { metadata, tensors })
+        .map_err(|e| ck_err(path, format!("cannot write the header: {e}")))?;
+    // The data start 8-byte aligned; safetensors pads its header with spaces to get there.
+    header.resize(header.len().next_multiple_of(8), b' ');
+    let io = |source| NnError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(io)?);
+    file.write_all(&(header.len() as u64).to_le_bytes())
+        .and_then(|()| file.write_all(&header))
+        .map_err(io)?;
+    for (_, view) in &entries {
+        file.write_all(view.data()).map_err(io)?;
+    }
+    file.flush().map_err(io)
 }
 
 /// The names of the tensors a checkpoint holds (parameters as `name.view`, optimiser state as `adam.*`), so a

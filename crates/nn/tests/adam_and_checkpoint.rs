@@ -265,6 +265,31 @@ fn save_load_continue_equals_uninterrupted() {
 }
 
 #[test]
+fn saving_the_same_state_twice_writes_the_same_bytes() {
+    let mut m = model();
+    train(&mut m, 0, 3);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("ckpt.safetensors");
+    checkpoint::save(&path, &m.params, &m.adam).unwrap();
+    let first = std::fs::read(&path).unwrap();
+    // A header built from a hash map would come out in another order now and then: one save in two for two
+    // metadata entries, so twenty identical saves leave it a chance of one in a million.
+    for save in 1..20 {
+        checkpoint::save(&path, &m.params, &m.adam).unwrap();
+        assert!(
+            std::fs::read(&path).unwrap() == first,
+            "save {save} differs from the first"
+        );
+    }
+    let mut loaded = model();
+    checkpoint::load(&path, &mut loaded.params, &mut loaded.adam).unwrap();
+    assert_eq!(loaded.adam.step, 3);
+    for (a, b) in m.params.iter().zip(&loaded.params) {
+        assert!(a.data == b.data, "{} differs after loading", a.name);
+    }
+}
+
+#[test]
 fn loading_a_mismatched_checkpoint_names_the_tensor() {
     let m = model();
     let dir = tempfile::tempdir().unwrap();
