@@ -89,15 +89,56 @@ impl RunFolder {
         self.write_bytes(relative, text.as_bytes())
     }
 
-    /// Opens `relative` (usually `log.jsonl`) for appending one JSON object per line.
-    pub fn log(&self, relative: &str) -> Result<JsonLog> {
+    /// Opens `relative` (usually `log.jsonl`) for appending one JSON object per line, first cutting it back to
+    /// the records of steps up to `step`, the step training continues from: a resumed run logs again the steps
+    /// its killed predecessor logged after the last checkpoint, and a start from step 0 keeps nothing of an
+    /// earlier start. Lines that are not a record with a step (one torn by a kill mid-write) go too.
+    pub fn log(&self, relative: &str, step: u64) -> Result<JsonLog> {
         let path = self.path(relative);
+        match fs::read_to_string(&path) {
+            Ok(text) => {
+                let kept: String = text
+                    .lines()
+                    .filter(|line| record_step(line).is_some_and(|s| s <= step))
+                    .flat_map(|line| [line, "\n"])
+                    .collect();
+                if kept != text {
+                    write_atomic(&path, kept.as_bytes())?;
+                }
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+        }
         let file = fs::OpenOptions::new()
             .create(true)
             .append(true)
             .open(&path)
             .with_context(|| format!("cannot open {} for appending", path.display()))?;
         Ok(JsonLog { path, file })
+    }
+}
+
+/// The `step` of a log line, when it is a JSON record that has one.
+fn record_step(line: &str) -> Option<u64> {
+    serde_json::from_str::<serde_json::Value>(line).ok()?["step"].as_u64()
+}
+
+/// Checks `--resume` against a stage's checkpoint (`checkpoint`, relative to the run folder `root`): continuing
+/// needs one, and a fresh start must not train over one.
+pub fn check_resume(root: &Path, checkpoint: &str, stage: u32, resume: bool) -> Result<()> {
+    let path = root.join(checkpoint);
+    match (resume, path.exists()) {
+        (false, true) => bail!(
+            "{} already has a stage-{stage} checkpoint ({}); pass --resume to continue it",
+            root.display(),
+            path.display()
+        ),
+        (true, false) => bail!(
+            "{} has no stage-{stage} checkpoint ({}) to resume from; drop --resume to start stage {stage} afresh",
+            root.display(),
+            path.display()
+        ),
+        _ => Ok(()),
     }
 }
 
@@ -173,7 +214,7 @@ mod tests {
     fn log_appends_lines_and_atomic_writes_leave_no_temporary() {
         let dir = tempfile::tempdir().unwrap();
         let run = RunFolder::create(&dir.path().join("r"), &serde_json::json!({}), false).unwrap();
-        let mut log = run.log("log.jsonl").unwrap();
+        let mut log = run.log("log.jsonl", 0).unwrap();
         log.append(&serde_json::json!({"step": 1, "loss": 0.5}))
             .unwrap();
         log.append(&serde_json::json!({"step": 2, "loss": 0.25}))
@@ -195,5 +236,62 @@ mod tests {
             .map(|e| e.unwrap().file_name())
             .collect();
         assert_eq!(leftovers.len(), 1, "{leftovers:?}");
+    }
+
+    #[test]
+    fn reopening_a_log_cuts_it_back_to_the_step_training_continues_from() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = RunFolder::create(&dir.path().join("r"), &serde_json::json!({}), false).unwrap();
+        let mut text: String = (1..=6)
+            .map(|step| format!("{}\n", serde_json::json!({"step": step, "loss": 0.5})))
+            .collect();
+        // A kill in the middle of an append leaves a torn last line.
+        text.push_str("{\"step\": 7, \"lo");
+        fs::write(run.path("log.jsonl"), &text).unwrap();
+        let steps = || -> Vec<u64> {
+            fs::read_to_string(run.path("log.jsonl"))
+                .unwrap()
+                .lines()
+                .map(|l| record_step(l).unwrap())
+                .collect()
+        };
+        let mut log = run.log("log.jsonl", 4).unwrap();
+        assert_eq!(steps(), [1, 2, 3, 4]);
+        log.append(&serde_json::json!({"step": 5})).unwrap();
+        assert_eq!(steps(), [1, 2, 3, 4, 5]);
+        let leftovers: Vec<_> = fs::read_dir(run.root())
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(leftovers.len(), 2, "{leftovers:?}");
+        run.log("log.jsonl", 0).unwrap();
+        assert_eq!(steps(), Vec::<u64>::new());
+    }
+
+    #[test]
+    fn resume_needs_a_checkpoint_and_a_fresh_start_refuses_one() {
+        let dir = tempfile::tempdir().unwrap();
+        let err = check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, true)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            err,
+            format!(
+                "{0} has no stage-2 checkpoint ({0}/checkpoints/stage2.safetensors) to resume from; drop --resume \
+                 to start stage 2 afresh",
+                dir.path().display()
+            )
+        );
+        assert!(check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, false).is_ok());
+        fs::create_dir(dir.path().join("checkpoints")).unwrap();
+        fs::write(dir.path().join("checkpoints/stage2.safetensors"), b"").unwrap();
+        assert!(check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, true).is_ok());
+        let err = check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, false)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("already has a stage-2 checkpoint") && err.contains("pass --resume"),
+            "{err}"
+        );
     }
 }

@@ -28,7 +28,7 @@ pub struct Stage1Run {
     pub train: TrainOptions,
     /// Wall-clock budget in seconds for the optimisation (the schedule is shortened to fit).
     pub time_budget: Option<f64>,
-    /// Continue from the run's checkpoint.
+    /// Continue from the run's checkpoint (which the caller has checked is there).
     pub resume: bool,
     /// Print nothing but errors.
     pub quiet: bool,
@@ -57,13 +57,13 @@ pub fn train(
     if let Some(dir) = checkpoint.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
-    if options.resume && checkpoint.exists() {
+    if options.resume {
         trainer
             .load(&checkpoint)
             .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
         tracing::info!("resuming stage 1 from step {}", trainer.step_count());
     }
-    let mut log = run.log(LOG)?;
+    let mut log = run.log(LOG, trainer.step_count())?;
     let mut total = stage.iterations;
     let start_step = trainer.step_count();
     let bar = progress_bar(total, start_step, options.quiet);

@@ -12,6 +12,7 @@ use neus::stage2::{Stage2Fields, Stage2StepRecord, Stage2Trainer, build_pool};
 use neus::surface::ModelProbe;
 
 use crate::dataset_args::DatasetArgs;
+use crate::run_folder::check_resume;
 use crate::run_meta::read_config;
 use crate::trained::Trained;
 
@@ -94,13 +95,7 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
     }
     let stage = &config.stage2;
     let checkpoint = trained.run.path(CHECKPOINT);
-    if checkpoint.exists() && !options.resume {
-        bail!(
-            "{} already has a stage-2 checkpoint ({}); pass --resume to continue it",
-            options.root.display(),
-            checkpoint.display()
-        );
-    }
+    check_resume(options.root, CHECKPOINT, 2, options.resume)?;
     let rays = TrainingRays::new(&trained.dataset, false)?;
     let inv_s = trained.model.inv_s().value;
     let targets_started = Instant::now();
@@ -123,7 +118,7 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
         stage.pool_rays
     );
     let mut trainer = Stage2Trainer::new(stage, pool, trained.meta.seed)?;
-    if options.resume && checkpoint.exists() {
+    if options.resume {
         trainer
             .load(&checkpoint)
             .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
@@ -132,7 +127,7 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
     if let Some(dir) = checkpoint.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
-    let mut log = trained.run.log(LOG)?;
+    let mut log = trained.run.log(LOG, trainer.step_count())?;
     let start_step = trainer.step_count();
     let bar = progress_bar("stage 2", stage.iterations, start_step, options.quiet);
     let started = Instant::now();

@@ -14,6 +14,7 @@ use neus::stage3::export::{
 use neus::stage3::{Stage3Model, StepRecord, TrainOptions, Trainer};
 
 use crate::dataset_args::DatasetArgs;
+use crate::run_folder::check_resume;
 use crate::stage2_run::{load_fields, open_stage1, progress_bar};
 use crate::stage3_pixels::training_pixels;
 use crate::trained::Trained;
@@ -89,13 +90,7 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     }
     let stage = &config.stage3;
     let checkpoint = trained.run.path(CHECKPOINT);
-    if checkpoint.exists() && !options.resume {
-        bail!(
-            "{} already has a stage-3 checkpoint ({}); pass --resume to continue it",
-            options.root.display(),
-            checkpoint.display()
-        );
-    }
+    check_resume(options.root, CHECKPOINT, 3, options.resume)?;
     let use_masks = trained.meta.dataset.use_masks(&trained.dataset);
     let pixels = training_pixels(&trained, use_masks, stage.shading_normal_scale)?;
     let pixel_count = pixels.len();
@@ -106,7 +101,7 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     };
     let mut trainer = Trainer::new(stage, pixels, train_options)
         .with_context(|| format!("cannot start stage 3 in {}", options.root.display()))?;
-    if options.resume && checkpoint.exists() {
+    if options.resume {
         trainer
             .load(&checkpoint)
             .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
@@ -115,7 +110,7 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     if let Some(dir) = checkpoint.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
-    let mut log = trained.run.log(LOG)?;
+    let mut log = trained.run.log(LOG, trainer.step_count())?;
     let start_step = trainer.step_count();
     let bar = progress_bar("stage 3", stage.iterations, start_step, options.quiet);
     let started = Instant::now();

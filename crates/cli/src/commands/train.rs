@@ -7,7 +7,7 @@ use neus::stage1::TrainOptions;
 
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::MeshArgs;
-use crate::run_folder::RunFolder;
+use crate::run_folder::{MARKER, RunFolder, check_resume};
 use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides, read_config};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
@@ -72,6 +72,16 @@ fn parse_stages(text: &str) -> Result<Vec<u32>> {
     Ok(stages)
 }
 
+/// The checkpoint of a stage inside the run folder.
+fn checkpoint(stage: u32) -> Option<&'static str> {
+    match stage {
+        1 => Some(stage1_run::CHECKPOINT),
+        2 => Some(crate::stage2_run::CHECKPOINT),
+        3 => Some(crate::stage3_run::CHECKPOINT),
+        _ => None,
+    }
+}
+
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
     let stages = match (&args.stages, args.stage) {
@@ -94,12 +104,16 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     } else {
         (None, None)
     };
+    // --resume continues the first stage of the command; a later one continues its own checkpoint when the run
+    // has one and otherwise starts, as it would have after an uninterrupted run of the stage before.
+    let resume = args.resume
+        && (first || checkpoint(stage).is_some_and(|relative| args.out.join(relative).exists()));
     if stage == 2 {
         return crate::stage2_run::run(&crate::stage2_run::Stage2Run {
             root: &args.out,
             dataset: &args.dataset,
             iterations: args.iters,
-            resume: args.resume,
+            resume,
             config,
             time_budget,
             quiet,
@@ -120,7 +134,7 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             root: &args.out,
             dataset: &args.dataset,
             iterations: args.iters,
-            resume: args.resume,
+            resume,
             quiet,
         });
     }
@@ -129,8 +143,9 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             "--stage {stage}: the stages are 1 (surface reconstruction), 2 (visibility and indirect light) and 3 (light and materials)"
         );
     }
-    let (run, meta, config, dataset) = if args.resume {
+    let (run, meta, config, dataset) = if resume {
         let run = RunFolder::open(&args.out)?;
+        check_resume(&args.out, stage1_run::CHECKPOINT, 1, true)?;
         let meta = RunMeta::read(&run)?;
         let mut config = read_config(&run, &meta)?;
         if let Some(iters) = args.iters {
@@ -148,6 +163,10 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             dataset,
         )
     } else {
+        // A run stopped before its first checkpoint holds nothing to continue: a fresh start takes its folder over
+        // (any other run is refused by `RunFolder::create`).
+        let restart =
+            args.out.join(MARKER).is_file() && !args.out.join(stage1_run::CHECKPOINT).exists();
         let mut config = preset_with_overrides(&args.preset, args.config.as_deref())?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
@@ -156,7 +175,10 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
         let dataset = spec.load()?;
         spec.pin_roi(&dataset);
         let meta = RunMeta::new(&args.preset, args.seed, !args.no_surface_branch, spec);
-        let run = RunFolder::create(&args.out, &meta.to_json(), false)?;
+        let run = RunFolder::create(&args.out, &meta.to_json(), restart)?;
+        if restart {
+            run.write_json(MARKER, &meta.to_json())?;
+        }
         run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
         (run, meta, config, dataset)
     };
@@ -173,7 +195,7 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             use_masks,
         },
         time_budget: args.time_budget,
-        resume: args.resume,
+        resume,
         quiet,
     };
     let outcome = stage1_run::train(&run, &dataset, &config, &options)?;
