@@ -84,8 +84,6 @@ pub fn material_metrics(
     let tests = trained.dataset.indices(Split::Test);
     let (mut albedo, mut rough, mut f0) = (Paired::default(), Paired::default(), Paired::default());
     let mut masks = Vec::with_capacity(tests.len());
-    // The effective reflectance at normal incidence: F₀·s whether s scales the lobe or sets F₀ (sg::ggx).
-    let f0_scale = renderer.model.config.fresnel_f0 as f32;
     for (k, &index) in tests.iter().enumerate() {
         let Some(mask) = gt.mask(k, index, "every material figure of this view")? else {
             masks.push(None);
@@ -98,6 +96,7 @@ pub fn material_metrics(
             renderer.model.config.shading_normal_scale,
         );
         let materials = renderer.model.materials(&view.pixels);
+        let reflectance = renderer.model.reflectance_at_normal_incidence(&materials);
         if let Some(a) = gt.map(k, index, "diffuse_albedo", "albedo PSNR")? {
             albedo.push(
                 view.scatter(materials.albedo.into_iter(), [0.0; 3]),
@@ -113,8 +112,11 @@ pub fn material_metrics(
             );
         }
         if let Some(s) = gt.map(k, index, "specular_albedo", "F0 PSNR")? {
-            let predicted = materials.specular_albedo.iter().map(|&s| [s * f0_scale; 3]);
-            f0.push(view.scatter(predicted, [0.0; 3]), pixels_of(&s), &mask);
+            f0.push(
+                view.scatter(reflectance.into_iter(), [0.0; 3]),
+                pixels_of(&s),
+                &mask,
+            );
         }
         masks.push(Some(mask));
     }
@@ -151,7 +153,7 @@ pub fn material_metrics(
             "colour_space": "srgb, no scale",
             "mean_predicted": masked_mean(&f0.predicted, &f0.mask),
             "mean_truth": masked_mean(&f0.truth, &f0.mask),
-            "definition": "reflectance at normal incidence, fresnel_f0 × s",
+            "definition": "reflectance at normal incidence, fresnel_f0 × s (grey) or (1 − m)·s_d + m·b (metallic_roughness)",
         });
     }
     let env_gt = root.join("gt/env_train.exr");

@@ -1,12 +1,15 @@
 //! The stage-3 companions of a rendered view, from the trained materials and light at the stage-1 surface:
 //! `_albedo.png` (diffuse albedo, linear, sRGB-encoded), `_roughness.png` (grey, value·255 as stored),
-//! `_specular_albedo.png` (s·F0, linear, sRGB-encoded), `_diffuse_shading.png` and `_specular_shading.png` (the
-//! diffuse and specular radiance, direct + indirect, linear, sRGB-encoded) and `_rerender.png` (the stage-3
-//! rendering equation's output, as the photos are stored). The background is black.
+//! `_specular_albedo.png` (the RGB reflectance at normal incidence: F0·s in the grey model, (1 − m)·s_d + m·b in
+//! metallic–roughness; linear, sRGB-encoded), with metallic–roughness `_base_color.png` (b, linear, sRGB-encoded)
+//! and `_metallic.png` (grey, value·255), `_diffuse_shading.png` and `_specular_shading.png` (the diffuse and
+//! specular radiance, direct + indirect, linear, sRGB-encoded) and `_rerender.png` (the stage-3 rendering
+//! equation's output, as the photos are stored). The background is black.
 
 use std::path::Path;
 
 use anyhow::Result;
+use neus::config::MaterialParameterisation;
 use neus::render::srgb::SurfaceCurve;
 use neus::sg::Sg;
 use neus::stage2::Stage2Transport;
@@ -68,7 +71,8 @@ impl Stage3Renderer {
         }))
     }
 
-    /// Renders frame `index` at full resolution and writes the six stage-3 images `<stem>_*.png` into `dir`.
+    /// Renders frame `index` at full resolution and writes the stage-3 images `<stem>_*.png` into `dir` (six, or
+    /// eight with metallic–roughness materials).
     pub fn write_view(
         &self,
         trained: &Trained,
@@ -95,37 +99,19 @@ impl Stage3Renderer {
         let m = &out.materials;
         let (w, h) = (view.width, view.height);
         let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
-        let f0 = self.model.config.fresnel_f0 as f32;
-        // without the specular albedo in the model the lobe is the one of s = 1
-        let applied = |s: f32| {
-            if self.model.config.specular_albedo {
-                s
-            } else {
-                1.0
-            }
+        let grey = |values: &[f32]| {
+            display_image(
+                w,
+                h,
+                full(values.iter().map(|&v| [v; 3]).collect()).into_iter(),
+            )
         };
-        let images = [
+        let mut images = vec![
             ("albedo", linear_image(w, h, &full(m.albedo.clone()))),
-            (
-                "roughness",
-                display_image(
-                    w,
-                    h,
-                    full(m.roughness.iter().map(|&r| [r; 3]).collect()).into_iter(),
-                ),
-            ),
+            ("roughness", grey(&m.roughness)),
             (
                 "specular_albedo",
-                linear_image(
-                    w,
-                    h,
-                    &full(
-                        m.specular_albedo
-                            .iter()
-                            .map(|&s| [applied(s) * f0; 3])
-                            .collect(),
-                    ),
-                ),
+                linear_image(w, h, &full(self.model.reflectance_at_normal_incidence(m))),
             ),
             ("diffuse_shading", linear_image(w, h, &full(out.diffuse))),
             ("specular_shading", linear_image(w, h, &full(out.specular))),
@@ -137,6 +123,13 @@ impl Stage3Renderer {
                 },
             ),
         ];
+        if self.model.material.parameterisation() == MaterialParameterisation::MetallicRoughness {
+            images.push((
+                "base_color",
+                linear_image(w, h, &full(m.base_color.clone())),
+            ));
+            images.push(("metallic", grey(&m.metallic)));
+        }
         for (suffix, image) in images {
             write_png(&dir.join(format!("{stem}_{suffix}.png")), &image, None)?;
         }

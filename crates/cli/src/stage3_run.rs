@@ -1,6 +1,6 @@
 //! Running stage 3 in a run folder with finished stages 1 and 2: the surface pixels of the training views, then
 //! the training loop with progress, `log_stage3.jsonl` and checkpoints, and at the end the learned light as
-//! `envmap.exr` (lat-long HDR) and `envmap_lobes.json`.
+//! `envmap.exr` (lat-long HDR) and `envmap_lobes.json`, and the object's mean material as `material.gltf`.
 
 use std::path::Path;
 use std::time::Instant;
@@ -9,8 +9,9 @@ use anyhow::{Context, Result, bail};
 use neus::config::Config;
 use neus::stage2::Stage2Transport;
 use neus::stage3::export::{
-    DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, write_light_exr, write_lobes_json,
+    DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, write_gltf_material, write_light_exr, write_lobes_json,
 };
+use neus::stage3::gltf_material::object_material;
 use neus::stage3::{Stage3Model, StepRecord, TrainOptions, Trainer};
 
 use crate::dataset_args::DatasetArgs;
@@ -26,6 +27,8 @@ pub const LOG: &str = "log_stage3.jsonl";
 pub const ENVMAP: &str = "envmap.exr";
 /// The learned light lobes.
 pub const ENVMAP_LOBES: &str = "envmap_lobes.json";
+/// The object's mean material over the training pixels, a glTF 2.0 document with that one material.
+pub const MATERIAL_GLTF: &str = "material.gltf";
 
 /// How to run stage 3.
 pub struct Stage3Run<'a> {
@@ -70,18 +73,19 @@ pub fn load_model(trained: &Trained, config: &Config) -> Result<Option<Stage3Mod
     Ok(Some(model))
 }
 
-/// `train --stage 3`: trains stage 3 in the run folder, exports the light and prints what it did.
+/// `train --stage 3`: trains stage 3 in the run folder, exports the light and material and prints what it did.
 pub fn run(options: &Stage3Run) -> Result<()> {
     let (steps, seconds, pixels) = train(options)?;
     println!(
-        "stage 3 done: {steps} steps in {seconds:.0} s on {pixels} surface pixels; light in {} and {}",
+        "stage 3 done: {steps} steps in {seconds:.0} s on {pixels} surface pixels; light in {} and {}, material in {}",
         options.root.join(ENVMAP).display(),
-        options.root.join(ENVMAP_LOBES).display()
+        options.root.join(ENVMAP_LOBES).display(),
+        options.root.join(MATERIAL_GLTF).display()
     );
     Ok(())
 }
 
-/// Trains stage 3 and writes the light; returns (steps, seconds of optimisation, surface pixels).
+/// Trains stage 3 and writes the light and the material; returns (steps, seconds of optimisation, surface pixels).
 pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     let (trained, mut config, transport) = open_with_transport(options.root, options.dataset)?;
     if let Some(iters) = options.iterations {
@@ -144,6 +148,9 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
         DEFAULT_ENV_HEIGHT,
     )?;
     write_lobes_json(&trained.run.path(ENVMAP_LOBES), &lights)?;
+    if let Some(material) = object_material(&trainer.model, trainer.pixels()) {
+        write_gltf_material(&trained.run.path(MATERIAL_GLTF), &material)?;
+    }
     Ok((
         trainer.step_count() - start_step,
         started.elapsed().as_secs_f64(),

@@ -144,7 +144,8 @@ pub fn metric_rows(metrics: &serde_json::Value) -> Vec<Vec<String>> {
         .collect()
 }
 
-/// Per test view: the photo and re-render, true and learned albedo and roughness, specular albedo and shading.
+/// Per test view: the photo and re-render, true and learned albedo and roughness, the reflectance at normal
+/// incidence (and base colour and metallic with metallic–roughness materials) and shading.
 fn stage3_materials(report: &mut Report, run: &RunFolder, dataset: &Dataset, names: &[&str]) {
     let gt = dataset.root.join("gt/test");
     let mut figures = Vec::new();
@@ -171,7 +172,9 @@ fn stage3_materials(report: &mut Report, run: &RunFolder, dataset: &Dataset, nam
             rendered("_albedo", "albedo"),
             truth("roughness", "true roughness"),
             rendered("_roughness", "roughness"),
-            rendered("_specular_albedo", "specular albedo s·F0"),
+            rendered("_specular_albedo", "reflectance at normal incidence F0"),
+            rendered("_base_color", "base colour"),
+            rendered("_metallic", "metallic"),
             rendered("_diffuse_shading", "diffuse shading"),
             rendered("_specular_shading", "specular shading"),
         ]
@@ -184,8 +187,8 @@ fn stage3_materials(report: &mut Report, run: &RunFolder, dataset: &Dataset, nam
     if !figures.is_empty() {
         report.heading("Stage 3: materials and shading of the test views");
         report.paragraph(
-            "Albedo, specular albedo and shading are linear values shown sRGB-encoded; roughness is the BRDF \
-             parameter as grey. The background is black.",
+            "Albedo, reflectance at normal incidence, base colour and shading are linear values shown \
+             sRGB-encoded; roughness and metallic are the BRDF parameters as grey. The background is black.",
         );
         report.figures(&figures, columns);
     }

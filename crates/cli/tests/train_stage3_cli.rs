@@ -78,6 +78,19 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
         serde_json::from_str(&std::fs::read_to_string(run_dir.join("envmap_lobes.json")).unwrap())
             .unwrap();
     assert_eq!(lobes["lobes"].as_array().unwrap().len(), 16);
+    // The fast preset's metallic–roughness material as one glTF material.
+    let gltf: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run_dir.join("material.gltf")).unwrap())
+            .unwrap();
+    let material = &gltf["materials"][0];
+    let metallic = material["pbrMetallicRoughness"]["metallicFactor"]
+        .as_f64()
+        .unwrap();
+    assert!((0.0..1.0).contains(&metallic), "{gltf}");
+    let specular = material["extensions"]["KHR_materials_specular"]["specularColorFactor"][0]
+        .as_f64()
+        .unwrap();
+    assert!((0.0..2.0).contains(&specular), "s_d/0.04 below 2: {gltf}");
 
     let renders = dir.path().join("renders");
     let (ok, log) = run(&["render", path(&run_dir), "--out", path(&renders)]);
@@ -89,6 +102,8 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
         "diffuse_shading",
         "specular_shading",
         "rerender",
+        "base_color",
+        "metallic",
     ] {
         let image = image::open(renders.join(format!("r_0_{suffix}.png")))
             .unwrap()

@@ -555,11 +555,28 @@ pub struct Stage3Config {
     pub material: MaterialConfig,
 }
 
+/// How the material networks' outputs become the diffuse albedo and the RGB specular albedo of the shading
+/// (METHOD.md §3.3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MaterialParameterisation {
+    /// The paper's: the BRDF network's colour is the diffuse albedo a, the specular network's sigmoid the grey s.
+    #[default]
+    Grey,
+    /// Base colour b, metallic m and the dielectric reflectance s_d: a = b(1 − m), F₀ = (1 − m)·s_d + m·b, so a
+    /// metal's colour can go into its specular reflectance.
+    MetallicRoughness,
+}
+
 /// The material networks of stage 3 (METHOD.md §3.3): a position encoding, the BRDF network giving diffuse albedo
 /// and roughness (optionally through a sigmoid latent, the IndiSG auto-encoder) and the specular-albedo network.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialConfig {
+    /// What the outputs mean: the paper's grey specular albedo, or metallic–roughness with a coloured F₀. Absent
+    /// from run folders made before the key existed, which trained the grey model.
+    #[serde(default)]
+    pub parameterisation: MaterialParameterisation,
     /// Encoding of the position.
     pub encoding: SdfEncodingKind,
     /// Frequencies L of γ_L(x) (frequency encoding).
@@ -596,8 +613,9 @@ pub struct MaterialConfig {
     /// its decoder); absent: the bias is drawn like the others, so r starts near 0.54.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_roughness: Option<f32>,
-    /// Specular albedo s every point starts at, in (0, 1), set through the output bias of the specular-albedo
-    /// network; absent: the bias is drawn like the others, so s starts near 0.5.
+    /// The specular network's output every point starts at, set through its output bias: the grey s, in (0, 1),
+    /// or in metallic–roughness the dielectric reflectance s_d, in (0, 0.08); absent: the bias is drawn like the
+    /// others, so the sigmoid starts near 0.5.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_specular_albedo: Option<f32>,
 }
@@ -688,11 +706,25 @@ impl Stage3Config {
                 "stage3.material.initial_roughness must lie in (0.09, 0.99), got {r}"
             ));
         }
+        let specular_max = match m.parameterisation {
+            MaterialParameterisation::Grey => 1.0,
+            MaterialParameterisation::MetallicRoughness => {
+                if !(self.specular_albedo && self.specular_albedo_sets_f0 && self.fresnel_f0 == 1.0)
+                {
+                    // F₀ = (1 − m)s_d + m·b is the reflectance at normal incidence only in that lobe.
+                    return Err("stage3.material.parameterisation = \"metallic_roughness\" needs \
+                                stage3.specular_albedo = true, stage3.specular_albedo_sets_f0 = true and \
+                                stage3.fresnel_f0 = 1"
+                        .into());
+                }
+                crate::stage3::material::DIELECTRIC_F0_MAX
+            }
+        };
         if let Some(s) = m.initial_specular_albedo
-            && !(s > 0.0 && s < 1.0)
+            && !(s > 0.0 && s < specular_max)
         {
             return Err(format!(
-                "stage3.material.initial_specular_albedo must lie in (0, 1), got {s}"
+                "stage3.material.initial_specular_albedo must lie in (0, {specular_max}), got {s}"
             ));
         }
         Ok(())
@@ -834,8 +866,8 @@ mod tests {
             ),
             (
                 "initial_specular_albedo",
-                "1.0",
-                "must lie in (0, 1), got 1",
+                "0.1",
+                "must lie in (0, 0.08), got 0.1",
             ),
         ] {
             let text = format!("[stage3.material]\n{key} = {value}\n");
@@ -965,5 +997,53 @@ mod tests {
         )
         .unwrap();
         assert!(c.stage3.view_independent_specular_albedo);
+    }
+
+    #[test]
+    fn the_material_parameterisation_defaults_to_grey_and_metallic_needs_its_lobe() {
+        let fast = Config::preset("fast").unwrap().stage3;
+        let paper = Config::preset("paper").unwrap().stage3;
+        assert_eq!(
+            fast.material.parameterisation,
+            MaterialParameterisation::MetallicRoughness
+        );
+        assert_eq!(
+            paper.material.parameterisation,
+            MaterialParameterisation::Grey
+        );
+        // A configuration written before the key existed reads as grey.
+        let mut table: toml::Table =
+            toml::from_str(&toml::to_string(&fast.material).unwrap()).unwrap();
+        assert!(table.remove("parameterisation").is_some());
+        let old: MaterialConfig = toml::from_str(&toml::to_string(&table).unwrap()).unwrap();
+        assert_eq!(old.parameterisation, MaterialParameterisation::Grey);
+        let grey =
+            "[stage3.material]\nparameterisation = \"grey\"\ninitial_specular_albedo = 0.5\n";
+        assert!(Config::from_toml("fast", Some(("g.toml", grey))).is_ok());
+        let err = Config::from_toml(
+            "paper",
+            Some((
+                "p.toml",
+                "[stage3.material]\nparameterisation = \"metallic_roughness\"\n",
+            )),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains(
+                "needs stage3.specular_albedo = true, stage3.specular_albedo_sets_f0 = true"
+            ),
+            "{err}"
+        );
+        let err = Config::from_toml(
+            "fast",
+            Some((
+                "p.toml",
+                "[stage3.material]\nparameterisation = \"metal\"\n",
+            )),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("p.toml") && err.contains("metal"), "{err}");
     }
 }

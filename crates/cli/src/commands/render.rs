@@ -23,7 +23,8 @@ pub struct Args {
     pub split: String,
     /// Output folder for `<frame>.png` and its `_normal`, `_diffuse`, `_specular`, `_opacity` companions (and
     /// `_visibility`, `_indirect` when the run has stage 2; `_albedo`, `_roughness`, `_specular_albedo`,
-    /// `_diffuse_shading`, `_specular_shading`, `_rerender` when it has stage 3).
+    /// `_diffuse_shading`, `_specular_shading`, `_rerender` when it has stage 3, and `_base_color`, `_metallic`
+    /// when its materials are metallic–roughness).
     #[arg(long)]
     pub out: PathBuf,
 }

@@ -1,4 +1,5 @@
-//! Export of the learned light: a lat-long HDR image of the lobes (EXR) and the lobes themselves (JSON).
+//! Export of the learned light, a lat-long HDR image of the lobes (EXR) and the lobes themselves (JSON), and of the
+//! object's mean material as a glTF 2.0 material (JSON, [`super::gltf_material`]).
 //!
 //! Direction ↔ pixel mapping: the project's one, [`scene::envmap`] (METHOD.md §3.2, Blender convention, z up):
 //! pixel (col, row) of a W×H map has its centre at u = (col + ½)/W, v = (row + ½)/H and looks along
@@ -11,6 +12,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
+use super::gltf_material::{GltfMaterial, SPECULAR_EXTENSION};
 use crate::error::{NeusError, Result};
 use crate::sg::latlong::LatLongImage;
 use crate::sg::{Sg, V3};
@@ -85,8 +87,27 @@ pub fn write_lobes_json(path: &Path, lobes: &[Sg<f32>]) -> Result<()> {
             })
             .collect(),
     };
+    write_json(path, &file)
+}
+
+/// Name of the material in the glTF file of [`write_gltf_material`].
+const GLTF_MATERIAL_NAME: &str = "factored-neus stage 3";
+
+/// Writes `material` as a glTF 2.0 JSON document holding that one material (with `KHR_materials_specular` listed
+/// as used), to merge into an asset that carries the mesh; through a temporary file.
+pub fn write_gltf_material(path: &Path, material: &GltfMaterial) -> Result<()> {
+    let document = serde_json::json!({
+        "asset": { "version": "2.0" },
+        "extensionsUsed": [SPECULAR_EXTENSION],
+        "materials": [material.to_json(GLTF_MATERIAL_NAME)],
+    });
+    write_json(path, &document)
+}
+
+/// Writes `value` as pretty JSON through a temporary file.
+fn write_json(path: &Path, value: &impl Serialize) -> Result<()> {
     let text =
-        serde_json::to_string_pretty(&file).map_err(|e| output_error(path, e.to_string()))?;
+        serde_json::to_string_pretty(value).map_err(|e| output_error(path, e.to_string()))?;
     scene::error::write_atomically(path, |tmp| {
         std::fs::write(tmp, &text).map_err(|e| e.to_string())
     })
@@ -148,6 +169,30 @@ mod tests {
         // The map's radiance along the axis is the lobe's own (to within the half-pixel offset of the centre).
         let r = map.radiance(axis);
         assert!(r[0] > 0.5 * 5.0 && r[0] <= 5.0 + 1e-3, "{r:?}");
+    }
+
+    #[test]
+    fn the_gltf_material_file_is_a_gltf_document_with_its_extension() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("material.gltf");
+        let material = GltfMaterial {
+            base_color_factor: [1.0, 0.77, 0.34],
+            metallic_factor: 0.9,
+            roughness_factor: 0.3,
+            specular_factor: 1.0,
+            specular_color_factor: [1.0; 3],
+        };
+        write_gltf_material(&path, &material).unwrap();
+        let doc: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert_eq!(doc["asset"]["version"], "2.0");
+        assert_eq!(doc["extensionsUsed"][0], SPECULAR_EXTENSION);
+        let m = &doc["materials"][0];
+        assert_eq!(m["name"], GLTF_MATERIAL_NAME);
+        let pbr = &m["pbrMetallicRoughness"];
+        assert!((pbr["baseColorFactor"][1].as_f64().unwrap() - 0.77).abs() < 1e-6);
+        assert!((pbr["roughnessFactor"].as_f64().unwrap() - 0.3).abs() < 1e-6);
+        assert_eq!(m["extensions"][SPECULAR_EXTENSION]["specularFactor"], 1.0);
     }
 
     #[test]

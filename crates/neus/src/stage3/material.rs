@@ -1,13 +1,23 @@
 //! The material networks of stage 3 (METHOD.md §3.3): at a surface point x with reflection direction ω_r,
-//! diffuse albedo a ∈ (0, 1)³, roughness r = 0.9·σ + 0.09 ∈ [0.09, 0.99] and the grey specular albedo s ∈ (0, 1).
+//! diffuse albedo a ∈ (0, 1)³, roughness r = 0.9·σ + 0.09 ∈ [0.09, 0.99] and the RGB specular albedo the shading
+//! takes, in one of two parameterisations ([`MaterialParameterisation`]):
 //!
+//! * grey (the paper): the BRDF network's colour is a, the specular network's sigmoid the grey s, on all channels;
+//! * metallic–roughness: the BRDF network's colour is the base colour b and a fifth sigmoid the metallic m, the
+//!   specular network gives the dielectric reflectance s_d = 0.08·σ, and a = b(1 − m), F₀ = (1 − m)·s_d + m·b
+//!   ([`metallic_forward`]), F₀ being the RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
+//!
+//! The networks:
 //! * position features P(x): γ_L(x) (the paper) or [x, hash-grid(x)] (the `fast` preset);
-//! * BRDF network: P(x) → hidden LeakyReLU layers → 4 sigmoid outputs (a, σ_r); with `latent_dim` > 0 it is the
-//!   IndiSG auto-encoder, P(x) → encoder → sigmoid latent z_b → decoder → 4 sigmoid, and the KL sparsity loss of
-//!   METHOD.md §3.6 acts on z_b;
+//! * BRDF network: P(x) → hidden LeakyReLU layers → 4 (grey) or 5 sigmoid outputs; with `latent_dim` > 0 it is
+//!   the IndiSG auto-encoder, P(x) → encoder → sigmoid latent z_b → decoder → the sigmoid outputs, and the KL
+//!   sparsity loss of METHOD.md §3.6 acts on z_b;
 //! * specular-albedo network: P(x) ⊕ γ(ω_r) (or P(x) alone when view-independent) → hidden LeakyReLU → 1 sigmoid.
 //!
-//! Positions and directions receive no gradient (the surface is frozen).
+//! The backward runs in two steps: [`MaterialField::chain_shading`] turns the shading's ∂L/∂a, ∂L/∂r and
+//! ∂L/∂(RGB s) into gradients of the decoded outputs ([`OutputGrads`]: colour, r, m, s or s_d), where the
+//! smoothness prior adds its own, and [`MaterialField::backward`] takes those through the networks. Positions and
+//! directions receive no gradient (the surface is frozen).
 
 use nn::{
     Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
@@ -15,17 +25,27 @@ use nn::{
 };
 use rand::Rng;
 
-use crate::config::{MaterialConfig, SdfEncodingKind};
+use crate::config::{MaterialConfig, MaterialParameterisation, SdfEncodingKind};
 use crate::error::{NeusError, Result};
+use crate::sg::shade::MaterialGrad;
 
 /// r = ROUGHNESS_SCALE·σ + ROUGHNESS_MIN (METHOD.md §3.3).
 pub const ROUGHNESS_SCALE: f32 = 0.9;
 /// See [`ROUGHNESS_SCALE`].
 pub const ROUGHNESS_MIN: f32 = 0.09;
-/// Outputs of the BRDF network: albedo (3) and the roughness sigmoid (1).
-const BRDF_OUTPUTS: usize = 4;
-/// Index of the roughness sigmoid among the BRDF outputs (after the albedo's three).
+/// s_d = DIELECTRIC_F0_MAX·σ in metallic–roughness: F₀ ∈ (0, 0.08) covers the dielectrics from η = 1 to η ≈ 1.79
+/// (water 0.02, glass and most plastics 0.04, gems up to 0.08; METHOD.md §3.3), so a dielectric cannot take a
+/// metal's reflectance and leave the metallic unused.
+pub const DIELECTRIC_F0_MAX: f32 = 0.08;
+/// The metallic every point starts at in metallic–roughness, through the BRDF network's output bias: low, since
+/// most surfaces are dielectric and a metallic near 0.5 turns half the base colour into a lobe too strong for them
+/// (the roughness then runs to 0.99 first, as with a grey s started too high), yet not so low that the sigmoid's
+/// slope m(1 − m) leaves a metal's gradient too weak to raise it (0.09 at m = 0.1, 0.25 at most).
+const INITIAL_METALLIC: f32 = 0.1;
+/// Index of the roughness sigmoid among the BRDF outputs (after the colour's three).
 const ROUGHNESS_OUTPUT: usize = 3;
+/// Index of the metallic sigmoid among the BRDF outputs of metallic–roughness.
+const METALLIC_OUTPUT: usize = 4;
 /// The hash grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
 const GRID_BOUND: f32 = 1.0;
 /// Raw position channels in front of the hash features.
@@ -42,6 +62,7 @@ enum PositionEncoding {
 /// The material networks' shapes and where their parameters are.
 #[derive(Clone, Debug)]
 pub struct MaterialField {
+    parameterisation: MaterialParameterisation,
     position: PositionEncoding,
     direction: Option<FrequencyEncoding>,
     brdf: Mlp,
@@ -53,15 +74,103 @@ pub struct MaterialField {
     specular_param: usize,
 }
 
-/// The materials of a batch of points.
+/// The materials of a batch of points: what the shading takes (a, r, the RGB specular albedo) and the decoded
+/// network outputs they come from (colour, metallic, specular) for the smoothness prior and the export.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MaterialSamples {
     /// Diffuse albedo a.
     pub albedo: Vec<[f32; 3]>,
     /// Roughness r ∈ [0.09, 0.99].
     pub roughness: Vec<f32>,
-    /// Grey specular albedo s.
-    pub specular_albedo: Vec<f32>,
+    /// The RGB specular albedo of the shading: the grey s on every channel, or in metallic–roughness the
+    /// reflectance at normal incidence F₀ = (1 − m)·s_d + m·b.
+    pub specular_albedo: Vec<[f32; 3]>,
+    /// The BRDF network's colour: the base colour b, which in grey is a itself.
+    pub base_color: Vec<[f32; 3]>,
+    /// Metallic m (metallic–roughness; empty in grey, which has none).
+    pub metallic: Vec<f32>,
+    /// The specular network's decoded output: the grey s, or the dielectric reflectance s_d ∈ (0, 0.08).
+    pub specular: Vec<f32>,
+}
+
+impl MaterialSamples {
+    /// Appends `other`'s points after this batch's.
+    pub fn append(&mut self, other: &Self) {
+        self.albedo.extend_from_slice(&other.albedo);
+        self.roughness.extend_from_slice(&other.roughness);
+        self.specular_albedo
+            .extend_from_slice(&other.specular_albedo);
+        self.base_color.extend_from_slice(&other.base_color);
+        self.metallic.extend_from_slice(&other.metallic);
+        self.specular.extend_from_slice(&other.specular);
+    }
+}
+
+/// ∂L/∂ of the decoded network outputs of a batch, what [`MaterialField::backward`] takes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct OutputGrads<T = f32> {
+    /// ∂L/∂ of the BRDF network's colour (a in grey, b in metallic–roughness).
+    pub colour: Vec<[T; 3]>,
+    /// ∂L/∂r.
+    pub roughness: Vec<T>,
+    /// ∂L/∂m (metallic–roughness; empty in grey).
+    pub metallic: Vec<T>,
+    /// ∂L/∂ of the specular network's decoded output (s, or s_d).
+    pub specular: Vec<T>,
+}
+
+impl<T: Real> OutputGrads<T> {
+    /// Adds `other` (the same points) into these gradients.
+    pub fn add(&mut self, other: &Self) {
+        for (d, g) in self.colour.iter_mut().zip(&other.colour) {
+            *d = [0, 1, 2].map(|c| d[c] + g[c]);
+        }
+        for (d, g) in [
+            (&mut self.roughness, &other.roughness),
+            (&mut self.metallic, &other.metallic),
+            (&mut self.specular, &other.specular),
+        ] {
+            d.iter_mut().zip(g).for_each(|(d, g)| *d += *g);
+        }
+    }
+
+    fn clear(&mut self) {
+        self.colour.clear();
+        self.roughness.clear();
+        self.metallic.clear();
+        self.specular.clear();
+    }
+}
+
+/// The metallic–roughness mapping of one point (METHOD.md §3.3): from base colour b, metallic m and dielectric
+/// reflectance s_d, the diffuse albedo a = b(1 − m) and the reflectance at normal incidence F₀ = (1 − m)·s_d + m·b,
+/// per channel; returns (a, F₀).
+#[inline]
+pub fn metallic_forward<T: Real>(base: [T; 3], metallic: T, dielectric_f0: T) -> ([T; 3], [T; 3]) {
+    let dielectric = T::ONE - metallic;
+    (
+        base.map(|b| b * dielectric),
+        base.map(|b| dielectric * dielectric_f0 + metallic * b),
+    )
+}
+
+/// Backward of [`metallic_forward`]: (∂L/∂b, ∂L/∂m, ∂L/∂s_d) from ∂L/∂a and ∂L/∂F₀.
+#[inline]
+pub fn metallic_backward<T: Real>(
+    base: [T; 3],
+    metallic: T,
+    dielectric_f0: T,
+    d_albedo: [T; 3],
+    d_f0: [T; 3],
+) -> ([T; 3], T, T) {
+    let dielectric = T::ONE - metallic;
+    let d_base = [0, 1, 2].map(|c| dielectric * d_albedo[c] + metallic * d_f0[c]);
+    let (mut d_metallic, mut d_f0_sum) = (T::ZERO, T::ZERO);
+    for c in 0..3 {
+        d_metallic += (base[c] - dielectric_f0) * d_f0[c] - base[c] * d_albedo[c];
+        d_f0_sum += d_f0[c];
+    }
+    (d_base, d_metallic, dielectric * d_f0_sum)
 }
 
 /// Buffers of one material pass, reused across steps; generic over the scalar so the gradient test runs in f64.
@@ -75,10 +184,16 @@ pub struct MaterialWorkspace<T = f32> {
     latent: Vec<T>,
     brdf_out: Vec<T>,
     specular_out: Vec<T>,
-    /// Decoded albedo (points × 3) and roughness of the last forward; s is `specular_out`.
-    albedo: Vec<T>,
+    /// The last forward's decoded outputs (colour points × 3, roughness, metallic, s or s_d) and what the shading
+    /// takes from them (albedo and RGB specular albedo, points × 3).
+    colour: Vec<T>,
     roughness: Vec<T>,
+    metallic: Vec<T>,
+    specular: Vec<T>,
+    albedo: Vec<T>,
+    specular_albedo: Vec<T>,
     d_brdf_out: Vec<T>,
+    d_specular_out: Vec<T>,
     d_latent: Vec<T>,
     d_position: Vec<T>,
     d_specular_in: Vec<T>,
@@ -149,16 +264,16 @@ impl MaterialField {
             })
             .map_err(nn_err)
         };
-        let brdf_outputs = if config.latent_dim > 0 {
-            config.latent_dim
-        } else {
-            BRDF_OUTPUTS
-        };
+        let outputs = brdf_outputs(config.parameterisation);
         let brdf = mlp(
             position_dim,
             config.brdf_hidden_width,
             config.brdf_hidden_layers,
-            brdf_outputs,
+            if config.latent_dim > 0 {
+                config.latent_dim
+            } else {
+                outputs
+            },
         )?;
         let decoder = (config.latent_dim > 0)
             .then(|| {
@@ -166,7 +281,7 @@ impl MaterialField {
                     config.latent_dim,
                     config.decoder_hidden_width,
                     config.decoder_hidden_layers,
-                    BRDF_OUTPUTS,
+                    outputs,
                 )
             })
             .transpose()?;
@@ -197,18 +312,27 @@ impl MaterialField {
         let brdf_param = push("material.brdf", &brdf);
         let decoder_param = decoder.as_ref().map(|d| push("material.decoder", d));
         let specular_param = push("material.specular", &specular);
+        let (output_net, output_param) = match (&decoder, decoder_param) {
+            (Some(d), Some(p)) => (d, p),
+            _ => (&brdf, brdf_param),
+        };
+        let output_bias = output_net.output_bias_offset();
         if let Some(r) = config.initial_roughness {
-            let (net, param) = match (&decoder, decoder_param) {
-                (Some(d), Some(p)) => (d, p),
-                _ => (&brdf, brdf_param),
-            };
             let sigmoid = (r - ROUGHNESS_MIN) / ROUGHNESS_SCALE;
-            params[param].data[net.output_bias_offset() + ROUGHNESS_OUTPUT] = logit(sigmoid);
+            params[output_param].data[output_bias + ROUGHNESS_OUTPUT] = logit(sigmoid);
         }
+        let specular_scale = match config.parameterisation {
+            MaterialParameterisation::Grey => 1.0,
+            MaterialParameterisation::MetallicRoughness => {
+                params[output_param].data[output_bias + METALLIC_OUTPUT] = logit(INITIAL_METALLIC);
+                DIELECTRIC_F0_MAX
+            }
+        };
         if let Some(s) = config.initial_specular_albedo {
-            params[specular_param].data[specular.output_bias_offset()] = logit(s);
+            params[specular_param].data[specular.output_bias_offset()] = logit(s / specular_scale);
         }
         Ok(Self {
+            parameterisation: config.parameterisation,
             position,
             direction,
             brdf,
@@ -219,6 +343,11 @@ impl MaterialField {
             decoder_param,
             specular_param,
         })
+    }
+
+    /// How the outputs are decoded.
+    pub fn parameterisation(&self) -> MaterialParameterisation {
+        self.parameterisation
     }
 
     /// Width of the BRDF latent (0 without the auto-encoder).
@@ -243,11 +372,15 @@ impl MaterialField {
             reflect_dirs.as_flattened(),
             ws,
         );
-        out.albedo.clear();
-        out.albedo
-            .extend(ws.albedo.chunks_exact(3).map(|a| [a[0], a[1], a[2]]));
+        let rgb = |v: &[f32]| -> Vec<[f32; 3]> {
+            v.chunks_exact(3).map(|a| [a[0], a[1], a[2]]).collect()
+        };
+        out.albedo = rgb(&ws.albedo);
         out.roughness.clone_from(&ws.roughness);
-        out.specular_albedo.clone_from(&ws.specular_out);
+        out.specular_albedo = rgb(&ws.specular_albedo);
+        out.base_color = rgb(&ws.colour);
+        out.metallic.clone_from(&ws.metallic);
+        out.specular.clone_from(&ws.specular);
     }
 
     /// [`Self::forward`] on flat `n × 3` positions and directions, with the parameter values `data` (indexed as
@@ -298,7 +431,8 @@ impl MaterialField {
                 row[position_dim..].copy_from_slice(d);
             }
         }
-        ws.brdf_out.resize(n * BRDF_OUTPUTS, T::ZERO);
+        let outputs = brdf_outputs(self.parameterisation);
+        ws.brdf_out.resize(n * outputs, T::ZERO);
         match &self.decoder {
             Some(decoder) => {
                 ws.latent.resize(n * decoder.input_dim(), T::ZERO);
@@ -335,15 +469,70 @@ impl MaterialField {
             &mut ws.specular_out,
             &mut ws.specular_ws,
         );
-        ws.albedo.clear();
-        ws.roughness.clear();
+        for buffer in [
+            &mut ws.colour,
+            &mut ws.roughness,
+            &mut ws.metallic,
+            &mut ws.specular,
+            &mut ws.albedo,
+            &mut ws.specular_albedo,
+        ] {
+            buffer.clear();
+        }
         let (scale, min) = (
             T::from_f64(f64::from(ROUGHNESS_SCALE)),
             T::from_f64(f64::from(ROUGHNESS_MIN)),
         );
-        for row in ws.brdf_out.chunks_exact(BRDF_OUTPUTS) {
-            ws.albedo.extend_from_slice(&row[..3]);
+        let f0_max = T::from_f64(f64::from(DIELECTRIC_F0_MAX));
+        for (row, &sigmoid) in ws.brdf_out.chunks_exact(outputs).zip(&ws.specular_out) {
+            let colour = [row[0], row[1], row[2]];
+            ws.colour.extend_from_slice(&colour);
             ws.roughness.push(scale * row[ROUGHNESS_OUTPUT] + min);
+            match self.parameterisation {
+                MaterialParameterisation::Grey => {
+                    ws.specular.push(sigmoid);
+                    ws.albedo.extend_from_slice(&colour);
+                    ws.specular_albedo.extend_from_slice(&[sigmoid; 3]);
+                }
+                MaterialParameterisation::MetallicRoughness => {
+                    let (metallic, dielectric_f0) = (row[METALLIC_OUTPUT], f0_max * sigmoid);
+                    let (albedo, f0) = metallic_forward(colour, metallic, dielectric_f0);
+                    ws.metallic.push(metallic);
+                    ws.specular.push(dielectric_f0);
+                    ws.albedo.extend_from_slice(&albedo);
+                    ws.specular_albedo.extend_from_slice(&f0);
+                }
+            }
+        }
+    }
+
+    /// Writes into `out` the gradients of the last forward's decoded outputs, given the shading's material
+    /// adjoints `shading` (∂L/∂a, ∂L/∂r and ∂L/∂ of the RGB specular albedo) of the same points; the chain rule
+    /// through [`metallic_forward`], or in grey the sum over the channels s is copied to.
+    pub fn chain_shading<T: Real>(
+        &self,
+        ws: &MaterialWorkspace<T>,
+        shading: &[MaterialGrad<T>],
+        out: &mut OutputGrads<T>,
+    ) {
+        out.clear();
+        for (i, g) in shading.iter().enumerate() {
+            out.roughness.push(g.roughness);
+            let (d_albedo, d_f0) = (g.albedo.to_array(), g.specular_albedo.to_array());
+            match self.parameterisation {
+                MaterialParameterisation::Grey => {
+                    out.colour.push(d_albedo);
+                    out.specular.push(d_f0[0] + d_f0[1] + d_f0[2]);
+                }
+                MaterialParameterisation::MetallicRoughness => {
+                    let base = [0, 1, 2].map(|c| ws.colour[3 * i + c]);
+                    let (d_base, d_metallic, d_dielectric) =
+                        metallic_backward(base, ws.metallic[i], ws.specular[i], d_albedo, d_f0);
+                    out.colour.push(d_base);
+                    out.metallic.push(d_metallic);
+                    out.specular.push(d_dielectric);
+                }
+            }
         }
     }
 
@@ -355,15 +544,12 @@ impl MaterialField {
         }
     }
 
-    /// Back-propagates ∂L/∂a, ∂L/∂r and ∂L/∂s of the last [`Self::forward`] (plus `kl_weight` × the KL sparsity
-    /// loss with target `rho` when there is a latent), accumulating the parameter gradients.
-    #[allow(clippy::too_many_arguments)]
+    /// Back-propagates the gradients `grads` of the last [`Self::forward`]'s decoded outputs (plus `kl_weight` ×
+    /// the KL sparsity loss with target `rho` when there is a latent), accumulating the parameter gradients.
     pub fn backward(
         &self,
         params: &mut [Parameter],
-        d_albedo: &[[f32; 3]],
-        d_roughness: &[f32],
-        d_specular: &[f32],
+        grads: &OutputGrads,
         kl_weight: f64,
         rho: f64,
         ws: &mut MaterialWorkspace,
@@ -379,38 +565,41 @@ impl MaterialField {
                 }
             })
             .collect();
-        self.backward_generic(
-            &mut tensors,
-            d_albedo.as_flattened(),
-            d_roughness,
-            d_specular,
-            kl_weight,
-            rho,
-            ws,
-        );
+        self.backward_generic(&mut tensors, grads, kl_weight, rho, ws);
     }
 
-    /// [`Self::backward`] with flat `n × 3` albedo gradients, on parameter tensors of scalar type T.
-    #[allow(clippy::too_many_arguments)]
+    /// [`Self::backward`] on parameter tensors of scalar type T.
     fn backward_generic<T: Real>(
         &self,
         tensors: &mut [TensorRefs<'_, T>],
-        d_albedo: &[T],
-        d_roughness: &[T],
-        d_specular: &[T],
+        grads: &OutputGrads<T>,
         kl_weight: f64,
         rho: f64,
         ws: &mut MaterialWorkspace<T>,
     ) {
-        let n = d_roughness.len();
+        let n = grads.roughness.len();
         let position_dim = self.brdf.input_dim();
         let hash = matches!(self.position, PositionEncoding::Hash(_));
         let scale = T::from_f64(f64::from(ROUGHNESS_SCALE));
         ws.d_brdf_out.clear();
-        for (a, &r) in d_albedo.chunks_exact(3).zip(d_roughness) {
+        for (i, (a, &r)) in grads.colour.iter().zip(&grads.roughness).enumerate() {
             ws.d_brdf_out
                 .extend_from_slice(&[a[0], a[1], a[2], scale * r]);
+            if self.parameterisation == MaterialParameterisation::MetallicRoughness {
+                ws.d_brdf_out.push(grads.metallic[i]);
+            }
         }
+        // s_d = 0.08·σ; the grey s is the sigmoid itself.
+        let d_specular = match self.parameterisation {
+            MaterialParameterisation::Grey => &grads.specular,
+            MaterialParameterisation::MetallicRoughness => {
+                let f0_max = T::from_f64(f64::from(DIELECTRIC_F0_MAX));
+                ws.d_specular_out.clear();
+                ws.d_specular_out
+                    .extend(grads.specular.iter().map(|&d| f0_max * d));
+                &ws.d_specular_out
+            }
+        };
         ws.d_position
             .resize(if hash { n * position_dim } else { 0 }, T::ZERO);
         let d_position = hash.then_some(ws.d_position.as_mut_slice());
@@ -499,6 +688,14 @@ impl MaterialField {
     }
 }
 
+/// Sigmoid outputs of the BRDF network (or of its decoder): colour (3) and roughness, plus metallic.
+fn brdf_outputs(parameterisation: MaterialParameterisation) -> usize {
+    match parameterisation {
+        MaterialParameterisation::Grey => 4,
+        MaterialParameterisation::MetallicRoughness => 5,
+    }
+}
+
 /// The sigmoid's inverse: the pre-activation at which σ = `p`.
 fn logit(p: f32) -> f32 {
     (p / (1.0 - p)).ln()
@@ -554,7 +751,9 @@ pub fn kl_sparsity_backward<T: Real>(
 mod tests {
     use super::*;
     use crate::config::Config;
+    use crate::sg::shade::SurfacePoint;
     use crate::sg::testing::{assert_grad_close, central_diff};
+    use crate::sg::{Sg, V3};
     use rand::SeedableRng;
 
     #[test]
@@ -569,9 +768,15 @@ mod tests {
         assert!(kl_sparsity_loss(&[0.05f64; 6], 3, 0.05).abs() < 1e-12);
     }
 
-    fn field(preset: &str, view_independent: bool) -> (MaterialField, Vec<Parameter>) {
+    fn field(
+        preset: &str,
+        parameterisation: MaterialParameterisation,
+        view_independent: bool,
+    ) -> (MaterialField, Vec<Parameter>) {
         let config = Config::preset(preset).unwrap();
         let mut material = config.stage3.material.clone();
+        material.parameterisation = parameterisation;
+        material.initial_specular_albedo = None;
         // Small networks keep the finite-difference test fast; the code paths are those of the preset.
         material.brdf_hidden_width = 8;
         material.specular_hidden_width = 8;
@@ -597,39 +802,51 @@ mod tests {
         (field, params)
     }
 
-    /// Σ w·output over the decoded materials plus 0.3·KL, in f64.
+    /// Weights on a, r and the RGB specular albedo of each of `n` points, as shading adjoints.
+    fn weights(n: usize) -> Vec<MaterialGrad<f64>> {
+        (0..n)
+            .map(|i| {
+                let w = |k: usize| 0.7 - 0.3 * ((3 * i + k) % 5) as f64;
+                MaterialGrad {
+                    albedo: V3::new(w(0), w(1), w(2)),
+                    roughness: 0.5 - 0.8 * (i % 3) as f64,
+                    specular_albedo: V3::new(0.9 - 0.6 * (i % 4) as f64, w(4), -w(3)),
+                }
+            })
+            .collect()
+    }
+
+    /// Σ w·(what the shading takes: a, r, RGB specular albedo) plus 0.3·KL, in f64.
     fn weighted_loss(field: &MaterialField, data: &[&[f64]], points: &[f64], dirs: &[f64]) -> f64 {
         let mut ws = MaterialWorkspace::<f64>::default();
         field.forward_generic(data, points, dirs, &mut ws);
-        let (wa, wr, wsp) = weights(points.len() / 3);
+        let dot = |v: &[f64], w: &[f64]| v.iter().zip(w).map(|(a, b)| a * b).sum::<f64>();
+        let w = weights(points.len() / 3);
+        let flat = |f: fn(&MaterialGrad<f64>) -> V3<f64>| -> Vec<f64> {
+            w.iter().flat_map(|g| f(g).to_array()).collect()
+        };
+        let wr: Vec<f64> = w.iter().map(|g| g.roughness).collect();
         0.3 * field.kl_loss(0.05, &ws)
-            + ws.albedo.iter().zip(&wa).map(|(a, w)| a * w).sum::<f64>()
-            + ws.roughness
-                .iter()
-                .zip(&wr)
-                .map(|(a, w)| a * w)
-                .sum::<f64>()
-            + ws.specular_out
-                .iter()
-                .zip(&wsp)
-                .map(|(a, w)| a * w)
-                .sum::<f64>()
-    }
-
-    fn weights(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-        (
-            (0..3 * n).map(|i| 0.7 - 0.3 * (i % 5) as f64).collect(),
-            (0..n).map(|i| 0.5 - 0.8 * (i % 3) as f64).collect(),
-            (0..n).map(|i| 0.9 - 0.6 * (i % 4) as f64).collect(),
-        )
+            + dot(&ws.albedo, &flat(|g| g.albedo))
+            + dot(&ws.roughness, &wr)
+            + dot(&ws.specular_albedo, &flat(|g| g.specular_albedo))
     }
 
     #[test]
     fn backward_matches_finite_differences_in_f64() {
+        use MaterialParameterisation::{Grey, MetallicRoughness};
         let points = [0.1, -0.3, 0.5, -0.6, 0.2, 0.1, 0.3, 0.3, -0.7];
         let dirs = [0.0, 0.0, 1.0, 0.6, 0.0, 0.8, 0.0, -0.8, 0.6];
-        for (preset, view_independent) in [("fast", false), ("fast", true), ("paper", false)] {
-            let (field, params) = field(preset, view_independent);
+        for (preset, parameterisation, view_independent) in [
+            ("fast", Grey, false),
+            ("fast", Grey, true),
+            ("paper", Grey, false),
+            ("fast", MetallicRoughness, false),
+            ("fast", MetallicRoughness, true),
+            ("paper", MetallicRoughness, false),
+        ] {
+            let what = format!("{preset} {parameterisation:?}");
+            let (field, params) = field(preset, parameterisation, view_independent);
             let data64: Vec<Vec<f64>> = params
                 .iter()
                 .map(|p| p.data.iter().map(|&v| f64::from(v)).collect())
@@ -640,9 +857,14 @@ mod tests {
             field.forward_generic(&data, &points, &dirs, &mut ws);
             assert!(
                 ws.roughness.iter().all(|r| (0.09..=0.99).contains(r)),
-                "{preset}"
+                "{what}"
             );
-            let (wa, wr, wsp) = weights(3);
+            let mut output_grads = OutputGrads::default();
+            field.chain_shading(&ws, &weights(3), &mut output_grads);
+            assert_eq!(
+                output_grads.metallic.len(),
+                if parameterisation == Grey { 0 } else { 3 }
+            );
             {
                 let mut tensors: Vec<TensorRefs<'_, f64>> = data64
                     .iter()
@@ -653,7 +875,7 @@ mod tests {
                         touched: None,
                     })
                     .collect();
-                field.backward_generic(&mut tensors, &wa, &wr, &wsp, 0.3, 0.05, &mut ws);
+                field.backward_generic(&mut tensors, &output_grads, 0.3, 0.05, &mut ws);
             }
             for (p, grad) in grads.iter().enumerate() {
                 // Check the largest few entries and some others: all of a hash table would be slow.
@@ -677,7 +899,7 @@ mod tests {
                         &[grad[idx]],
                         &[numeric],
                         1e-6,
-                        &format!("{preset} {}[{idx}]", params[p].name),
+                        &format!("{what} {}[{idx}]", params[p].name),
                     );
                 }
             }
@@ -685,31 +907,157 @@ mod tests {
     }
 
     #[test]
+    fn metallic_backward_matches_finite_differences_in_f64() {
+        // (b, m, s_d) and the weights on (a, F₀); a metal, a dielectric and a mixture.
+        let w = [0.7, -0.4, 0.9, 0.3, 1.1, -0.6];
+        for x in [
+            [0.9, 0.6, 0.2, 0.95, 0.04],
+            [0.3, 0.5, 0.7, 0.05, 0.07],
+            [0.5, 0.1, 0.4, 0.5, 0.01],
+        ] {
+            let loss = |x: &[f64]| {
+                let (a, f0) = metallic_forward([x[0], x[1], x[2]], x[3], x[4]);
+                (0..3).map(|c| w[c] * a[c] + w[3 + c] * f0[c]).sum::<f64>()
+            };
+            let (d_b, d_m, d_s) = metallic_backward(
+                [x[0], x[1], x[2]],
+                x[3],
+                x[4],
+                [w[0], w[1], w[2]],
+                [w[3], w[4], w[5]],
+            );
+            let analytic = [d_b[0], d_b[1], d_b[2], d_m, d_s];
+            assert_grad_close(&analytic, &central_diff(&x, loss), 1e-8, "metallic");
+            let (a, f0) = metallic_forward([x[0], x[1], x[2]], x[3], x[4]);
+            for c in 0..3 {
+                assert!((a[c] - x[c] * (1.0 - x[3])).abs() < 1e-15);
+                assert!((f0[c] - (x[4] + x[3] * (x[c] - x[4]))).abs() < 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn shading_through_the_metallic_mapping_matches_finite_differences_in_f64() {
+        use crate::sg::light::{decode_lobes, init_light_raw};
+        use crate::sg::vec3::normalize;
+        use crate::stage3::shading::{ShadingModel, render_point, render_point_backward};
+        // The lobe of metallic–roughness: F₀ = 1 with the specular albedo setting it.
+        let model = ShadingModel {
+            lobe: crate::sg::ggx::LobeModel {
+                fresnel_f0: 1.0,
+                specular_albedo_sets_f0: true,
+                ..crate::sg::ggx::LobeModel::default()
+            },
+            ..ShadingModel::default()
+        };
+        let raw: Vec<f64> = init_light_raw(8, 21)
+            .expect("valid count")
+            .iter()
+            .enumerate()
+            .map(|(i, &v)| f64::from(v) * if i % 7 >= 4 { 0.2 } else { 1.0 })
+            .collect();
+        let lights = decode_lobes(&raw);
+        let visibility = [1.0, 0.7, 0.4, 0.0, 1.0, 0.9, 0.2, 0.5];
+        let indirect = [Sg::new(
+            normalize(V3::new(0.2, 0.3, 0.9)),
+            6.0,
+            V3::new(0.05, 0.08, 0.04),
+        )];
+        let w = V3::new(0.8, -0.5, 0.6);
+        // (b, r, m, s_d)
+        let point = |x: &[f64]| {
+            let (albedo, f0) = metallic_forward([x[0], x[1], x[2]], x[4], x[5]);
+            SurfacePoint {
+                normal: normalize(V3::new(0.1, -0.2, 0.95)),
+                view: normalize(V3::new(-0.3, 0.2, 0.9)),
+                albedo: V3::from_array(albedo),
+                roughness: x[3],
+                specular_albedo: V3::from_array(f0),
+            }
+        };
+        let render =
+            |x: &[f64]| render_point(&point(x), &lights, &visibility, &indirect, &[1.0], model);
+        for x in [
+            [0.9, 0.7, 0.3, 0.3, 0.9, 0.04],
+            [0.4, 0.5, 0.6, 0.5, 0.2, 0.06],
+        ] {
+            let out = render(&x);
+            assert!(
+                out.linear.to_array().iter().all(|&c| c > 0.0 && c < 1.0),
+                "clamped: {out:?}"
+            );
+            let g = render_point_backward(
+                &point(&x),
+                &lights,
+                &visibility,
+                &indirect,
+                &[1.0],
+                model,
+                &out,
+                w,
+                &mut vec![Sg::ZERO; lights.len()],
+                &mut [Sg::ZERO; 1],
+            );
+            let (d_b, d_m, d_s) = metallic_backward(
+                [x[0], x[1], x[2]],
+                x[4],
+                x[5],
+                g.albedo.to_array(),
+                g.specular_albedo.to_array(),
+            );
+            let analytic = [d_b[0], d_b[1], d_b[2], g.roughness, d_m, d_s];
+            let numeric = central_diff(&x, |x| render(x).linear.dot(w));
+            assert_grad_close(&analytic, &numeric, 1e-6, "shading d/(b, r, m, s_d)");
+        }
+    }
+
+    #[test]
     fn f32_forward_matches_the_generic_pass_and_stays_in_range() {
-        let (field, params) = field("fast", false);
         let points = [[0.1f32, -0.3, 0.5], [-0.6, 0.2, 0.1]];
         let dirs = [[0.0f32, 0.0, 1.0], [0.6, 0.0, 0.8]];
-        let mut out = MaterialSamples::default();
-        let mut ws = MaterialWorkspace::default();
-        field.forward(&params, &points, &dirs, &mut out, &mut ws);
-        assert!(out.roughness.iter().all(|r| (0.09..=0.99).contains(r)));
-        assert!(
-            out.albedo
-                .iter()
-                .flatten()
-                .chain(&out.specular_albedo)
-                .all(|v| (0.0..1.0).contains(v))
-        );
-        for (i, r) in out.roughness.iter().enumerate() {
-            assert!((r - (0.9 * ws.brdf_out[4 * i + 3] + 0.09)).abs() < 1e-7);
-            assert_eq!(
-                out.albedo[i],
-                [
-                    ws.brdf_out[4 * i],
-                    ws.brdf_out[4 * i + 1],
-                    ws.brdf_out[4 * i + 2]
-                ]
+        for parameterisation in [
+            MaterialParameterisation::Grey,
+            MaterialParameterisation::MetallicRoughness,
+        ] {
+            let (field, params) = field("fast", parameterisation, false);
+            let mut out = MaterialSamples::default();
+            let mut ws = MaterialWorkspace::default();
+            field.forward(&params, &points, &dirs, &mut out, &mut ws);
+            assert!(out.roughness.iter().all(|r| (0.09..=0.99).contains(r)));
+            assert!(
+                out.albedo
+                    .iter()
+                    .chain(&out.specular_albedo)
+                    .chain(&out.base_color)
+                    .flatten()
+                    .chain(&out.specular)
+                    .chain(&out.metallic)
+                    .all(|v| (0.0..1.0).contains(v))
             );
+            let k = brdf_outputs(parameterisation);
+            for (i, r) in out.roughness.iter().enumerate() {
+                let row = &ws.brdf_out[k * i..k * (i + 1)];
+                assert!((r - (0.9 * row[3] + 0.09)).abs() < 1e-7);
+                assert_eq!(out.base_color[i], [row[0], row[1], row[2]]);
+                let s = ws.specular_out[i];
+                match parameterisation {
+                    MaterialParameterisation::Grey => {
+                        assert_eq!(out.albedo[i], out.base_color[i]);
+                        assert_eq!((out.specular[i], out.specular_albedo[i]), (s, [s; 3]));
+                        assert!(out.metallic.is_empty());
+                    }
+                    MaterialParameterisation::MetallicRoughness => {
+                        let (m, s_d) = (row[4], DIELECTRIC_F0_MAX * s);
+                        assert_eq!((out.metallic[i], out.specular[i]), (m, s_d));
+                        for c in 0..3 {
+                            let b = row[c];
+                            assert!((out.albedo[i][c] - b * (1.0 - m)).abs() < 1e-7);
+                            let f0 = (1.0 - m) * s_d + m * b;
+                            assert!((out.specular_albedo[i][c] - f0).abs() < 1e-7);
+                        }
+                    }
+                }
+            }
         }
     }
 
@@ -727,8 +1075,20 @@ mod tests {
             v.sort_by(f32::total_cmp);
             v[v.len() / 2]
         };
-        for preset in ["fast", "paper"] {
+        for (preset, parameterisation) in [
+            ("fast", MaterialParameterisation::Grey),
+            ("paper", MaterialParameterisation::Grey),
+            ("fast", MaterialParameterisation::MetallicRoughness),
+            ("paper", MaterialParameterisation::MetallicRoughness),
+        ] {
+            let what = format!("{preset} {parameterisation:?}");
             let mut material = Config::preset(preset).unwrap().stage3.material;
+            material.parameterisation = parameterisation;
+            // the specular output's range: s ∈ (0, 1), s_d ∈ (0, 0.08)
+            let range = match parameterisation {
+                MaterialParameterisation::Grey => 1.0,
+                MaterialParameterisation::MetallicRoughness => DIELECTRIC_F0_MAX,
+            };
             let start = |material: &MaterialConfig| {
                 let mut params = Vec::new();
                 let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
@@ -736,23 +1096,31 @@ mod tests {
                     MaterialField::new(material, false, 1e-3, 1e-2, &mut params, &mut rng).unwrap();
                 let (mut out, mut ws) = (MaterialSamples::default(), MaterialWorkspace::default());
                 field.forward(&params, &points, &dirs, &mut out, &mut ws);
-                (median(&out.roughness), median(&out.specular_albedo))
+                (
+                    median(&out.roughness),
+                    median(&out.specular) / range,
+                    out.metallic,
+                )
             };
             material.initial_roughness = None;
             material.initial_specular_albedo = None;
-            let (r_drawn, s_drawn) = start(&material);
+            let (r_drawn, s_drawn, metallic) = start(&material);
             material.initial_roughness = Some(0.3);
-            material.initial_specular_albedo = Some(0.1);
-            let (r, s) = start(&material);
-            assert!((r - 0.3).abs() < 0.1, "{preset}: roughness starts at {r}");
+            material.initial_specular_albedo = Some(0.1 * range);
+            let (r, s, _) = start(&material);
+            assert!((r - 0.3).abs() < 0.1, "{what}: roughness starts at {r}");
             assert!(
                 (s - 0.1).abs() < 0.05,
-                "{preset}: specular albedo starts at {s}"
+                "{what}: specular output starts at {s} of its range"
             );
             assert!(
                 r_drawn > 0.4 && s_drawn > 0.3,
-                "{preset}: drawn {r_drawn}, {s_drawn}"
+                "{what}: drawn {r_drawn}, {s_drawn}"
             );
+            if parameterisation == MaterialParameterisation::MetallicRoughness {
+                let m = median(&metallic);
+                assert!((m - INITIAL_METALLIC).abs() < 0.05, "{what}: metallic {m}");
+            }
         }
     }
 }

@@ -1,13 +1,15 @@
 //! Stage 3 of Factored-NeuS: the SG environment light and the materials (diffuse albedo, roughness, specular
-//! albedo), fitted to the photos by the closed-form SG rendering equation (METHOD.md §3).
+//! albedo; grey or metallic–roughness), fitted to the photos by the closed-form SG rendering equation (METHOD.md §3).
 //!
 //! The caller supplies the training data as [`SurfacePixel`]s (the stage-1 surface points of the hit rays) and the
 //! stage-2 fields through the [`LightTransport`] seam. Modules: [`transport`] (the seam), [`pixels`] (the data),
 //! [`cone`] (per-lobe visibility), [`material`] (the networks), [`shading`] (the rendering equation),
-//! [`smoothness`] (the material prior), [`model`], [`train`], [`export`] (env map and lobes) and [`relight`].
+//! [`smoothness`] (the material prior), [`model`], [`train`], [`gltf_material`] (the materials as glTF), [`export`]
+//! (env map, lobes and the glTF material) and [`relight`].
 
 pub mod cone;
 pub mod export;
+pub mod gltf_material;
 pub mod material;
 pub mod model;
 pub mod pixels;

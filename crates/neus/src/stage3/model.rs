@@ -196,7 +196,7 @@ impl Stage3Model {
                 view: V3::from_array(p.view_dir),
                 albedo: V3::from_array(m.albedo[i]),
                 roughness: m.roughness[i],
-                specular_albedo: V3::splat(m.specular_albedo[i]),
+                specular_albedo: V3::from_array(m.specular_albedo[i]),
             });
         }
         let mut renders = std::mem::take(&mut ws.renders);
@@ -248,11 +248,27 @@ impl Stage3Model {
                 .collect();
             self.material
                 .forward(&self.params, &points, &dirs, &mut out, &mut ws);
-            all.albedo.extend_from_slice(&out.albedo);
-            all.roughness.extend_from_slice(&out.roughness);
-            all.specular_albedo.extend_from_slice(&out.specular_albedo);
+            all.append(&out);
         }
         all
+    }
+
+    /// The reflectance at normal incidence of `materials` under this model's lobe, per channel: `fresnel_f0` × the
+    /// RGB specular albedo, whether s scales the lobe or sets its F₀ (`crate::sg::ggx`), with s ≡ 1 when the model
+    /// has no specular albedo; in metallic–roughness (F₀ = 1) the coloured F₀ itself.
+    pub fn reflectance_at_normal_incidence(&self, materials: &MaterialSamples) -> Vec<[f32; 3]> {
+        let f0 = self.config.fresnel_f0 as f32;
+        materials
+            .specular_albedo
+            .iter()
+            .map(|s| {
+                if self.config.specular_albedo {
+                    s.map(|c| c * f0)
+                } else {
+                    [f0; 3]
+                }
+            })
+            .collect()
     }
 
     /// Renders `pixels` under `lights` (this model's own light, or fitted lobes for relighting) with the
@@ -285,12 +301,7 @@ impl Stage3Model {
                 out.specular
                     .push((r.direct.specular + r.indirect.specular).to_array());
             }
-            let m = &ws.materials;
-            out.materials.albedo.extend_from_slice(&m.albedo);
-            out.materials.roughness.extend_from_slice(&m.roughness);
-            out.materials
-                .specular_albedo
-                .extend_from_slice(&m.specular_albedo);
+            out.materials.append(&ws.materials);
         }
         out
     }

@@ -14,7 +14,7 @@ use scene::image::ColourSpace;
 use serde::Serialize;
 
 use super::cone::ConeSamples;
-use super::material::{MaterialSamples, MaterialWorkspace};
+use super::material::{MaterialSamples, MaterialWorkspace, OutputGrads};
 use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
 use super::pixels::SurfacePixel;
 use super::shading::output_colour;
@@ -79,9 +79,7 @@ pub struct Trainer {
     material_grads: Vec<MaterialGrad<f32>>,
     light_grads: Vec<Sg<f32>>,
     cones: ConeSamples,
-    d_albedo: Vec<[f32; 3]>,
-    d_roughness: Vec<f32>,
-    d_specular: Vec<f32>,
+    output_grads: OutputGrads,
     jitter: JitterPass,
 }
 
@@ -143,11 +141,14 @@ impl Trainer {
             material_grads: Vec::new(),
             light_grads: Vec::new(),
             cones: ConeSamples::default(),
-            d_albedo: Vec::new(),
-            d_roughness: Vec::new(),
-            d_specular: Vec::new(),
+            output_grads: OutputGrads::default(),
             jitter: JitterPass::default(),
         })
+    }
+
+    /// The training pixels.
+    pub fn pixels(&self) -> &[SurfacePixel] {
+        &self.pixels
     }
 
     /// Steps completed.
@@ -299,35 +300,17 @@ impl Trainer {
             &self.light_grads,
             &mut self.model.params[LIGHT_PARAM].grad,
         );
-        self.d_albedo.clear();
-        self.d_roughness.clear();
-        self.d_specular.clear();
-        for g in &self.material_grads {
-            self.d_albedo.push(g.albedo.to_array());
-            self.d_roughness.push(g.roughness);
-            // s is one channel replicated to RGB
-            self.d_specular
-                .push(g.specular_albedo.x + g.specular_albedo.y + g.specular_albedo.z);
-        }
+        self.model.material.chain_shading(
+            &self.ws.material_ws,
+            &self.material_grads,
+            &mut self.output_grads,
+        );
         if smooth_weight > 0.0 {
-            let g = &self.jitter.grad;
-            for (i, d) in self.d_albedo.iter_mut().enumerate() {
-                *d = [0, 1, 2].map(|c| d[c] + g.albedo[i][c]);
-            }
-            self.d_roughness
-                .iter_mut()
-                .zip(&g.roughness)
-                .for_each(|(d, s)| *d += s);
-            self.d_specular
-                .iter_mut()
-                .zip(&g.specular)
-                .for_each(|(d, s)| *d += s);
+            self.output_grads.add(&self.jitter.grad.at);
         }
         self.model.material.backward(
             &mut self.model.params,
-            &self.d_albedo,
-            &self.d_roughness,
-            &self.d_specular,
+            &self.output_grads,
             kl_weight,
             rho,
             &mut self.ws.material_ws,
@@ -336,9 +319,7 @@ impl Trainer {
             let j = &mut self.jitter;
             self.model.material.backward(
                 &mut self.model.params,
-                &j.grad.albedo_jittered,
-                &j.grad.roughness_jittered,
-                &j.grad.specular_jittered,
+                &j.grad.jittered,
                 0.0,
                 rho,
                 &mut j.ws,
