@@ -372,13 +372,14 @@ impl MaterialField {
             reflect_dirs.as_flattened(),
             ws,
         );
-        let rgb = |v: &[f32]| -> Vec<[f32; 3]> {
-            v.chunks_exact(3).map(|a| [a[0], a[1], a[2]]).collect()
+        let rgb = |out: &mut Vec<[f32; 3]>, v: &[f32]| {
+            out.clear();
+            out.extend(v.chunks_exact(3).map(|a| [a[0], a[1], a[2]]));
         };
-        out.albedo = rgb(&ws.albedo);
+        rgb(&mut out.albedo, &ws.albedo);
         out.roughness.clone_from(&ws.roughness);
-        out.specular_albedo = rgb(&ws.specular_albedo);
-        out.base_color = rgb(&ws.colour);
+        rgb(&mut out.specular_albedo, &ws.specular_albedo);
+        rgb(&mut out.base_color, &ws.colour);
         out.metallic.clone_from(&ws.metallic);
         out.specular.clone_from(&ws.specular);
     }
@@ -1049,8 +1050,7 @@ mod tests {
                     MaterialParameterisation::MetallicRoughness => {
                         let (m, s_d) = (row[4], DIELECTRIC_F0_MAX * s);
                         assert_eq!((out.metallic[i], out.specular[i]), (m, s_d));
-                        for c in 0..3 {
-                            let b = row[c];
+                        for (c, &b) in row[..3].iter().enumerate() {
                             assert!((out.albedo[i][c] - b * (1.0 - m)).abs() < 1e-7);
                             let f0 = (1.0 - m) * s_d + m * b;
                             assert!((out.specular_albedo[i][c] - f0).abs() < 1e-7);
