@@ -1,6 +1,8 @@
 //! Asset export: marching cubes, mesh cleaning, texture baking and PLY/OBJ/glTF/env-map writers.
 #![warn(missing_docs)]
 
+pub mod atlas;
+pub mod bake;
 pub mod cavities;
 pub mod clean;
 pub mod components;
@@ -9,4 +11,5 @@ mod mc_tables;
 pub mod measure;
 pub mod raster;
 pub mod sampling;
+pub mod simplify;
 pub mod transform;
