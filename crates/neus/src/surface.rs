@@ -101,56 +101,80 @@ impl SdfProbe for ModelProbe<'_> {
     }
 }
 
-impl RadianceProbe for ModelProbe<'_> {
-    fn radiance(&mut self, points: &[[f32; 3]], dirs: &[[f32; 3]], out: &mut [[f32; 3]]) {
+impl ModelProbe<'_> {
+    /// Evaluates the colour heads at `points` seen along `dirs` (at most a quarter of [`PROBE_BATCH`], as the
+    /// stencil takes four points each) into `self.heads`; with `surface` the diffuse and specular heads too.
+    fn heads_at(&mut self, points: &[[f32; 3]], dirs: &[[f32; 3]], surface: bool) {
         let model = self.model;
         let (width, f) = (model.sdf.output_dim(), model.sdf.feature_dim());
         let eps = model.normal_step();
+        let n = points.len();
+        self.stencil.clear();
+        for p in points {
+            for q in stencil_points(*p, eps) {
+                self.stencil.extend_from_slice(&q);
+            }
+        }
+        self.rows.resize(4 * n * width, 0.0);
+        model.sdf.forward(
+            &model.params,
+            &self.stencil,
+            &mut self.rows,
+            &mut self.sdf_ws,
+        );
+        self.g.resize(3 * n, 0.0);
+        self.z.resize(f * n, 0.0);
+        // The value, gradient and feature vector as the stage-1 tracer forms them (mean of the four rows).
+        for i in 0..n {
+            let rows = &self.rows[4 * i * width..4 * (i + 1) * width];
+            let (_, g) = stencil_forward([0, 1, 2, 3].map(|j| rows[j * width]), eps);
+            self.g[3 * i..3 * i + 3].copy_from_slice(&g);
+            for c in 0..f {
+                self.z[i * f + c] = 0.25 * (0..4).map(|j| rows[j * width + 1 + c]).sum::<f32>();
+            }
+        }
+        self.x.clear();
+        self.x.extend_from_slice(points.as_flattened());
+        self.d.clear();
+        self.d.extend_from_slice(dirs.as_flattened());
+        model.heads.forward(
+            &model.params,
+            &self.x,
+            &self.d,
+            &self.g,
+            &self.z,
+            surface,
+            &mut self.heads,
+            &mut self.head_ws,
+        );
+    }
+
+    /// The surface branch's diffuse colour c_d (METHOD.md §1.4; linear, view-independent) at `points`, e.g. for
+    /// the base colour of a run without stage 3.
+    pub fn diffuse_colour(&mut self, points: &[[f32; 3]], out: &mut [[f32; 3]]) {
+        // c_d does not see the view; the specular head evaluated beside it needs some direction.
+        let dirs = vec![[0.0, 0.0, -1.0]; points.len().min(PROBE_BATCH / 4)];
+        for (chunk, out) in points
+            .chunks(PROBE_BATCH / 4)
+            .zip(out.chunks_mut(PROBE_BATCH / 4))
+        {
+            self.heads_at(chunk, &dirs[..chunk.len()], true);
+            for (o, c) in out.iter_mut().zip(self.heads.diffuse.chunks_exact(3)) {
+                *o = [c[0], c[1], c[2]];
+            }
+        }
+    }
+}
+
+impl RadianceProbe for ModelProbe<'_> {
+    fn radiance(&mut self, points: &[[f32; 3]], dirs: &[[f32; 3]], out: &mut [[f32; 3]]) {
         let quarter = PROBE_BATCH / 4;
         for ((chunk, dir_chunk), out) in points
             .chunks(quarter)
             .zip(dirs.chunks(quarter))
             .zip(out.chunks_mut(quarter))
         {
-            let n = chunk.len();
-            self.stencil.clear();
-            for p in chunk {
-                for q in stencil_points(*p, eps) {
-                    self.stencil.extend_from_slice(&q);
-                }
-            }
-            self.rows.resize(4 * n * width, 0.0);
-            model.sdf.forward(
-                &model.params,
-                &self.stencil,
-                &mut self.rows,
-                &mut self.sdf_ws,
-            );
-            self.g.resize(3 * n, 0.0);
-            self.z.resize(f * n, 0.0);
-            // The value, gradient and feature vector as the stage-1 tracer forms them (mean of the four rows).
-            for i in 0..n {
-                let rows = &self.rows[4 * i * width..4 * (i + 1) * width];
-                let (_, g) = stencil_forward([0, 1, 2, 3].map(|j| rows[j * width]), eps);
-                self.g[3 * i..3 * i + 3].copy_from_slice(&g);
-                for c in 0..f {
-                    self.z[i * f + c] = 0.25 * (0..4).map(|j| rows[j * width + 1 + c]).sum::<f32>();
-                }
-            }
-            self.x.clear();
-            self.x.extend_from_slice(chunk.as_flattened());
-            self.d.clear();
-            self.d.extend_from_slice(dir_chunk.as_flattened());
-            model.heads.forward(
-                &model.params,
-                &self.x,
-                &self.d,
-                &self.g,
-                &self.z,
-                false,
-                &mut self.heads,
-                &mut self.head_ws,
-            );
+            self.heads_at(chunk, dir_chunk, false);
             for (o, c) in out.iter_mut().zip(self.heads.volume.chunks_exact(3)) {
                 *o = [c[0], c[1], c[2]];
             }
@@ -645,5 +669,26 @@ mod tests {
         let len = hit.normal.iter().map(|c| c * c).sum::<f32>().sqrt();
         assert!((len - 1.0).abs() < 1e-5 && hit.normal[2] < -0.5, "{hit:?}");
         assert_eq!(hits[1], None);
+    }
+
+    #[test]
+    fn the_diffuse_colour_is_a_colour_and_does_not_depend_on_the_batch() {
+        let config = Config::preset("fast").unwrap();
+        let model = Stage1Model::new(&config.stage1, 3).unwrap();
+        let mut probe = ModelProbe::new(&model);
+        // More points than one chunk of the probe, so the chunking is exercised.
+        let points: Vec<[f32; 3]> = (0..PROBE_BATCH / 4 + 7)
+            .map(|i| {
+                let a = i as f32 * 0.37;
+                [0.5 * a.cos(), 0.5 * a.sin(), 0.3 * (0.11 * a).sin()]
+            })
+            .collect();
+        let mut all = vec![[0.0; 3]; points.len()];
+        probe.diffuse_colour(&points, &mut all);
+        assert!(all.iter().flatten().all(|&c| c > 0.0 && c < 1.0));
+        let last = points.len() - 1;
+        let mut one = [[0.0; 3]];
+        probe.diffuse_colour(&points[last..], &mut one);
+        assert_eq!(one[0], all[last]);
     }
 }
