@@ -43,6 +43,17 @@ impl PresetChoice {
     }
 }
 
+/// A model file of `export`, named by `--format`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ModelFormat {
+    /// `model.glb`: binary glTF with the textures embedded.
+    Glb,
+    /// `model.obj` and `model.mtl`, beside the texture PNGs.
+    Obj,
+    /// `model.ply`: vertex normals and base colours, no textures.
+    Ply,
+}
+
 #[cfg(test)]
 mod tests {
     use clap::Parser;

@@ -1,5 +1,7 @@
 //! `factored-neus`: photos of a (possibly glossy) object in, a relightable 3D asset out.
 
+mod asset_export;
+mod asset_materials;
 mod choices;
 mod commands;
 mod dataset_args;
@@ -57,7 +59,7 @@ enum Command {
     Render(commands::render::Args),
     /// Render a split's cameras with the trained materials under a new HDR environment map (needs stage 3).
     Relight(commands::relight::Args),
-    /// Write a trained run's asset files (mesh.ply and mesh.obj in world units).
+    /// Write a trained run as a textured asset (model.glb, maps, light, asset.json), or its mesh alone.
     Export(commands::export::Args),
     /// Measure a run against ground truth (PSNR/SSIM, Chamfer, silhouette IoU) into metrics.json.
     Eval(commands::eval::Args),
@@ -81,7 +83,7 @@ fn main() -> ExitCode {
         Command::Render(args) => commands::render::run(args),
         Command::Eval(args) => commands::eval::run(args),
         Command::Relight(args) => commands::relight::run(args),
-        Command::Export(args) => commands::export::run(args),
+        Command::Export(args) => commands::export::run(args, cli.quiet),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
         Command::Inspect(args) => commands::inspect::run(args),

@@ -95,15 +95,6 @@ impl Stage3Renderer {
         let m = &out.materials;
         let (w, h) = (view.width, view.height);
         let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
-        let f0 = self.model.config.fresnel_f0 as f32;
-        // without the specular albedo in the model the lobe is the one of s = 1
-        let applied = |s: f32| {
-            if self.model.config.specular_albedo {
-                s
-            } else {
-                1.0
-            }
-        };
         let images = [
             ("albedo", linear_image(w, h, &full(m.albedo.clone()))),
             (
@@ -122,7 +113,7 @@ impl Stage3Renderer {
                     &full(
                         m.specular_albedo
                             .iter()
-                            .map(|&s| [applied(s) * f0; 3])
+                            .map(|&s| [self.model.specular_f0(s); 3])
                             .collect(),
                     ),
                 ),

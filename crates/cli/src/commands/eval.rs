@@ -165,7 +165,7 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
     if let Some(missing) = gt.map(|gt| gt.missing()).filter(|m| !m.is_empty()) {
         metrics["missing"] = missing.into();
     }
-    let mesh_path = trained.run.path("mesh.ply");
+    let mesh_path = trained.run.path(crate::mesh_export::MESH_PLY);
     if mesh_path.is_file() {
         let mesh = TriMesh::load(&mesh_path)?;
         metrics["silhouette_iou"] = silhouette_iou(&mesh, dataset)?;

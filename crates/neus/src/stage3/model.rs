@@ -218,6 +218,13 @@ impl Stage3Model {
         }
     }
 
+    /// The lobe's reflectance at normal incidence for specular albedo `s`: F₀·s whether s scales the lobe or sets
+    /// F₀ (`sg::ggx`), and F₀ alone when the model has no specular albedo (the ablation, s ≡ 1).
+    pub fn specular_f0(&self, s: f32) -> f32 {
+        let s = if self.config.specular_albedo { s } else { 1.0 };
+        self.config.fresnel_f0 as f32 * s
+    }
+
     /// Settings that render as training does: this model's cone samples and shading model, indirect light
     /// included or not, output through `curve`.
     pub fn render_settings(

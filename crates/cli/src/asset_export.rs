@@ -1,0 +1,543 @@
+//! `export`'s textured asset: the stage-1 mesh simplified, normals from the SDF, a UV atlas, the materials baked
+//! into glTF's maps, the learned light as a y-up lat-long HDR, written as `model.glb` (and OBJ/PLY on request) with
+//! `asset.json` describing it all.
+//!
+//! Everything is written into a temporary folder beside the output and renamed into place at the end, so an
+//! interrupted export leaves either the previous folder or the complete new one, never a mix.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use asset::atlas::{build_atlas, default_padding};
+use asset::bake::{BakeOptions, bake, rasterise};
+use asset::frame::{LATLONG_MAPPING, normalised_to_asset, world_to_asset};
+use asset::glb::{GlbTextures, SPECULAR_COLOR_FACTOR, SPECULAR_EXTENSION, write_glb};
+use asset::model::{ObjMaterial, TexturedMesh, write_coloured_ply};
+use asset::simplify::simplify;
+use asset::textures::{Encoding, grey_png, metallic_roughness_rgb, rgb_png};
+use asset::transform::Similarity;
+use glam::DVec3;
+use neus::stage3::export::{DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, light_image, write_lobes_json};
+use neus::surface::{ModelProbe, unit_normals};
+use scene::image::write_hdr;
+use scene::mesh::TriMesh;
+use serde::Serialize;
+
+use crate::asset_materials::MaterialSource;
+use crate::choices::ModelFormat;
+use crate::trained::Trained;
+
+/// The description of the asset.
+pub const ASSET_JSON: &str = "asset.json";
+/// The binary glTF model.
+const GLB: &str = "model.glb";
+/// The OBJ model and its material file.
+const OBJ: &str = "model.obj";
+const MTL: &str = "model.mtl";
+/// The PLY model (vertex normals and colours).
+const PLY: &str = "model.ply";
+/// The maps.
+const BASE_COLOUR: &str = "base_colour.png";
+const METALLIC_ROUGHNESS: &str = "metallic_roughness.png";
+const SPECULAR: &str = "specular.png";
+/// Grey copies of the roughness and metalness channels, for OBJ readers (MTL names one grey map per quantity).
+const ROUGHNESS: &str = "roughness.png";
+const METALLIC: &str = "metallic.png";
+/// The learned light.
+const ENVIRONMENT: &str = "environment.hdr";
+const ENVIRONMENT_LOBES: &str = "environment_lobes.json";
+/// Every name an export may write: an output folder holding anything else is refused.
+pub const ASSET_FILES: [&str; 12] = [
+    ASSET_JSON,
+    GLB,
+    OBJ,
+    MTL,
+    PLY,
+    BASE_COLOUR,
+    METALLIC_ROUGHNESS,
+    SPECULAR,
+    ROUGHNESS,
+    METALLIC,
+    ENVIRONMENT,
+    ENVIRONMENT_LOBES,
+];
+/// A vertex normal shorter than this (before normalising) came from a flat stretch of the SDF: the faces'
+/// normal is used there instead.
+const MIN_NORMAL_LENGTH: f64 = 0.5;
+
+/// What to export.
+pub struct AssetOptions<'a> {
+    /// The mesh to texture (world units).
+    pub mesh: &'a Path,
+    /// The folder to write.
+    pub out: &'a Path,
+    /// Triangle budget of the simplified mesh.
+    pub triangles: usize,
+    /// Width and height of every map.
+    pub texture_size: u32,
+    /// Model files to write.
+    pub formats: &'a [ModelFormat],
+}
+
+/// What an export did, for the closing line.
+pub struct AssetSummary {
+    /// Triangles of the exported mesh.
+    pub triangles: usize,
+    /// Files written, in the output folder.
+    pub files: Vec<String>,
+    /// Size of `model.glb` in bytes, when written.
+    pub glb_bytes: Option<u64>,
+    /// Seconds from start to the renamed folder.
+    pub seconds: f64,
+    /// Whether the materials came from stage 3.
+    pub stage3: bool,
+}
+
+/// `asset.json`.
+#[derive(Serialize)]
+struct AssetJson<'a> {
+    generator: String,
+    run: String,
+    source_mesh: String,
+    stage3: bool,
+    base_colour_source: &'a str,
+    triangles: usize,
+    vertices: usize,
+    source_triangles: usize,
+    simplification_error: f32,
+    texture_size: u32,
+    charts: u32,
+    atlas_utilization: f32,
+    atlas_padding_texels: u32,
+    dilation_texels: u32,
+    frame: FrameJson,
+    models: Vec<&'a str>,
+    maps: Vec<MapJson<'a>>,
+    specular: SpecularJson,
+    light: Option<LightJson>,
+    seconds: f64,
+}
+
+#[derive(Serialize)]
+struct FrameJson {
+    up: &'static str,
+    units: &'static str,
+    /// Row-major 4 × 4: asset = M · [world; 1].
+    world_to_asset: [[f64; 4]; 4],
+}
+
+#[derive(Serialize)]
+struct MapJson<'a> {
+    file: &'a str,
+    content: &'a str,
+    colour_space: &'static str,
+}
+
+#[derive(Serialize)]
+struct SpecularJson {
+    extension: &'static str,
+    specular_factor: f32,
+    specular_color_factor: f32,
+    meaning: &'static str,
+}
+
+#[derive(Serialize)]
+struct LightJson {
+    file: &'static str,
+    width: usize,
+    height: usize,
+    frame: &'static str,
+    mapping: &'static str,
+    lobes: &'static str,
+    lobes_frame: &'static str,
+}
+
+/// Refuses an output folder that holds anything an export does not write (a typo must not scatter files into,
+/// or later replace, a user's folder); a missing or empty folder, or an earlier export, is fine.
+pub fn check_output_folder(out: &Path) -> Result<()> {
+    if !out.exists() {
+        return Ok(());
+    }
+    if !out.is_dir() {
+        bail!(
+            "{} exists and is not a folder; choose another --out",
+            out.display()
+        );
+    }
+    let entries =
+        std::fs::read_dir(out).with_context(|| format!("cannot read {}", out.display()))?;
+    for entry in entries {
+        let entry = entry.with_context(|| format!("cannot read {}", out.display()))?;
+        let name = entry.file_name();
+        if !ASSET_FILES.iter().any(|f| name == *f) || !entry.path().is_file() {
+            bail!(
+                "{} holds other files ({}); choose an empty or new --out",
+                out.display(),
+                entry.path().display()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Exports the asset of `trained` (module docs); `stage3` is its stage-3 model, if any.
+pub fn export_asset(
+    trained: &Trained,
+    materials: &MaterialSource<'_>,
+    normal_scale: f32,
+    options: &AssetOptions<'_>,
+) -> Result<AssetSummary> {
+    let started = Instant::now();
+    let n = trained.dataset.normalization;
+    let to_world = Similarity::new(n.scale, n.center)
+        .with_context(|| format!("the normalisation of {}", trained.dataset.root.display()))?;
+    let world = TriMesh::load(options.mesh)
+        .with_context(|| format!("cannot read the mesh {}", options.mesh.display()))?;
+    let normalised = to_world.inverse().apply(&world);
+    let simplified = simplify(&normalised, options.triangles)
+        .with_context(|| format!("cannot simplify {}", options.mesh.display()))?;
+    let mesh = &simplified.mesh;
+    tracing::info!(
+        "simplified {} triangles to {} (relative error {:.2e}) in {:.1} s",
+        world.triangles.len(),
+        mesh.triangles.len(),
+        simplified.relative_error,
+        started.elapsed().as_secs_f64()
+    );
+    let normals = vertex_normals(trained, mesh, normal_scale);
+    let size = options.texture_size;
+    let padding = default_padding(size);
+    let atlas = build_atlas(mesh, size, padding)
+        .with_context(|| format!("cannot build the UV atlas of {}", options.mesh.display()))?;
+    tracing::info!(
+        "{} charts, {:.0} % of the {size}² page, after {:.1} s",
+        atlas.chart_count,
+        100.0 * atlas.utilization,
+        started.elapsed().as_secs_f64()
+    );
+    let atlas_normals: Vec<DVec3> = atlas
+        .source_vertex
+        .iter()
+        .map(|&v| normals[v as usize])
+        .collect();
+    let coverage = rasterise(&atlas, &atlas_normals)?;
+    let dilation = 2 * padding;
+    let sample = |p: &[[f32; 3]], n: &[[f32; 3]]| materials.samples(p, n);
+    let maps = bake(&coverage, BakeOptions { dilation }, &sample)?;
+    tracing::info!(
+        "baked {} texels after {:.1} s",
+        coverage.texels.len(),
+        started.elapsed().as_secs_f64()
+    );
+
+    let staging = Staging::new(options.out)?;
+    let dir = staging.path();
+    let mut files: Vec<&str> = Vec::new();
+    let write = |files: &mut Vec<&str>, name: &'static str, bytes: &[u8]| -> Result<()> {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).with_context(|| format!("cannot write {}", path.display()))?;
+        files.push(name);
+        Ok(())
+    };
+    let png_error = |name: &str| format!("encoding {name}");
+    let base_colour = rgb_png(&maps.base_colour, size, Encoding::Srgb)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| png_error(BASE_COLOUR))?;
+    let metallic_roughness = rgb_png(&metallic_roughness_rgb(&maps), size, Encoding::Linear)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| png_error(METALLIC_ROUGHNESS))?;
+    let specular = rgb_png(&maps.specular_f0, size, Encoding::Srgb)
+        .map_err(anyhow::Error::msg)
+        .with_context(|| png_error(SPECULAR))?;
+    write(&mut files, BASE_COLOUR, &base_colour)?;
+    write(&mut files, METALLIC_ROUGHNESS, &metallic_roughness)?;
+    write(&mut files, SPECULAR, &specular)?;
+
+    let to_asset = |v: DVec3| normalised_to_asset(v).as_vec3().to_array();
+    let textured = TexturedMesh {
+        positions: atlas.positions.iter().map(|&p| to_asset(p)).collect(),
+        normals: atlas_normals.iter().map(|&n| to_asset(n)).collect(),
+        uvs: atlas.uvs.clone(),
+        triangles: atlas.triangles.clone(),
+    };
+    let generator = format!("factored-neus {}", env!("CARGO_PKG_VERSION"));
+    let mut glb_bytes = None;
+    let mut models = Vec::new();
+    for format in dedup(options.formats) {
+        match format {
+            ModelFormat::Glb => {
+                let path = dir.join(GLB);
+                let textures = GlbTextures {
+                    base_colour: &base_colour,
+                    metallic_roughness: &metallic_roughness,
+                    specular: &specular,
+                };
+                write_glb(&path, &textured, textures, &generator)?;
+                glb_bytes = Some(std::fs::metadata(&path)?.len());
+                models.push(GLB);
+            }
+            ModelFormat::Obj => {
+                let roughness = grey_png(maps.roughness_metallic.iter().map(|v| v[0]), size)
+                    .map_err(anyhow::Error::msg)
+                    .with_context(|| png_error(ROUGHNESS))?;
+                let metallic = grey_png(maps.roughness_metallic.iter().map(|v| v[1]), size)
+                    .map_err(anyhow::Error::msg)
+                    .with_context(|| png_error(METALLIC))?;
+                write(&mut files, ROUGHNESS, &roughness)?;
+                write(&mut files, METALLIC, &metallic)?;
+                let material = ObjMaterial {
+                    base_colour: BASE_COLOUR,
+                    roughness: ROUGHNESS,
+                    metallic: METALLIC,
+                    comment: &generator,
+                };
+                textured.write_obj(&dir.join(OBJ), &dir.join(MTL), &material)?;
+                models.extend([OBJ, MTL]);
+            }
+            ModelFormat::Ply => {
+                let points: Vec<[f32; 3]> = mesh
+                    .positions
+                    .iter()
+                    .map(|p| p.as_vec3().to_array())
+                    .collect();
+                let unit: Vec<[f32; 3]> = normals.iter().map(|n| n.as_vec3().to_array()).collect();
+                let colours: Vec<[u8; 3]> = materials
+                    .samples(&points, &unit)
+                    .iter()
+                    .map(|s| {
+                        s.base_colour.map(|c| {
+                            (scene::colour::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8
+                        })
+                    })
+                    .collect();
+                let positions: Vec<[f32; 3]> =
+                    mesh.positions.iter().map(|&p| to_asset(p)).collect();
+                let turned: Vec<[f32; 3]> = normals.iter().map(|&n| to_asset(n)).collect();
+                write_coloured_ply(
+                    &dir.join(PLY),
+                    &positions,
+                    &turned,
+                    &colours,
+                    &mesh.triangles,
+                )?;
+                models.push(PLY);
+            }
+        }
+    }
+    files.extend(&models);
+
+    let light = match &materials.stage3 {
+        Some(model) => {
+            let lobes = model.lights();
+            let image = light_image(&lobes, DEFAULT_ENV_WIDTH, DEFAULT_ENV_HEIGHT)?;
+            write_hdr(&dir.join(ENVIRONMENT), &image)?;
+            write_lobes_json(&dir.join(ENVIRONMENT_LOBES), &lobes)?;
+            files.extend([ENVIRONMENT, ENVIRONMENT_LOBES]);
+            Some(LightJson {
+                file: ENVIRONMENT,
+                width: DEFAULT_ENV_WIDTH,
+                height: DEFAULT_ENV_HEIGHT,
+                frame: "asset (y up)",
+                mapping: LATLONG_MAPPING,
+                lobes: ENVIRONMENT_LOBES,
+                lobes_frame: "the normalised scene's axes (z up): an asset direction (X, Y, Z) is the lobes' (X, −Z, Y)",
+            })
+        }
+        None => None,
+    };
+    let m = world_to_asset(&to_world);
+    let description = AssetJson {
+        generator,
+        run: trained.run.root().display().to_string(),
+        source_mesh: options.mesh.display().to_string(),
+        stage3: materials.stage3.is_some(),
+        base_colour_source: materials.base_colour_source(),
+        triangles: mesh.triangles.len(),
+        vertices: textured.positions.len(),
+        source_triangles: world.triangles.len(),
+        simplification_error: simplified.relative_error,
+        texture_size: size,
+        charts: atlas.chart_count,
+        atlas_utilization: atlas.utilization,
+        atlas_padding_texels: padding,
+        dilation_texels: dilation,
+        frame: FrameJson {
+            up: "+Y",
+            units: "the normalised scene: the region of interest is the unit sphere",
+            world_to_asset: [0, 1, 2, 3].map(|r| m.row(r).to_array()),
+        },
+        models,
+        maps: vec![
+            MapJson {
+                file: BASE_COLOUR,
+                content: "base colour (glTF baseColorTexture; map_Kd)",
+                colour_space: Encoding::Srgb.name(),
+            },
+            MapJson {
+                file: METALLIC_ROUGHNESS,
+                content: "glTF metallicRoughnessTexture: G = roughness (GGX alpha = roughness²), B = metalness, R unused (0)",
+                colour_space: Encoding::Linear.name(),
+            },
+            MapJson {
+                file: SPECULAR,
+                content: "specular F0 at normal incidence (KHR_materials_specular specularColorTexture)",
+                colour_space: Encoding::Srgb.name(),
+            },
+        ]
+        .into_iter()
+        .chain(
+            files
+                .contains(&ROUGHNESS)
+                .then_some([
+                    MapJson {
+                        file: ROUGHNESS,
+                        content: "roughness, grey (map_Pr)",
+                        colour_space: Encoding::Linear.name(),
+                    },
+                    MapJson {
+                        file: METALLIC,
+                        content: "metalness, grey (map_Pm)",
+                        colour_space: Encoding::Linear.name(),
+                    },
+                ])
+                .into_iter()
+                .flatten(),
+        )
+        .collect(),
+        specular: SpecularJson {
+            extension: SPECULAR_EXTENSION,
+            specular_factor: 1.0,
+            specular_color_factor: SPECULAR_COLOR_FACTOR,
+            meaning: "glTF's dielectric F0 = min(0.04 · specularColorFactor · specularColorTexture, 1) · specularFactor; \
+                      with the factor 1/0.04 the renderer's F0 is the texture's value",
+        },
+        light,
+        seconds: started.elapsed().as_secs_f64(),
+    };
+    let text = serde_json::to_string_pretty(&description)?;
+    write(&mut files, ASSET_JSON, text.as_bytes())?;
+    let files = files.iter().map(|f| f.to_string()).collect();
+    staging.commit()?;
+    Ok(AssetSummary {
+        triangles: mesh.triangles.len(),
+        files,
+        glb_bytes,
+        seconds: started.elapsed().as_secs_f64(),
+        stage3: materials.stage3.is_some(),
+    })
+}
+
+/// `formats` without repeats, in their order.
+fn dedup(formats: &[ModelFormat]) -> Vec<ModelFormat> {
+    let mut out = Vec::new();
+    for &f in formats {
+        if !out.contains(&f) {
+            out.push(f);
+        }
+    }
+    out
+}
+
+/// Unit normals of the SDF at the vertices of `mesh` (normalised frame), from the stencil stage 3 shaded with
+/// (`normal_scale` × stage 1's normal step); where the SDF's gradient vanishes, the faces' area-weighted normal.
+fn vertex_normals(trained: &Trained, mesh: &TriMesh, normal_scale: f32) -> Vec<DVec3> {
+    let points: Vec<[f32; 3]> = mesh
+        .positions
+        .iter()
+        .map(|p| p.as_vec3().to_array())
+        .collect();
+    let sdf = unit_normals(&mut ModelProbe::new(&trained.model), &points, normal_scale);
+    let mut faces = vec![DVec3::ZERO; mesh.positions.len()];
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|v| mesh.positions[v as usize]);
+        let n = (b - a).cross(c - a);
+        for &v in t {
+            faces[v as usize] += n;
+        }
+    }
+    sdf.iter()
+        .zip(faces)
+        .map(|(g, face)| {
+            let g = DVec3::from_array(g.map(f64::from));
+            if g.length() >= MIN_NORMAL_LENGTH {
+                g.normalize()
+            } else {
+                face.normalize_or(DVec3::Z)
+            }
+        })
+        .collect()
+}
+
+/// A temporary folder beside the output that becomes the output on [`Staging::commit`] and is removed otherwise.
+struct Staging {
+    path: PathBuf,
+    out: PathBuf,
+    committed: bool,
+}
+
+impl Staging {
+    fn new(out: &Path) -> Result<Self> {
+        let name = out
+            .file_name()
+            .with_context(|| format!("{} has no folder name", out.display()))?
+            .to_string_lossy()
+            .into_owned();
+        let parent = out
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        std::fs::create_dir_all(parent)
+            .with_context(|| format!("cannot create {}", parent.display()))?;
+        let path = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        if path.exists() {
+            std::fs::remove_dir_all(&path)
+                .with_context(|| format!("cannot clear {}", path.display()))?;
+        }
+        std::fs::create_dir(&path).with_context(|| format!("cannot create {}", path.display()))?;
+        Ok(Self {
+            path,
+            out: out.to_path_buf(),
+            committed: false,
+        })
+    }
+
+    fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Puts the staged folder in the output's place (an earlier export there is moved aside, then removed).
+    fn commit(mut self) -> Result<()> {
+        let old = self.path.with_file_name(format!(
+            "{}.old",
+            self.path.file_name().unwrap_or_default().to_string_lossy()
+        ));
+        let replacing = self.out.exists();
+        if replacing {
+            std::fs::rename(&self.out, &old)
+                .with_context(|| format!("cannot move the earlier {} aside", self.out.display()))?;
+        }
+        std::fs::rename(&self.path, &self.out).with_context(|| {
+            format!(
+                "cannot rename {} to {}",
+                self.path.display(),
+                self.out.display()
+            )
+        })?;
+        self.committed = true;
+        if replacing {
+            std::fs::remove_dir_all(&old)
+                .with_context(|| format!("cannot remove {}", old.display()))?;
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if !self.committed {
+            // Best effort: an export that failed leaves no partial folder behind.
+            let _ = std::fs::remove_dir_all(&self.path);
+        }
+    }
+}

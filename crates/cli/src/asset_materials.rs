@@ -1,0 +1,102 @@
+//! The one place where the asset export meets the trained models' own representation of materials: a
+//! [`MaterialSource`] turns surface points into the glTF quantities the baker stores ([`PbrSample`]).
+//!
+//! * With stage 3: base colour = the diffuse albedo a, roughness = r (the GGX α = r², glTF's convention), metalness
+//!   0 (today's model is a dielectric with a grey specular albedo), specular F₀ = the lobe's reflectance at normal
+//!   incidence for s (`Stage3Model::specular_f0`; with the `fast` preset F₀ = 1 and s is F₀). The specular albedo
+//!   network sees the reflection direction; with no viewer the asset stores its value at normal view (ω_r = n).
+//! * Without stage 3: base colour = stage 1's diffuse colour c_d (it still holds the capture's shading), roughness
+//!   1, metalness 0, F₀ = 0.04 (glTF's default dielectric).
+//!
+//! Points are first moved onto the SDF's zero level along their normal (one Newton step, x − f(x)·n): the
+//! simplified mesh lies a little off the surface where the material fields were fitted.
+
+use asset::bake::PbrSample;
+use neus::stage1::Stage1Model;
+use neus::stage3::{Stage3Model, SurfacePixel};
+use neus::surface::ModelProbe;
+
+/// Roughness of a run without stage 3 (fully rough: the base colour then looks as the photos did).
+const STAGE1_ROUGHNESS: f32 = 1.0;
+/// F₀ of a run without stage 3: glTF's default dielectric (ior 1.5).
+const STAGE1_F0: f32 = 0.04;
+
+/// The largest move onto the surface (normalised units, 1 % of the unit sphere's diameter): the simplified mesh is
+/// far closer than that, so a larger |f| means a point where the SDF is no distance and the move would mislead.
+const MAX_SNAP: f32 = 0.02;
+
+/// Where the materials come from.
+pub struct MaterialSource<'a> {
+    /// The stage-1 model (the surface, and the diffuse colour without stage 3).
+    pub stage1: &'a Stage1Model,
+    /// The stage-3 model, when the run has one.
+    pub stage3: Option<Stage3Model>,
+}
+
+impl MaterialSource<'_> {
+    /// What the base colour is, for the user and `asset.json`.
+    pub fn base_colour_source(&self) -> &'static str {
+        match self.stage3 {
+            Some(_) => "stage-3 diffuse albedo",
+            None => {
+                "stage-1 diffuse colour (the run has no stage 3: no albedo, roughness, specular or light)"
+            }
+        }
+    }
+
+    /// The materials at `points` (normalised frame) with unit normals `normals`.
+    pub fn samples(&self, points: &[[f32; 3]], normals: &[[f32; 3]]) -> Vec<PbrSample> {
+        let points = onto_surface(self.stage1, points, normals);
+        match &self.stage3 {
+            Some(model) => {
+                let pixels: Vec<SurfacePixel> = points
+                    .iter()
+                    .zip(normals)
+                    .map(|(&point, &normal)| SurfacePixel {
+                        point,
+                        normal,
+                        view_dir: normal,
+                        target_rgb: [0.0; 3],
+                        weight: 1.0,
+                    })
+                    .collect();
+                let m = model.materials(&pixels);
+                (0..points.len())
+                    .map(|i| PbrSample {
+                        base_colour: m.albedo[i],
+                        roughness: m.roughness[i],
+                        metallic: 0.0,
+                        specular_f0: [model.specular_f0(m.specular_albedo[i]); 3],
+                    })
+                    .collect()
+            }
+            None => {
+                let mut colour = vec![[0.0; 3]; points.len()];
+                ModelProbe::new(self.stage1).diffuse_colour(&points, &mut colour);
+                colour
+                    .into_iter()
+                    .map(|base_colour| PbrSample {
+                        base_colour,
+                        roughness: STAGE1_ROUGHNESS,
+                        metallic: 0.0,
+                        specular_f0: [STAGE1_F0; 3],
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+/// x − f(x)·n for every point (module docs); points where |f| exceeds [`MAX_SNAP`] (or is not finite) stay.
+fn onto_surface(model: &Stage1Model, points: &[[f32; 3]], normals: &[[f32; 3]]) -> Vec<[f32; 3]> {
+    let f = model.sdf_values(points);
+    points
+        .iter()
+        .zip(normals)
+        .zip(f)
+        .map(|((p, n), f)| {
+            let f = if f.abs() <= MAX_SNAP { f } else { 0.0 };
+            [0, 1, 2].map(|a| p[a] - f * n[a])
+        })
+        .collect()
+}
