@@ -24,7 +24,8 @@ impl Encoding {
         }
     }
 
-    fn byte(self, v: f32) -> u8 {
+    /// A value (clipped to [0, 1]) as an 8-bit code of this encoding.
+    pub fn byte(self, v: f32) -> u8 {
         let v = v.clamp(0.0, 1.0);
         let encoded = match self {
             Self::Srgb => linear_to_srgb(v).clamp(0.0, 1.0),

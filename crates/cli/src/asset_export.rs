@@ -113,7 +113,7 @@ struct AssetJson<'a> {
     dilation_texels: u32,
     frame: FrameJson,
     models: Vec<&'a str>,
-    maps: Vec<MapJson<'a>>,
+    maps: Vec<MapJson>,
     specular: SpecularJson,
     light: Option<LightJson>,
     seconds: f64,
@@ -128,9 +128,9 @@ struct FrameJson {
 }
 
 #[derive(Serialize)]
-struct MapJson<'a> {
-    file: &'a str,
-    content: &'a str,
+struct MapJson {
+    file: &'static str,
+    content: &'static str,
     colour_space: &'static str,
 }
 
@@ -181,7 +181,8 @@ pub fn check_output_folder(out: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Exports the asset of `trained` (module docs); `stage3` is its stage-3 model, if any.
+/// Exports the asset of `trained` (module docs) with the materials of `materials`; vertex normals come from the
+/// SDF on a stencil of `normal_scale` × stage 1's normal step.
 pub fn export_asset(
     trained: &Trained,
     materials: &MaterialSource<'_>,
@@ -232,27 +233,29 @@ pub fn export_asset(
     );
 
     let staging = Staging::new(options.out)?;
-    let dir = staging.path();
-    let mut files: Vec<&str> = Vec::new();
-    let write = |files: &mut Vec<&str>, name: &'static str, bytes: &[u8]| -> Result<()> {
-        let path = dir.join(name);
-        std::fs::write(&path, bytes).with_context(|| format!("cannot write {}", path.display()))?;
-        files.push(name);
-        Ok(())
+    let mut output = Output {
+        dir: staging.path().to_path_buf(),
+        files: Vec::new(),
+        maps: Vec::new(),
     };
-    let png_error = |name: &str| format!("encoding {name}");
-    let base_colour = rgb_png(&maps.base_colour, size, Encoding::Srgb)
-        .map_err(anyhow::Error::msg)
-        .with_context(|| png_error(BASE_COLOUR))?;
-    let metallic_roughness = rgb_png(&metallic_roughness_rgb(&maps), size, Encoding::Linear)
-        .map_err(anyhow::Error::msg)
-        .with_context(|| png_error(METALLIC_ROUGHNESS))?;
-    let specular = rgb_png(&maps.specular_f0, size, Encoding::Srgb)
-        .map_err(anyhow::Error::msg)
-        .with_context(|| png_error(SPECULAR))?;
-    write(&mut files, BASE_COLOUR, &base_colour)?;
-    write(&mut files, METALLIC_ROUGHNESS, &metallic_roughness)?;
-    write(&mut files, SPECULAR, &specular)?;
+    let base_colour = output.map(
+        BASE_COLOUR,
+        "base colour (glTF baseColorTexture; map_Kd)",
+        Encoding::Srgb,
+        rgb_png(&maps.base_colour, size, Encoding::Srgb),
+    )?;
+    let metallic_roughness = output.map(
+        METALLIC_ROUGHNESS,
+        "glTF metallicRoughnessTexture: G = roughness (GGX alpha = roughness²), B = metalness, R unused (0)",
+        Encoding::Linear,
+        rgb_png(&metallic_roughness_rgb(&maps), size, Encoding::Linear),
+    )?;
+    let specular = output.map(
+        SPECULAR,
+        "specular F0 at normal incidence (KHR_materials_specular specularColorTexture)",
+        Encoding::Srgb,
+        rgb_png(&maps.specular_f0, size, Encoding::Srgb),
+    )?;
 
     let to_asset = |v: DVec3| normalised_to_asset(v).as_vec3().to_array();
     let textured = TexturedMesh {
@@ -267,7 +270,7 @@ pub fn export_asset(
     for format in dedup(options.formats) {
         match format {
             ModelFormat::Glb => {
-                let path = dir.join(GLB);
+                let path = output.dir.join(GLB);
                 let textures = GlbTextures {
                     base_colour: &base_colour,
                     metallic_roughness: &metallic_roughness,
@@ -278,44 +281,42 @@ pub fn export_asset(
                 models.push(GLB);
             }
             ModelFormat::Obj => {
-                let roughness = grey_png(maps.roughness_metallic.iter().map(|v| v[0]), size)
-                    .map_err(anyhow::Error::msg)
-                    .with_context(|| png_error(ROUGHNESS))?;
-                let metallic = grey_png(maps.roughness_metallic.iter().map(|v| v[1]), size)
-                    .map_err(anyhow::Error::msg)
-                    .with_context(|| png_error(METALLIC))?;
-                write(&mut files, ROUGHNESS, &roughness)?;
-                write(&mut files, METALLIC, &metallic)?;
+                let channel = |c: usize| maps.roughness_metallic.iter().map(move |v| v[c]);
+                output.map(
+                    ROUGHNESS,
+                    "roughness, grey (map_Pr)",
+                    Encoding::Linear,
+                    grey_png(channel(0), size),
+                )?;
+                output.map(
+                    METALLIC,
+                    "metalness, grey (map_Pm)",
+                    Encoding::Linear,
+                    grey_png(channel(1), size),
+                )?;
                 let material = ObjMaterial {
                     base_colour: BASE_COLOUR,
                     roughness: ROUGHNESS,
                     metallic: METALLIC,
                     comment: &generator,
                 };
-                textured.write_obj(&dir.join(OBJ), &dir.join(MTL), &material)?;
+                textured.write_obj(&output.dir.join(OBJ), &output.dir.join(MTL), &material)?;
                 models.extend([OBJ, MTL]);
             }
             ModelFormat::Ply => {
-                let points: Vec<[f32; 3]> = mesh
-                    .positions
-                    .iter()
-                    .map(|p| p.as_vec3().to_array())
-                    .collect();
-                let unit: Vec<[f32; 3]> = normals.iter().map(|n| n.as_vec3().to_array()).collect();
+                let as_f32 = |v: &DVec3| v.as_vec3().to_array();
+                let points: Vec<[f32; 3]> = mesh.positions.iter().map(as_f32).collect();
+                let unit: Vec<[f32; 3]> = normals.iter().map(as_f32).collect();
                 let colours: Vec<[u8; 3]> = materials
                     .samples(&points, &unit)
                     .iter()
-                    .map(|s| {
-                        s.base_colour.map(|c| {
-                            (scene::colour::linear_to_srgb(c.clamp(0.0, 1.0)) * 255.0).round() as u8
-                        })
-                    })
+                    .map(|s| s.base_colour.map(|c| Encoding::Srgb.byte(c)))
                     .collect();
                 let positions: Vec<[f32; 3]> =
                     mesh.positions.iter().map(|&p| to_asset(p)).collect();
                 let turned: Vec<[f32; 3]> = normals.iter().map(|&n| to_asset(n)).collect();
                 write_coloured_ply(
-                    &dir.join(PLY),
+                    &output.dir.join(PLY),
                     &positions,
                     &turned,
                     &colours,
@@ -325,15 +326,15 @@ pub fn export_asset(
             }
         }
     }
-    files.extend(&models);
+    output.files.extend(&models);
 
     let light = match &materials.stage3 {
         Some(model) => {
             let lobes = model.lights();
             let image = light_image(&lobes, DEFAULT_ENV_WIDTH, DEFAULT_ENV_HEIGHT)?;
-            write_hdr(&dir.join(ENVIRONMENT), &image)?;
-            write_lobes_json(&dir.join(ENVIRONMENT_LOBES), &lobes)?;
-            files.extend([ENVIRONMENT, ENVIRONMENT_LOBES]);
+            write_hdr(&output.dir.join(ENVIRONMENT), &image)?;
+            write_lobes_json(&output.dir.join(ENVIRONMENT_LOBES), &lobes)?;
+            output.files.extend([ENVIRONMENT, ENVIRONMENT_LOBES]);
             Some(LightJson {
                 file: ENVIRONMENT,
                 width: DEFAULT_ENV_WIDTH,
@@ -368,43 +369,7 @@ pub fn export_asset(
             world_to_asset: [0, 1, 2, 3].map(|r| m.row(r).to_array()),
         },
         models,
-        maps: vec![
-            MapJson {
-                file: BASE_COLOUR,
-                content: "base colour (glTF baseColorTexture; map_Kd)",
-                colour_space: Encoding::Srgb.name(),
-            },
-            MapJson {
-                file: METALLIC_ROUGHNESS,
-                content: "glTF metallicRoughnessTexture: G = roughness (GGX alpha = roughness²), B = metalness, R unused (0)",
-                colour_space: Encoding::Linear.name(),
-            },
-            MapJson {
-                file: SPECULAR,
-                content: "specular F0 at normal incidence (KHR_materials_specular specularColorTexture)",
-                colour_space: Encoding::Srgb.name(),
-            },
-        ]
-        .into_iter()
-        .chain(
-            files
-                .contains(&ROUGHNESS)
-                .then_some([
-                    MapJson {
-                        file: ROUGHNESS,
-                        content: "roughness, grey (map_Pr)",
-                        colour_space: Encoding::Linear.name(),
-                    },
-                    MapJson {
-                        file: METALLIC,
-                        content: "metalness, grey (map_Pm)",
-                        colour_space: Encoding::Linear.name(),
-                    },
-                ])
-                .into_iter()
-                .flatten(),
-        )
-        .collect(),
+        maps: std::mem::take(&mut output.maps),
         specular: SpecularJson {
             extension: SPECULAR_EXTENSION,
             specular_factor: 1.0,
@@ -416,8 +381,8 @@ pub fn export_asset(
         seconds: started.elapsed().as_secs_f64(),
     };
     let text = serde_json::to_string_pretty(&description)?;
-    write(&mut files, ASSET_JSON, text.as_bytes())?;
-    let files = files.iter().map(|f| f.to_string()).collect();
+    output.write(ASSET_JSON, text.as_bytes())?;
+    let files = output.files.iter().map(|f| f.to_string()).collect();
     staging.commit()?;
     Ok(AssetSummary {
         triangles: mesh.triangles.len(),
@@ -426,6 +391,43 @@ pub fn export_asset(
         seconds: started.elapsed().as_secs_f64(),
         stage3: materials.stage3.is_some(),
     })
+}
+
+/// The staging folder's files as they are written, and the maps among them for `asset.json`.
+struct Output {
+    dir: PathBuf,
+    files: Vec<&'static str>,
+    maps: Vec<MapJson>,
+}
+
+impl Output {
+    /// Writes `bytes` as `name`.
+    fn write(&mut self, name: &'static str, bytes: &[u8]) -> Result<()> {
+        let path = self.dir.join(name);
+        std::fs::write(&path, bytes).with_context(|| format!("cannot write {}", path.display()))?;
+        self.files.push(name);
+        Ok(())
+    }
+
+    /// Writes the encoded map `png` as `name` and records what it holds; returns its bytes.
+    fn map(
+        &mut self,
+        name: &'static str,
+        content: &'static str,
+        encoding: Encoding,
+        png: std::result::Result<Vec<u8>, String>,
+    ) -> Result<Vec<u8>> {
+        let png = png
+            .map_err(anyhow::Error::msg)
+            .with_context(|| format!("encoding {name}"))?;
+        self.write(name, &png)?;
+        self.maps.push(MapJson {
+            file: name,
+            content,
+            colour_space: encoding.name(),
+        });
+        Ok(png)
+    }
 }
 
 /// `formats` without repeats, in their order.
