@@ -85,13 +85,22 @@ impl TriMesh {
             path: path.to_path_buf(),
             error,
         })?;
+        Self::parse_with_colours(path, &bytes)
+    }
+
+    /// [`TriMesh::load_with_colours`] on a file's content already in memory: `path` picks the format by its
+    /// extension and is named in errors.
+    pub fn parse_with_colours(
+        path: &Path,
+        bytes: &[u8],
+    ) -> Result<(TriMesh, Option<VertexColours>), MeshError> {
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
         let (mesh, colours) = match ext.as_deref() {
-            Some("obj") => parse_obj(path, &bytes)?,
-            Some("ply") => parse_ply(path, &bytes)?,
+            Some("obj") => parse_obj(path, bytes)?,
+            Some("ply") => parse_ply(path, bytes)?,
             _ => {
                 return Err(MeshError::UnsupportedFormat {
                     path: path.to_path_buf(),
@@ -538,6 +547,34 @@ fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Parsed, MeshError> {
                 path,
                 0,
                 "vertex element lacks x, y, z properties",
+            ));
+        }
+        // Every record takes at least this many payload bytes, so a count the file cannot hold is refused before
+        // the loop (a huge count of property-less records would otherwise spin without reading anything).
+        let min_record: usize = match encoding {
+            PlyEncoding::Ascii => element.properties.len(),
+            PlyEncoding::BinaryLittleEndian => element
+                .properties
+                .iter()
+                .map(|p| match p {
+                    PlyProperty::Scalar { ty, .. } => ty.size(),
+                    PlyProperty::List { count, .. } => count.size(),
+                })
+                .sum(),
+        };
+        if element.properties.is_empty() {
+            continue;
+        }
+        if element.count.saturating_mul(min_record) > payload.len() {
+            return Err(parse_error(
+                path,
+                0,
+                format!(
+                    "element {} announces {} records, more than the {}-byte payload can hold",
+                    element.name,
+                    element.count,
+                    payload.len()
+                ),
             ));
         }
         for _ in 0..element.count {
