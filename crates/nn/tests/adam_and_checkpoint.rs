@@ -355,3 +355,24 @@ fn a_non_finite_gradient_is_reported_naming_the_parameter() {
         assert!(!err.contains("healthy"), "{err}");
     }
 }
+
+/// Writes the seed of the checkpoint fuzz target, `fuzz/seeds/checkpoint/model.safetensors`, from the model that
+/// target loads into (`checkpoint_model` in `fuzz/src/lib.rs`: a dense 2×3 `mlp.weight`, a sparse 4×2
+/// `grid.table`). Run after a format change: `cargo test --release -p nn --test adam_and_checkpoint -- --ignored`.
+#[test]
+#[ignore = "writes fuzz/seeds; run with --ignored to regenerate it"]
+fn write_fuzz_seed() {
+    let view = |name: &str, shape: Vec<usize>| TensorView {
+        name: name.into(),
+        shape,
+        offset: 0,
+    };
+    let params = vec![
+        Parameter::dense("mlp", vec![0.5; 6], vec![view("weight", vec![2, 3])], 1e-2),
+        Parameter::sparse_rows("grid", vec![0.25; 8], vec![view("table", vec![4, 2])], 1e-2, 2),
+    ];
+    let adam = Adam::new(AdamConfig::default(), LrSchedule::constant(), &params);
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds/checkpoint");
+    std::fs::create_dir_all(&dir).unwrap();
+    checkpoint::save(&dir.join("model.safetensors"), &params, &adam).unwrap();
+}
