@@ -23,7 +23,8 @@ pub fn scratch(images: &[&str]) -> &'static Path {
             let image = scene::image::RgbImage::new(IMAGE_SIZE.0, IMAGE_SIZE.1);
             for name in images {
                 let path = put(dir.path(), name, &[]);
-                scene::image::write_png(&path, &image, None).expect("cannot write a companion image");
+                scene::image::write_png(&path, &image, None)
+                    .expect("cannot write a companion image");
             }
             dir
         })
@@ -42,7 +43,10 @@ pub fn put(dir: &Path, relative: &str, bytes: &[u8]) -> PathBuf {
 /// Panics (a finding) unless `message`, the text of an error, names `file`.
 pub fn assert_names(message: &str, file: &Path) {
     let name = file.to_string_lossy();
-    assert!(message.contains(name.as_ref()), "the error does not name {name}: {message}");
+    assert!(
+        message.contains(name.as_ref()),
+        "the error does not name {name}: {message}"
+    );
 }
 
 /// Loads the dataset in `dir` as `format`, sizes only and without masks (the fastest the loader goes); a refusal
@@ -69,9 +73,19 @@ pub fn checkpoint_model() -> (Vec<nn::Parameter>, nn::Adam) {
     };
     let params = vec![
         nn::Parameter::dense("mlp", vec![0.0; 6], vec![view("weight", vec![2, 3])], 1e-2),
-        nn::Parameter::sparse_rows("grid", vec![0.0; 8], vec![view("table", vec![4, 2])], 1e-2, 2),
+        nn::Parameter::sparse_rows(
+            "grid",
+            vec![0.0; 8],
+            vec![view("table", vec![4, 2])],
+            1e-2,
+            2,
+        ),
     ];
-    let adam = nn::Adam::new(nn::AdamConfig::default(), nn::LrSchedule::constant(), &params);
+    let adam = nn::Adam::new(
+        nn::AdamConfig::default(),
+        nn::LrSchedule::constant(),
+        &params,
+    );
     (params, adam)
 }
 

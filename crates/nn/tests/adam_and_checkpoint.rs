@@ -369,7 +369,13 @@ fn write_fuzz_seed() {
     };
     let params = vec![
         Parameter::dense("mlp", vec![0.5; 6], vec![view("weight", vec![2, 3])], 1e-2),
-        Parameter::sparse_rows("grid", vec![0.25; 8], vec![view("table", vec![4, 2])], 1e-2, 2),
+        Parameter::sparse_rows(
+            "grid",
+            vec![0.25; 8],
+            vec![view("table", vec![4, 2])],
+            1e-2,
+            2,
+        ),
     ];
     let adam = Adam::new(AdamConfig::default(), LrSchedule::constant(), &params);
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds/checkpoint");

@@ -715,6 +715,38 @@ mod tests {
     }
 
     #[test]
+    fn ply_counts_the_payload_cannot_hold_are_refused_at_once() {
+        let header = |vertices: &str, extra: &str| {
+            format!(
+                "ply\nformat binary_little_endian 1.0\nelement vertex {vertices}\nproperty float x\n\
+                 property float y\nproperty float z\n{extra}element face 1\n\
+                 property list uchar int vertex_indices\nend_header\n"
+            )
+        };
+        let path = Path::new("huge.ply");
+        // A vertex count far beyond the 12 payload bytes: refused before reading (or allocating) anything.
+        let bytes = [header("4000000000000", "").as_bytes(), &[0; 12]].concat();
+        let message = TriMesh::parse_with_colours(path, &bytes)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.contains("huge.ply") && message.contains("announces 4000000000000 records"),
+            "{message}"
+        );
+        // An element without properties takes no bytes: a huge count of it is skipped, not looped over.
+        let mut bytes = header("3", "element note 18446744073709551615\n").into_bytes();
+        for v in [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+            v.iter().for_each(|c| bytes.extend(c.to_le_bytes()));
+        }
+        bytes.push(3);
+        [0i32, 1, 2]
+            .iter()
+            .for_each(|i| bytes.extend(i.to_le_bytes()));
+        let (mesh, _) = TriMesh::parse_with_colours(path, &bytes).unwrap();
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+    }
+
+    #[test]
     fn vertex_colours_are_read_from_ply_and_obj() {
         let dir = tempfile::tempdir().unwrap();
         let ply = dir.path().join("c.ply");

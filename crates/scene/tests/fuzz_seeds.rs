@@ -13,7 +13,9 @@ use scene::mesh::{PlyEncoding, TriMesh};
 
 /// `from` copied to `fuzz/seeds/{to}`, prefixed with `prefix` (the selector byte of the COLMAP targets).
 fn seed(from: &Path, to: &str, prefix: &[u8]) {
-    let target = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/seeds").join(to);
+    let target = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fuzz/seeds")
+        .join(to);
     std::fs::create_dir_all(target.parent().unwrap()).unwrap();
     let mut bytes = prefix.to_vec();
     bytes.extend(std::fs::read(from).unwrap());
@@ -31,11 +33,19 @@ fn write_fuzz_seeds() {
         dir
     };
     let blender = written(DatasetFormat::Blender);
-    seed(&blender.join("transforms_train.json"), "transforms/blender.json", &[]);
+    seed(
+        &blender.join("transforms_train.json"),
+        "transforms/blender.json",
+        &[],
+    );
     let ngp = written(DatasetFormat::Ngp);
     seed(&ngp.join("transforms.json"), "transforms/ngp.json", &[]);
     let neus = written(DatasetFormat::Neus);
-    seed(&neus.join("cameras_sphere.npz"), "neus_npz/cameras_sphere.npz", &[]);
+    seed(
+        &neus.join("cameras_sphere.npz"),
+        "neus_npz/cameras_sphere.npz",
+        &[],
+    );
     for (encoding, target, extension) in [
         (colmap::Encoding::Text, "colmap_text", "txt"),
         (colmap::Encoding::Binary, "colmap_binary", "bin"),
@@ -49,10 +59,18 @@ fn write_fuzz_seeds() {
     }
 
     let mesh = TriMesh {
-        positions: vec![glam::DVec3::ZERO, glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z],
+        positions: vec![
+            glam::DVec3::ZERO,
+            glam::DVec3::X,
+            glam::DVec3::Y,
+            glam::DVec3::Z,
+        ],
         triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
     };
-    for (name, encoding) in [("ascii.ply", PlyEncoding::Ascii), ("binary.ply", PlyEncoding::BinaryLittleEndian)] {
+    for (name, encoding) in [
+        ("ascii.ply", PlyEncoding::Ascii),
+        ("binary.ply", PlyEncoding::BinaryLittleEndian),
+    ] {
         let path = tmp.path().join(name);
         mesh.write_ply(&path, encoding).unwrap();
         seed(&path, &format!("mesh_ply/{name}"), &[]);
