@@ -85,13 +85,22 @@ impl TriMesh {
             path: path.to_path_buf(),
             error,
         })?;
+        Self::parse_with_colours(path, &bytes)
+    }
+
+    /// [`TriMesh::load_with_colours`] on a file's content already in memory: `path` picks the format by its
+    /// extension and is named in errors.
+    pub fn parse_with_colours(
+        path: &Path,
+        bytes: &[u8],
+    ) -> Result<(TriMesh, Option<VertexColours>), MeshError> {
         let ext = path
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
         let (mesh, colours) = match ext.as_deref() {
-            Some("obj") => parse_obj(path, &bytes)?,
-            Some("ply") => parse_ply(path, &bytes)?,
+            Some("obj") => parse_obj(path, bytes)?,
+            Some("ply") => parse_ply(path, bytes)?,
             _ => {
                 return Err(MeshError::UnsupportedFormat {
                     path: path.to_path_buf(),
@@ -540,6 +549,34 @@ fn parse_ply(path: &Path, bytes: &[u8]) -> Result<Parsed, MeshError> {
                 "vertex element lacks x, y, z properties",
             ));
         }
+        // Every record takes at least this many payload bytes, so a count the file cannot hold is refused before
+        // the loop (a huge count of property-less records would otherwise spin without reading anything).
+        let min_record: usize = match encoding {
+            PlyEncoding::Ascii => element.properties.len(),
+            PlyEncoding::BinaryLittleEndian => element
+                .properties
+                .iter()
+                .map(|p| match p {
+                    PlyProperty::Scalar { ty, .. } => ty.size(),
+                    PlyProperty::List { count, .. } => count.size(),
+                })
+                .sum(),
+        };
+        if element.properties.is_empty() {
+            continue;
+        }
+        if element.count.saturating_mul(min_record) > payload.len() {
+            return Err(parse_error(
+                path,
+                0,
+                format!(
+                    "element {} announces {} records, more than the {}-byte payload can hold",
+                    element.name,
+                    element.count,
+                    payload.len()
+                ),
+            ));
+        }
         for _ in 0..element.count {
             let mut values = [0.0; VERTEX_SLOTS.len()];
             for (property, slot) in element.properties.iter().zip(&position_slots) {
@@ -675,6 +712,38 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(missing.contains("missing.ply"), "{missing}");
+    }
+
+    #[test]
+    fn ply_counts_the_payload_cannot_hold_are_refused_at_once() {
+        let header = |vertices: &str, extra: &str| {
+            format!(
+                "ply\nformat binary_little_endian 1.0\nelement vertex {vertices}\nproperty float x\n\
+                 property float y\nproperty float z\n{extra}element face 1\n\
+                 property list uchar int vertex_indices\nend_header\n"
+            )
+        };
+        let path = Path::new("huge.ply");
+        // A vertex count far beyond the 12 payload bytes: refused before reading (or allocating) anything.
+        let bytes = [header("4000000000000", "").as_bytes(), &[0; 12]].concat();
+        let message = TriMesh::parse_with_colours(path, &bytes)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.contains("huge.ply") && message.contains("announces 4000000000000 records"),
+            "{message}"
+        );
+        // An element without properties takes no bytes: a huge count of it is skipped, not looped over.
+        let mut bytes = header("3", "element note 18446744073709551615\n").into_bytes();
+        for v in [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+            v.iter().for_each(|c| bytes.extend(c.to_le_bytes()));
+        }
+        bytes.push(3);
+        [0i32, 1, 2]
+            .iter()
+            .for_each(|i| bytes.extend(i.to_le_bytes()));
+        let (mesh, _) = TriMesh::parse_with_colours(path, &bytes).unwrap();
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
     }
 
     #[test]
