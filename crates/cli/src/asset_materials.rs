@@ -67,10 +67,18 @@ impl MaterialSource<'_> {
                 let metallic = !m.metallic.is_empty();
                 (0..points.len())
                     .map(|i| PbrSample {
-                        base_colour: if metallic { m.base_color[i] } else { m.albedo[i] },
+                        base_colour: if metallic {
+                            m.base_color[i]
+                        } else {
+                            m.albedo[i]
+                        },
                         roughness: m.roughness[i],
                         metallic: if metallic { m.metallic[i] } else { 0.0 },
-                        specular_f0: if metallic { [m.specular[i]; 3] } else { grey_f0[i] },
+                        specular_f0: if metallic {
+                            [m.specular[i]; 3]
+                        } else {
+                            grey_f0[i]
+                        },
                     })
                     .collect()
             }
