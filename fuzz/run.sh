@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Every parser fuzz target for FUZZ_SECONDS (default 15) each, from the committed seeds; a crash fails the script.
+# Not yet a CI step: run it by hand (bash fuzz/run.sh) until a clean run from a fresh clone has been timed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+# Nightly and cargo-fuzz (libFuzzer with sanitizers). The corpus grows in fuzz/corpus (ignored by git), the seeds in
+# fuzz/seeds stay as committed, and a crashing input is kept in fuzz/artifacts/TARGET/.
+rustup toolchain list | grep -q '^nightly' || rustup toolchain install nightly --profile minimal >/dev/null
+cargo +nightly fuzz --version >/dev/null 2>&1 || cargo install cargo-fuzz --locked --quiet
+(
+  cd fuzz
+  cargo +nightly fuzz build
+  log=$(mktemp)
+  trap 'rm -f "$log"' EXIT
+  for target in $(cargo +nightly fuzz list); do
+    mkdir -p "corpus/$target"
+    if ! cargo +nightly fuzz run "$target" "corpus/$target" "seeds/$target" -- \
+      -max_total_time="${FUZZ_SECONDS:-15}" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 >"$log" 2>&1; then
+      tail -n 80 "$log"
+      echo "fuzz target $target failed: the input is in fuzz/artifacts/$target/"
+      exit 1
+    fi
+    echo "-- $target: $(grep -E '^stat::(number_of_executed_units|peak_rss_mb)' "$log" | tr -s ' ' | tr '\n' ' ')"
+  done
+)
