@@ -42,6 +42,14 @@ def normalise(v):
     return v / np.linalg.norm(v, axis=1).max()
 
 
+def outward(v, f):
+    """Faces wound so the enclosed volume is positive: Mitsuba's BSDFs are one-sided and its vertex normals follow
+    the winding, so an inward-wound mesh renders black with inward ground-truth normals."""
+    a, b, c = v[f[:, 0]], v[f[:, 1]], v[f[:, 2]]
+    volume = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
+    return f if volume > 0 else f[:, [0, 2, 1]]
+
+
 def load_obj(path):
     """Vertices and triangles of an OBJ (`v` and `f` lines; polygons fanned), read as y-up and turned z-up."""
     verts, faces = [], []
@@ -120,6 +128,16 @@ def blob(seed):
     return v * r[:, None], f
 
 
+def wrapped_grid_faces(rows, cols, outward_first):
+    """Two triangles per cell of a rows × cols vertex grid that wraps both ways (a torus); `outward_first` picks
+    the winding that faces out for grids whose column index runs counter-clockwise about the row's direction."""
+    i, j = np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij")
+    a, b = i * cols + j, i * cols + (j + 1) % cols
+    c, d = ((i + 1) % rows) * cols + j, ((i + 1) % rows) * cols + (j + 1) % cols
+    tris = [(a, b, d), (a, d, c)] if outward_first else [(a, c, d), (a, d, b)]
+    return np.concatenate([np.stack(t, -1).reshape(-1, 3) for t in tris]).astype(np.int64)
+
+
 def tube(curve, radius, sides):
     """A closed tube of `sides` around a closed polyline (n, 3), with rotation-minimising frames."""
     n = len(curve)
@@ -141,14 +159,7 @@ def tube(curve, radius, sides):
     for i, (nn, bb) in enumerate(frames):
         a = angles - twist * i / n
         verts.append(curve[i] + radius * (np.cos(a)[:, None] * nn + np.sin(a)[:, None] * bb))
-    v = np.concatenate(verts)
-    faces = []
-    for i in range(n):
-        for j in range(sides):
-            a, b = i * sides + j, i * sides + (j + 1) % sides
-            c, d = ((i + 1) % n) * sides + j, ((i + 1) % n) * sides + (j + 1) % sides
-            faces += [[a, c, d], [a, d, b]]
-    return v, np.array(faces, np.int64)
+    return np.concatenate(verts), wrapped_grid_faces(n, sides, outward_first=False)
 
 
 def torus_knot():
@@ -183,13 +194,7 @@ def grooved_ring():
         prof[None, :, 0] * np.sin(ph)[:, None],
         np.broadcast_to(prof[None, :, 1], (segs, m)),
     ], -1).reshape(-1, 3)
-    faces = []
-    for i in range(segs):
-        for j in range(m):
-            a, b = i * m + j, i * m + (j + 1) % m
-            c, d = ((i + 1) % segs) * m + j, ((i + 1) % segs) * m + (j + 1) % m
-            faces += [[a, b, d], [a, d, c]]
-    return v, np.array(faces, np.int64)
+    return v, wrapped_grid_faces(segs, m, outward_first=True)
 
 
 def smooth_mesh(path, levels):
@@ -547,6 +552,7 @@ def make_object(mi, name, args, root):
     t0 = time.time()
     v, f = shape_fn()
     v = normalise(v)
+    f = outward(v, f)
     params = material_fn(v)
     truth = ground_truth_maps(params)
     mesh_attrs = {k: x for k, x in params.items() if k != "specular"}
