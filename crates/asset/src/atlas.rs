@@ -1,7 +1,8 @@
 //! A texture atlas for a mesh: charts, their flattening and their packing into one square page, by the pure-Rust
 //! `uvunwrap` crate (xatlas's pipeline: charts grown by normal deviation, LSCM then as-rigid-as-possible
 //! flattening, shape packing with rotations). It was chosen over bindings to xatlas because it needs no C++
-//! toolchain at link time and checks its own output (no flipped or overlapping triangles).
+//! toolchain at link time and checks its own output (no flipped or overlapping triangles). Its sparse direct
+//! solver is on: on a 200 000-triangle mesh it flattens the charts in about 10 s, its iterative one in minutes.
 //!
 //! Texel density is uniform: one scale for every chart, the largest that fits the page. Charts are at least
 //! 2 × [`Atlas::padding`] texels apart and `padding` texels from the page's edges, room that the baker's dilation
