@@ -577,6 +577,11 @@ pub struct MaterialConfig {
     /// from run folders made before the key existed, which trained the grey model.
     #[serde(default)]
     pub parameterisation: MaterialParameterisation,
+    /// The largest dielectric reflectance at normal incidence of metallic–roughness, s_d = this·σ, in (0, 1]:
+    /// 0.08 covers the dielectrics up to η ≈ 1.79 (METHOD.md §3.3); 1 lets a dielectric take any grey F₀, such
+    /// as the synthetic scenes' coated colours with F₀ = 0.3. Absent: 0.08.
+    #[serde(default = "default_dielectric_f0_max")]
+    pub dielectric_f0_max: f32,
     /// Encoding of the position.
     pub encoding: SdfEncodingKind,
     /// Frequencies L of γ_L(x) (frequency encoding).
@@ -618,6 +623,11 @@ pub struct MaterialConfig {
     /// others, so the sigmoid starts near 0.5.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_specular_albedo: Option<f32>,
+}
+
+/// The serde default of [`MaterialConfig::dielectric_f0_max`].
+fn default_dielectric_f0_max() -> f32 {
+    crate::stage3::material::DIELECTRIC_F0_MAX
 }
 
 impl Stage3Config {
@@ -717,7 +727,13 @@ impl Stage3Config {
                                 stage3.fresnel_f0 = 1"
                         .into());
                 }
-                crate::stage3::material::DIELECTRIC_F0_MAX
+                if !(m.dielectric_f0_max > 0.0 && m.dielectric_f0_max <= 1.0) {
+                    return Err(format!(
+                        "stage3.material.dielectric_f0_max must lie in (0, 1], got {}",
+                        m.dielectric_f0_max
+                    ));
+                }
+                m.dielectric_f0_max
             }
         };
         if let Some(s) = m.initial_specular_albedo
@@ -1017,6 +1033,7 @@ mod tests {
         assert!(table.remove("parameterisation").is_some());
         let old: MaterialConfig = toml::from_str(&toml::to_string(&table).unwrap()).unwrap();
         assert_eq!(old.parameterisation, MaterialParameterisation::Grey);
+        assert_eq!(old.dielectric_f0_max, 0.08);
         let grey =
             "[stage3.material]\nparameterisation = \"grey\"\ninitial_specular_albedo = 0.5\n";
         assert!(Config::from_toml("fast", Some(("g.toml", grey))).is_ok());
@@ -1045,5 +1062,17 @@ mod tests {
         .unwrap_err()
         .to_string();
         assert!(err.contains("p.toml") && err.contains("metal"), "{err}");
+        let wide = "[stage3.material]\ndielectric_f0_max = 1.0\ninitial_specular_albedo = 0.3\n";
+        assert!(Config::from_toml("fast", Some(("w.toml", wide))).is_ok());
+        let err = Config::from_toml(
+            "fast",
+            Some(("w.toml", "[stage3.material]\ndielectric_f0_max = 1.5\n")),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("stage3.material.dielectric_f0_max must lie in (0, 1], got 1.5"),
+            "{err}"
+        );
     }
 }

@@ -10,7 +10,7 @@
 //!   real GGX it approximates is [`crate::sg::ggx::ggx_ndf`] with α² = r⁴, and `synth`'s path tracer takes α = r²;
 //! * metallic–roughness: a = b(1 − m) and F₀ = (1 − m)·s_d + m·b with f90 = 1 (Schlick's rise to 1 at grazing
 //!   angles), so baseColorFactor = b, metallicFactor = m, roughnessFactor = r, specularFactor = 1 and
-//!   specularColorFactor = s_d/0.04 (white, below 2 since s_d < 0.08; the extension allows factors above 1);
+//!   specularColorFactor = s_d/0.04 (white; below 2 for s_d < 0.08, and the extension allows factors above 1);
 //! * grey: metallic 0 and baseColor = a. With s setting F₀ (F = F₀s + (1 − F₀s)φ) the dielectric f0 is F₀·s with
 //!   f90 = 1, so specularFactor = 1 and specularColorFactor = F₀·s/0.04; with s scaling the paper's lobe
 //!   (F = s·(F₀ + (1 − F₀)φ)) f0 = s·F₀ and f90 = s, which is specularFactor = s, specularColorFactor = F₀/0.04.
@@ -21,7 +21,7 @@
 
 use serde_json::json;
 
-use super::material::{DIELECTRIC_F0_MAX, MaterialSamples};
+use super::material::MaterialSamples;
 use super::model::Stage3Model;
 use super::pixels::SurfacePixel;
 use crate::config::MaterialParameterisation;
@@ -156,8 +156,9 @@ pub fn to_gltf(material: &ModelMaterial, lobe: &LobeModel) -> GltfMaterial {
 }
 
 /// The inverse of [`to_gltf`] into `parameterisation` under `lobe`: exact on what [`to_gltf`] writes. Elsewhere
-/// it keeps what the model can hold: the channel mean of the dielectric f0 (clamped to the model's range) and, in
-/// grey, the diffuse colour as a, since grey has no metal.
+/// it keeps what the model can hold: the channel mean of the dielectric f0 (s_d within [0, 1], to be bounded by
+/// `dielectric_f0_max` where a network is to hold it) and, in grey, the diffuse colour as a, since grey has no
+/// metal.
 pub fn from_gltf(
     gltf: &GltfMaterial,
     parameterisation: MaterialParameterisation,
@@ -179,7 +180,7 @@ pub fn from_gltf(
             base_color: gltf.base_color_factor,
             roughness: gltf.roughness_factor,
             metallic: gltf.metallic_factor,
-            dielectric_f0: mean_f0.clamp(0.0, DIELECTRIC_F0_MAX),
+            dielectric_f0: mean_f0.clamp(0.0, 1.0),
         },
     }
 }

@@ -4,7 +4,8 @@
 //!
 //! * grey (the paper): the BRDF network's colour is a, the specular network's sigmoid the grey s, on all channels;
 //! * metallic–roughness: the BRDF network's colour is the base colour b and a fifth sigmoid the metallic m, the
-//!   specular network gives the dielectric reflectance s_d = 0.08·σ, and a = b(1 − m), F₀ = (1 − m)·s_d + m·b
+//!   specular network gives the dielectric reflectance s_d = 0.08·σ (`dielectric_f0_max`), and a = b(1 − m),
+//!   F₀ = (1 − m)·s_d + m·b
 //!   ([`metallic_forward`]), F₀ being the RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
 //!
 //! The networks:
@@ -33,9 +34,9 @@ use crate::sg::shade::MaterialGrad;
 pub const ROUGHNESS_SCALE: f32 = 0.9;
 /// See [`ROUGHNESS_SCALE`].
 pub const ROUGHNESS_MIN: f32 = 0.09;
-/// s_d = DIELECTRIC_F0_MAX·σ in metallic–roughness: F₀ ∈ (0, 0.08) covers the dielectrics from η = 1 to η ≈ 1.79
-/// (water 0.02, glass and most plastics 0.04, gems up to 0.08; METHOD.md §3.3), so a dielectric cannot take a
-/// metal's reflectance and leave the metallic unused.
+/// The default bound of s_d = bound·σ in metallic–roughness (`dielectric_f0_max`): F₀ ∈ (0, 0.08) covers the
+/// dielectrics from η = 1 to η ≈ 1.79 (water 0.02, glass and most plastics 0.04, gems up to 0.08; METHOD.md §3.3),
+/// so a dielectric cannot take a metal's reflectance and leave the metallic unused.
 pub const DIELECTRIC_F0_MAX: f32 = 0.08;
 /// The metallic every point starts at in metallic–roughness, through the BRDF network's output bias: low, since
 /// most surfaces are dielectric and a metallic near 0.5 turns half the base colour into a lobe too strong for them
@@ -63,6 +64,8 @@ enum PositionEncoding {
 #[derive(Clone, Debug)]
 pub struct MaterialField {
     parameterisation: MaterialParameterisation,
+    /// s_d = dielectric_f0_max·σ (metallic–roughness).
+    dielectric_f0_max: f32,
     position: PositionEncoding,
     direction: Option<FrequencyEncoding>,
     brdf: Mlp,
@@ -325,7 +328,7 @@ impl MaterialField {
             MaterialParameterisation::Grey => 1.0,
             MaterialParameterisation::MetallicRoughness => {
                 params[output_param].data[output_bias + METALLIC_OUTPUT] = logit(INITIAL_METALLIC);
-                DIELECTRIC_F0_MAX
+                config.dielectric_f0_max
             }
         };
         if let Some(s) = config.initial_specular_albedo {
@@ -333,6 +336,7 @@ impl MaterialField {
         }
         Ok(Self {
             parameterisation: config.parameterisation,
+            dielectric_f0_max: config.dielectric_f0_max,
             position,
             direction,
             brdf,
@@ -484,7 +488,7 @@ impl MaterialField {
             T::from_f64(f64::from(ROUGHNESS_SCALE)),
             T::from_f64(f64::from(ROUGHNESS_MIN)),
         );
-        let f0_max = T::from_f64(f64::from(DIELECTRIC_F0_MAX));
+        let f0_max = T::from_f64(f64::from(self.dielectric_f0_max));
         for (row, &sigmoid) in ws.brdf_out.chunks_exact(outputs).zip(&ws.specular_out) {
             let colour = [row[0], row[1], row[2]];
             ws.colour.extend_from_slice(&colour);
@@ -594,7 +598,7 @@ impl MaterialField {
         let d_specular = match self.parameterisation {
             MaterialParameterisation::Grey => &grads.specular,
             MaterialParameterisation::MetallicRoughness => {
-                let f0_max = T::from_f64(f64::from(DIELECTRIC_F0_MAX));
+                let f0_max = T::from_f64(f64::from(self.dielectric_f0_max));
                 ws.d_specular_out.clear();
                 ws.d_specular_out
                     .extend(grads.specular.iter().map(|&d| f0_max * d));
@@ -777,6 +781,8 @@ mod tests {
         let config = Config::preset(preset).unwrap();
         let mut material = config.stage3.material.clone();
         material.parameterisation = parameterisation;
+        // not the default 0.08, so that a forgotten factor shows
+        material.dielectric_f0_max = 0.3;
         material.initial_specular_albedo = None;
         // Small networks keep the finite-difference test fast; the code paths are those of the preset.
         material.brdf_hidden_width = 8;
@@ -1048,7 +1054,7 @@ mod tests {
                         assert!(out.metallic.is_empty());
                     }
                     MaterialParameterisation::MetallicRoughness => {
-                        let (m, s_d) = (row[4], DIELECTRIC_F0_MAX * s);
+                        let (m, s_d) = (row[4], field.dielectric_f0_max * s);
                         assert_eq!((out.metallic[i], out.specular[i]), (m, s_d));
                         for (c, &b) in row[..3].iter().enumerate() {
                             assert!((out.albedo[i][c] - b * (1.0 - m)).abs() < 1e-7);
@@ -1087,7 +1093,7 @@ mod tests {
             // the specular output's range: s ∈ (0, 1), s_d ∈ (0, 0.08)
             let range = match parameterisation {
                 MaterialParameterisation::Grey => 1.0,
-                MaterialParameterisation::MetallicRoughness => DIELECTRIC_F0_MAX,
+                MaterialParameterisation::MetallicRoughness => material.dielectric_f0_max,
             };
             let start = |material: &MaterialConfig| {
                 let mut params = Vec::new();
