@@ -6,6 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{NeusError, Result};
+use crate::sg::light::LightEncoding;
 
 /// The built-in presets, by name.
 pub const PRESETS: [(&str, &str); 2] = [
@@ -512,6 +513,11 @@ pub struct Stage3Config {
     pub grid_learning_rate: f32,
     /// Base learning rate of the raw light parameters.
     pub light_learning_rate: f32,
+    /// How the raw light stores each lobe's sharpness and amplitude: the reference's absolute values, or their
+    /// logarithms, which let a lobe sharpen into a sun of a degree or two. Absent from run folders made before
+    /// the key existed, which trained with the absolute values.
+    #[serde(default)]
+    pub light_encoding: LightEncoding,
     /// Linear warm-up steps of the learning-rate schedule.
     pub warmup_iterations: u64,
     /// Learning-rate factor reached at the last step by the cosine decay.

@@ -222,13 +222,7 @@ fn metallic_roughness_recovers_a_gold_like_f0_under_a_known_light() {
     // The light is known and held fixed (raw lobes: axis, sharpness, amplitude; METHOD.md §3.2), so only the
     // materials are fitted and the problem is well posed.
     let raw = &mut trainer.model.params[LIGHT_PARAM];
-    raw.data = light
-        .iter()
-        .flat_map(|l| {
-            let (a, m) = (l.axis.to_array(), l.amplitude.to_array());
-            [a[0], a[1], a[2], l.sharpness, m[0], m[1], m[2]]
-        })
-        .collect();
+    raw.data = neus::sg::light::encode_lobes(&light, config.light_encoding);
     raw.lr = 0.0;
     let first = trainer.step(&Unoccluded).unwrap().loss_rgb;
     let mut last = first;

@@ -21,40 +21,95 @@ pub const INIT_TOTAL_ENERGY: f64 = 2.0 * std::f64::consts::PI * 0.8;
 /// The Fibonacci-sphere azimuth step π(3 − √5), the golden angle (METHOD.md §3.2).
 const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
 
-/// Decodes one lobe from its raw parameters: ξ = axis/|axis|, λ = |λ_raw|, μ = |μ_raw| (METHOD.md §3.2).
+/// How a lobe's sharpness and amplitude are stored in its raw parameters (METHOD.md §3.2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LightEncoding {
+    /// The reference's λ = |λ_raw|, μ = |μ_raw|: an optimiser step moves them by a fixed amount, so with the
+    /// light's learning rate of 5e-2 no lobe sharpens much beyond λ ≈ 100 or brightens by more than ≈ 75 in
+    /// 1500 steps.
+    #[default]
+    Absolute,
+    /// λ = exp(λ_raw), μ = exp(μ_raw): a step scales them by a fixed factor, so a lobe can narrow to a sun of a
+    /// degree or two (λ in the thousands) and take its radiance within a few hundred steps.
+    Logarithmic,
+}
+
+impl LightEncoding {
+    /// The decoded value of a raw sharpness or amplitude.
+    #[inline]
+    fn decode<T: Real>(self, raw: T) -> T {
+        match self {
+            Self::Absolute => raw.abs(),
+            Self::Logarithmic => raw.exp(),
+        }
+    }
+
+    /// ∂(decoded)/∂raw at `raw`.
+    #[inline]
+    fn derivative<T: Real>(self, raw: T) -> T {
+        match self {
+            Self::Absolute => raw.abs_derivative(),
+            Self::Logarithmic => raw.exp(),
+        }
+    }
+
+    /// The raw value that decodes to `value` (> 0 for the logarithmic encoding; smaller values are clamped).
+    fn encode(self, value: f64) -> f64 {
+        match self {
+            Self::Absolute => value,
+            Self::Logarithmic => value.max(MIN_LOG_ENCODED).ln(),
+        }
+    }
+}
+
+/// The smallest sharpness or amplitude the logarithmic encoding starts from (ln = −23): an initial amplitude of
+/// exactly 0 has no logarithm.
+const MIN_LOG_ENCODED: f64 = 1e-10;
+
+/// Decodes one lobe from its raw parameters: ξ = axis/|axis|, λ and μ per `encoding` (METHOD.md §3.2).
 #[inline]
-pub fn decode_lobe<T: Real>(raw: &[T; LOBE_LEN]) -> Sg<T> {
+pub fn decode_lobe<T: Real>(raw: &[T; LOBE_LEN], encoding: LightEncoding) -> Sg<T> {
     let r = Sg::from_array(*raw);
     Sg::new(
         normalize(r.axis),
-        r.sharpness.abs(),
-        r.amplitude.map(Real::abs),
+        encoding.decode(r.sharpness),
+        r.amplitude.map(|a| encoding.decode(a)),
     )
 }
 
 /// Backward of [`decode_lobe`]: the raw-parameter gradient from the decoded lobe's adjoint.
 #[inline]
-pub fn decode_lobe_backward<T: Real>(raw: &[T; LOBE_LEN], d_lobe: &Sg<T>) -> [T; LOBE_LEN] {
+pub fn decode_lobe_backward<T: Real>(
+    raw: &[T; LOBE_LEN],
+    encoding: LightEncoding,
+    d_lobe: &Sg<T>,
+) -> [T; LOBE_LEN] {
     let r = Sg::from_array(*raw);
-    let sign = r.amplitude.map(Real::abs_derivative);
+    let slope = r.amplitude.map(|a| encoding.derivative(a));
     Sg::new(
         normalize_backward(r.axis, d_lobe.axis),
-        d_lobe.sharpness * r.sharpness.abs_derivative(),
-        d_lobe.amplitude.mul_elem(sign),
+        d_lobe.sharpness * encoding.derivative(r.sharpness),
+        d_lobe.amplitude.mul_elem(slope),
     )
     .to_array()
 }
 
 /// Decodes a flat raw buffer (7 numbers per lobe) into lobes.
-pub fn decode_lobes<T: Real>(raw: &[T]) -> Vec<Sg<T>> {
+pub fn decode_lobes<T: Real>(raw: &[T], encoding: LightEncoding) -> Vec<Sg<T>> {
     debug_assert_eq!(raw.len() % LOBE_LEN, 0);
     raw.chunks_exact(LOBE_LEN)
-        .map(|c| decode_lobe(c.try_into().expect("chunk of seven")))
+        .map(|c| decode_lobe(c.try_into().expect("chunk of seven"), encoding))
         .collect()
 }
 
 /// Backward of [`decode_lobes`]: adds the raw gradient of every lobe into `d_raw` (same layout as `raw`).
-pub fn decode_lobes_backward<T: Real>(raw: &[T], d_lobes: &[Sg<T>], d_raw: &mut [T]) {
+pub fn decode_lobes_backward<T: Real>(
+    raw: &[T],
+    encoding: LightEncoding,
+    d_lobes: &[Sg<T>],
+    d_raw: &mut [T],
+) {
     debug_assert_eq!(raw.len(), d_lobes.len() * LOBE_LEN);
     debug_assert_eq!(raw.len(), d_raw.len());
     for ((r, d), out) in raw
@@ -62,11 +117,26 @@ pub fn decode_lobes_backward<T: Real>(raw: &[T], d_lobes: &[Sg<T>], d_raw: &mut 
         .zip(d_lobes)
         .zip(d_raw.chunks_exact_mut(LOBE_LEN))
     {
-        let g = decode_lobe_backward(r.try_into().expect("chunk of seven"), d);
+        let g = decode_lobe_backward(r.try_into().expect("chunk of seven"), encoding, d);
         for (o, gi) in out.iter_mut().zip(g) {
             *o += gi;
         }
     }
+}
+
+/// The raw parameters that [`decode_lobes`] turns back into `lobes` (axes kept as they are), 7 numbers per lobe.
+pub fn encode_lobes(lobes: &[Sg<f32>], encoding: LightEncoding) -> Vec<f32> {
+    lobes
+        .iter()
+        .flat_map(|l| {
+            let (a, m) = (l.axis.to_array(), l.amplitude.to_array());
+            [a[0], a[1], a[2], l.sharpness, m[0], m[1], m[2]]
+                .map(f64::from)
+                .into_iter()
+                .enumerate()
+                .map(move |(i, v)| if i < 3 { v } else { encoding.encode(v) } as f32)
+        })
+        .collect()
 }
 
 /// N ≥ 2 points of the Fibonacci sphere of METHOD.md §3.2: y_i = 1 − 2i/(N − 1), r = √(1 − y²),
@@ -92,8 +162,13 @@ fn standard_normal(rng: &mut impl Rng) -> f64 {
 
 /// The initial raw light of METHOD.md §3.2 for `num_lobes` (even, ≥ 4) lobes from `seed`: N(0, 1) draws, white
 /// amplitudes, λ = 10 + |20·N(0, 1)|, amplitudes rescaled to a total energy of 1.6π per channel, and axes set to a
-/// Fibonacci sphere of num_lobes/2 points used twice. Returns 7 numbers per lobe (axis, λ, μ).
-pub fn init_light_raw(num_lobes: usize, seed: u64) -> Result<Vec<f32>, SgError> {
+/// Fibonacci sphere of num_lobes/2 points used twice. Returns 7 numbers per lobe (axis, λ, μ), λ and μ stored
+/// per `encoding` (the same light whatever the encoding).
+pub fn init_light_raw(
+    num_lobes: usize,
+    seed: u64,
+    encoding: LightEncoding,
+) -> Result<Vec<f32>, SgError> {
     if num_lobes < 4 || num_lobes % 2 == 1 {
         return Err(SgError::LobeCount(num_lobes));
     }
@@ -106,9 +181,9 @@ pub fn init_light_raw(num_lobes: usize, seed: u64) -> Result<Vec<f32>, SgError> 
         p[6] = p[4];
         p[3] = INIT_SHARPNESS_BASE + (INIT_SHARPNESS_SPREAD * p[3]).abs();
     }
-    let energy = lobes
-        .iter()
-        .fold(V3::ZERO, |acc, p| acc + sphere_integral(&decode_lobe(p)));
+    let energy = lobes.iter().fold(V3::ZERO, |acc, p| {
+        acc + sphere_integral(&decode_lobe(p, LightEncoding::Absolute))
+    });
     let axes = fibonacci_sphere(num_lobes / 2);
     for (k, p) in lobes.iter_mut().enumerate() {
         for (c, e) in [(4, energy.x), (5, energy.y), (6, energy.z)] {
@@ -116,6 +191,9 @@ pub fn init_light_raw(num_lobes: usize, seed: u64) -> Result<Vec<f32>, SgError> 
         }
         let axis = axes[k % axes.len()];
         p[..3].copy_from_slice(&axis.to_array());
+        for value in &mut p[3..] {
+            *value = encoding.encode(*value);
+        }
     }
     Ok(lobes.iter().flatten().map(|&x| x as f32).collect())
 }
@@ -127,9 +205,9 @@ mod tests {
 
     #[test]
     fn init_has_the_energy_axes_and_sharpness_of_the_method() {
-        let raw = init_light_raw(NUM_LIGHT_LOBES, 7).expect("valid count");
+        let raw = init_light_raw(NUM_LIGHT_LOBES, 7, LightEncoding::Absolute).expect("valid count");
         assert_eq!(raw.len(), NUM_LIGHT_LOBES * LOBE_LEN);
-        let lobes = decode_lobes(&raw);
+        let lobes = decode_lobes(&raw, LightEncoding::Absolute);
         let energy = lobes.iter().fold(V3::<f64>::ZERO, |acc, l| {
             let l64 = Sg::from_array(l.to_array().map(f64::from));
             acc + sphere_integral(&l64)
@@ -150,15 +228,10 @@ mod tests {
 
     #[test]
     fn init_is_deterministic_per_seed_and_rejects_odd_counts() {
-        assert_eq!(
-            init_light_raw(16, 3).expect("ok"),
-            init_light_raw(16, 3).expect("ok")
-        );
-        assert_ne!(
-            init_light_raw(16, 3).expect("ok"),
-            init_light_raw(16, 4).expect("ok")
-        );
-        let err = init_light_raw(7, 0).expect_err("odd count");
+        let init = |n, seed| init_light_raw(n, seed, LightEncoding::Absolute);
+        assert_eq!(init(16, 3).expect("ok"), init(16, 3).expect("ok"));
+        assert_ne!(init(16, 3).expect("ok"), init(16, 4).expect("ok"));
+        let err = init(7, 0).expect_err("odd count");
         assert!(err.to_string().contains('7'), "{err}");
     }
 
@@ -171,17 +244,65 @@ mod tests {
     }
 
     #[test]
+    fn both_encodings_start_from_the_same_light() {
+        let absolute = init_light_raw(32, 5, LightEncoding::Absolute).expect("ok");
+        let log = init_light_raw(32, 5, LightEncoding::Logarithmic).expect("ok");
+        let (a, b) = (
+            decode_lobes(&absolute, LightEncoding::Absolute),
+            decode_lobes(&log, LightEncoding::Logarithmic),
+        );
+        for (x, y) in a.iter().zip(&b) {
+            assert_eq!(x.axis, y.axis);
+            assert!(
+                (x.sharpness / y.sharpness - 1.0).abs() < 1e-5,
+                "{x:?} {y:?}"
+            );
+            for (p, q) in x
+                .amplitude
+                .to_array()
+                .into_iter()
+                .zip(y.amplitude.to_array())
+            {
+                assert!((p - q).abs() <= 1e-5 * p.max(1e-6), "{p} {q}");
+            }
+        }
+    }
+
+    #[test]
     fn decode_backward_matches_finite_differences() {
-        let raw = [0.4, -1.1, 0.3, -12.0, 0.5, -0.2, 0.9];
+        let raw = [0.4, -1.1, 0.3, -3.0, 0.5, -0.2, 0.9];
         let w = Sg::new(V3::new(0.3, 0.8, -0.5), 0.7, V3::new(-0.4, 1.2, 0.6));
         let loss = |l: Sg<f64>| {
             l.axis.dot(w.axis) + l.sharpness * w.sharpness + l.amplitude.dot(w.amplitude)
         };
-        let analytic = decode_lobe_backward(&raw, &w);
-        let numeric = central_diff(&raw, |p| loss(decode_lobe(p.try_into().expect("seven"))));
-        assert_grad_close(&analytic, &numeric, 1e-7, "decode_lobe");
-        let mut d_raw = [0.0; 7];
-        decode_lobes_backward(&raw, &[w], &mut d_raw);
-        assert_eq!(d_raw, analytic);
+        for encoding in [LightEncoding::Absolute, LightEncoding::Logarithmic] {
+            let analytic = decode_lobe_backward(&raw, encoding, &w);
+            let numeric = central_diff(&raw, |p| {
+                loss(decode_lobe(p.try_into().expect("seven"), encoding))
+            });
+            assert_grad_close(&analytic, &numeric, 1e-7, "decode_lobe");
+            let mut d_raw = [0.0; 7];
+            decode_lobes_backward(&raw, encoding, &[w], &mut d_raw);
+            assert_eq!(d_raw, analytic);
+        }
+    }
+
+    #[test]
+    fn encode_inverts_decode() {
+        let lobes = [Sg::new(
+            V3::new(0.0, 0.6, 0.8),
+            1500.0,
+            V3::new(3.0, 0.5, 0.02),
+        )];
+        for encoding in [LightEncoding::Absolute, LightEncoding::Logarithmic] {
+            let back = decode_lobes(&encode_lobes(&lobes, encoding), encoding);
+            assert_eq!(back[0].axis, lobes[0].axis);
+            assert!((back[0].sharpness / 1500.0 - 1.0).abs() < 1e-5);
+            let (p, q) = (back[0].amplitude.to_array(), lobes[0].amplitude.to_array());
+            assert!(
+                p.iter().zip(q).all(|(x, y)| (x / y - 1.0).abs() < 1e-5),
+                "{p:?}"
+            );
+        }
     }
 }

@@ -131,11 +131,18 @@ const BOUND: f64 = 0.05;
 /// amplifies ~40×.
 #[test]
 fn closed_form_shading_matches_monte_carlo() {
-    let lights: Vec<Sg<f64>> =
-        decode_lobes(&init_light_raw(NUM_LIGHT_LOBES, 2024).expect("valid count"))
-            .iter()
-            .map(|l| Sg::from_array(l.to_array().map(f64::from)))
-            .collect();
+    let lights: Vec<Sg<f64>> = decode_lobes(
+        &init_light_raw(
+            NUM_LIGHT_LOBES,
+            2024,
+            crate::sg::light::LightEncoding::Absolute,
+        )
+        .expect("valid count"),
+        crate::sg::light::LightEncoding::Absolute,
+    )
+    .iter()
+    .map(|l| Sg::from_array(l.to_array().map(f64::from)))
+    .collect();
     let visibility = vec![1.0; lights.len()];
     let normal = normalize(V3::new(0.3, -0.2, 0.93));
     let (t, _) = tangent_frame(normal);

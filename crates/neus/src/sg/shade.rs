@@ -404,7 +404,9 @@ mod tests {
     #[test]
     fn f32_shading_matches_f64_down_to_the_lowest_roughness() {
         let l32 = crate::sg::light::decode_lobes(
-            &crate::sg::light::init_light_raw(128, 3).expect("valid count"),
+            &crate::sg::light::init_light_raw(128, 3, crate::sg::light::LightEncoding::Absolute)
+                .expect("valid count"),
+            crate::sg::light::LightEncoding::Absolute,
         );
         let l64: Vec<Sg<f64>> = l32
             .iter()
@@ -445,7 +447,9 @@ mod tests {
     #[test]
     fn batch_matches_the_per_point_functions() {
         let l32 = crate::sg::light::decode_lobes(
-            &crate::sg::light::init_light_raw(16, 9).expect("valid count"),
+            &crate::sg::light::init_light_raw(16, 9, crate::sg::light::LightEncoding::Absolute)
+                .expect("valid count"),
+            crate::sg::light::LightEncoding::Absolute,
         );
         let points: Vec<SurfacePoint<f32>> = (0..150)
             .map(|i| {

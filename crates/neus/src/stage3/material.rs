@@ -957,13 +957,13 @@ mod tests {
             },
             ..ShadingModel::default()
         };
-        let raw: Vec<f64> = init_light_raw(8, 21)
+        let raw: Vec<f64> = init_light_raw(8, 21, crate::sg::light::LightEncoding::Absolute)
             .expect("valid count")
             .iter()
             .enumerate()
             .map(|(i, &v)| f64::from(v) * if i % 7 >= 4 { 0.2 } else { 1.0 })
             .collect();
-        let lights = decode_lobes(&raw);
+        let lights = decode_lobes(&raw, crate::sg::light::LightEncoding::Absolute);
         let visibility = [1.0, 0.7, 0.4, 0.0, 1.0, 0.9, 0.2, 0.5];
         let indirect = [Sg::new(
             normalize(V3::new(0.2, 0.3, 0.9)),

@@ -86,7 +86,7 @@ pub struct RenderedPixels {
 impl Stage3Model {
     /// A fresh model: the light of METHOD.md §3.2 and freshly initialised material networks, from `seed`.
     pub fn new(config: &Stage3Config, seed: u64) -> Result<Self> {
-        let raw = init_light_raw(config.light_lobes, seed)
+        let raw = init_light_raw(config.light_lobes, seed, config.light_encoding)
             .map_err(|e| NeusError::Config(format!("stage3.light_lobes: {e}")))?;
         let mut params = vec![Parameter::dense(
             LIGHT_NAME,
@@ -137,9 +137,9 @@ impl Stage3Model {
         &self.params[LIGHT_PARAM].data
     }
 
-    /// The decoded light lobes (unit axis, λ = |λ_raw|, μ = |μ_raw|).
+    /// The decoded light lobes (unit axis, λ and μ per the configured encoding).
     pub fn lights(&self) -> Vec<Sg<f32>> {
-        decode_lobes(self.light_raw())
+        decode_lobes(self.light_raw(), self.config.light_encoding)
     }
 
     /// Forward pass of a batch: materials, the per-lobe visibility from the transport along `cones`, the indirect

@@ -250,7 +250,7 @@ impl RenderBatch<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::light::{decode_lobes, decode_lobes_backward, init_light_raw};
+    use crate::sg::light::{LightEncoding, decode_lobes, decode_lobes_backward, init_light_raw};
     use crate::sg::testing::{assert_grad_close, central_diff};
     use crate::sg::vec3::normalize;
 
@@ -279,16 +279,20 @@ mod tests {
         }
     }
 
-    /// Raw light of 8 lobes in f64, scaled so the test point is not clamped.
-    fn raw_light() -> Vec<f64> {
-        let raw = init_light_raw(8, 21).expect("valid count");
+    /// Raw light of 8 lobes in f64, scaled so the test point is not clamped, stored per `encoding`.
+    fn raw_light(encoding: LightEncoding) -> Vec<f64> {
+        let raw = init_light_raw(8, 21, LightEncoding::Absolute).expect("valid count");
         raw.iter()
             .enumerate()
             .map(|(i, &v)| {
-                if i % 7 >= 4 {
+                let v = if i % 7 >= 4 {
                     f64::from(v) * 0.3
                 } else {
                     f64::from(v)
+                };
+                match encoding {
+                    LightEncoding::Logarithmic if i % 7 >= 3 => v.ln(),
+                    _ => v,
                 }
             })
             .collect()
@@ -297,7 +301,6 @@ mod tests {
     #[test]
     fn backward_matches_finite_differences_for_materials_and_raw_light() {
         let material = [0.3, 0.5, 0.2, 0.35, 0.6];
-        let raw = raw_light();
         let visibility = [1.0, 0.7, 0.4, 0.0, 1.0, 0.9, 0.2, 0.5];
         let ind = indirect();
         let ones = [1.0; 2];
@@ -324,8 +327,10 @@ mod tests {
                 ..ShadingModel::default()
             },
         ];
-        for sai in models {
-            let lights = decode_lobes(&raw);
+        let encodings = [LightEncoding::Absolute, LightEncoding::Logarithmic];
+        for (sai, encoding) in models.into_iter().flat_map(|m| encodings.map(|e| (m, e))) {
+            let raw = raw_light(encoding);
+            let lights = decode_lobes(&raw, encoding);
             let out = render_point(&point(&material), &lights, &visibility, &ind, &ones, sai);
             for c in [
                 out.direct.total,
@@ -366,11 +371,11 @@ mod tests {
             ];
             assert_grad_close(&analytic, &numeric, 1e-6, "render d/material");
             let mut d_raw = vec![0.0; raw.len()];
-            decode_lobes_backward(&raw, &d_lights, &mut d_raw);
+            decode_lobes_backward(&raw, encoding, &d_lights, &mut d_raw);
             let numeric = central_diff(&raw, |r| {
                 render_point(
                     &point(&material),
-                    &decode_lobes(r),
+                    &decode_lobes(r, encoding),
                     &visibility,
                     &ind,
                     &ones,
@@ -385,7 +390,7 @@ mod tests {
 
     #[test]
     fn indirect_light_always_carries_s_and_direct_only_with_the_switch() {
-        let lights = decode_lobes(&raw_light());
+        let lights = decode_lobes(&raw_light(LightEncoding::Absolute), LightEncoding::Absolute);
         let vis = [1.0; 8];
         let ind = indirect();
         let half = [0.3, 0.5, 0.2, 0.35, 0.5];
@@ -415,7 +420,10 @@ mod tests {
 
     #[test]
     fn batch_matches_the_per_point_functions() {
-        let lights = decode_lobes(&init_light_raw(16, 4).expect("count"));
+        let lights = decode_lobes(
+            &init_light_raw(16, 4, LightEncoding::Absolute).expect("count"),
+            LightEncoding::Absolute,
+        );
         let n = 70;
         let k = 3;
         let points: Vec<SurfacePoint<f32>> = (0..n)
@@ -511,7 +519,10 @@ mod tests {
     #[test]
     #[ignore = "throughput figure: cargo test -p neus --release stage3 -- --ignored --nocapture"]
     fn throughput_of_shading_under_128_lobes() {
-        let lights = decode_lobes(&init_light_raw(128, 1).expect("count"));
+        let lights = decode_lobes(
+            &init_light_raw(128, 1, LightEncoding::Absolute).expect("count"),
+            LightEncoding::Absolute,
+        );
         let n = 4096;
         // The first pass warms the thread pool and caches up.
         for k in [0, 0, crate::stage3::INDIRECT_LOBES] {

@@ -201,7 +201,8 @@ impl Trainer {
                 .push(self.pixels[rng.random_range(0..self.pixels.len())]);
         }
         let raw = self.model.params[LIGHT_PARAM].data.clone();
-        let lights = decode_lobes(&raw);
+        let encoding = self.model.config.light_encoding;
+        let lights = decode_lobes(&raw, encoding);
         self.cones.redraw(&lights, cone_samples, &mut rng);
         self.model.forward_batch(
             &self.batch,
@@ -297,6 +298,7 @@ impl Trainer {
         );
         decode_lobes_backward(
             &raw,
+            encoding,
             &self.light_grads,
             &mut self.model.params[LIGHT_PARAM].grad,
         );
