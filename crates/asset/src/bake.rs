@@ -16,6 +16,7 @@ use glam::DVec3;
 use rayon::prelude::*;
 
 use crate::atlas::Atlas;
+use crate::tangents::{TangentAtlas, tangent_space_normal};
 
 /// Texels per call of the material function (bounds the caller's buffers; calls run in parallel).
 const MATERIAL_BATCH: usize = 1 << 14;
@@ -36,6 +37,9 @@ pub struct PbrSample {
     pub metallic: f32,
     /// Reflectance at normal incidence F₀ of the dielectric specular lobe, linear RGB in [0, 1].
     pub specular_f0: [f32; 3],
+    /// The detailed surface's unit normal there (the SDF's, in the frame of the points): the normal map stores it
+    /// against the mesh's tangent frame.
+    pub normal: [f32; 3],
 }
 
 /// The caller's materials: for surface points and their unit normals (same length), one sample per point.
@@ -46,8 +50,8 @@ impl<F: Fn(&[[f32; 3]], &[[f32; 3]]) -> Vec<PbrSample> + Sync> MaterialFn for F 
 /// Errors baking.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum BakeError {
-    /// The vertex normals do not match the atlas's vertices.
-    #[error("{normals} vertex normals for {vertices} atlas vertices")]
+    /// The vertex normals or tangents do not match the atlas's vertices.
+    #[error("{normals} vertex normals or tangents for {vertices} atlas vertices")]
     NormalCount {
         /// Normals given.
         normals: usize,
@@ -88,6 +92,8 @@ pub struct Coverage {
     pub points: Vec<[f32; 3]>,
     /// Unit normal of each covered texel.
     pub normals: Vec<[f32; 3]>,
+    /// Interpolated MikkTSpace tangent of each covered texel (xyz not renormalised, w = ±1).
+    pub tangents: Vec<[f32; 4]>,
 }
 
 /// Baked maps: one entry per texel, row-major, `size` × `size`.
@@ -103,14 +109,16 @@ pub struct MaterialMaps {
     pub roughness_metallic: Vec<[f32; 2]>,
     /// Specular F₀, linear RGB.
     pub specular_f0: Vec<[f32; 3]>,
+    /// The detail normal in tangent space (x right, y up, z out; (0, 0, 1) where nothing is covered).
+    pub normal: Vec<[f32; 3]>,
 }
 
-/// Finds the surface point and normal behind every texel of `atlas` (module docs); `normals` has one unit normal
-/// per atlas vertex.
-pub fn rasterise(atlas: &Atlas, normals: &[DVec3]) -> Result<Coverage, BakeError> {
-    if normals.len() != atlas.positions.len() {
+/// Finds the surface point, normal and tangent behind every texel of `mesh`'s atlas (module docs).
+pub fn rasterise(mesh: &TangentAtlas) -> Result<Coverage, BakeError> {
+    let (atlas, normals) = (&mesh.atlas, &mesh.normals);
+    if normals.len() != atlas.positions.len() || mesh.tangents.len() != atlas.positions.len() {
         return Err(BakeError::NormalCount {
-            normals: normals.len(),
+            normals: normals.len().min(mesh.tangents.len()),
             vertices: atlas.positions.len(),
         });
     }
@@ -139,6 +147,11 @@ pub fn rasterise(atlas: &Atlas, normals: &[DVec3]) -> Result<Coverage, BakeError
             }
         }
     }
+    let tangent_xyz: Vec<DVec3> = mesh
+        .tangents
+        .iter()
+        .map(|t| DVec3::new(t[0].into(), t[1].into(), t[2].into()))
+        .collect();
     let mut coverage = Coverage {
         size: atlas.size,
         ..Coverage::default()
@@ -164,6 +177,10 @@ pub fn rasterise(atlas: &Atlas, normals: &[DVec3]) -> Result<Coverage, BakeError
         coverage
             .normals
             .push(blend(normals).normalize_or(DVec3::Z).as_vec3().to_array());
+        let t = blend(&tangent_xyz).as_vec3();
+        coverage
+            .tangents
+            .push([t.x, t.y, t.z, mesh.tangents[tri[0] as usize][3]]);
     }
     if coverage.texels.is_empty() {
         return Err(BakeError::NothingCovered { size: atlas.size });
@@ -226,9 +243,17 @@ pub fn bake(
         base_colour: vec![[0.0; 3]; texels],
         roughness_metallic: vec![[0.0; 2]; texels],
         specular_f0: vec![[0.0; 3]; texels],
+        normal: vec![[0.0, 0.0, 1.0]; texels],
     };
-    for (&t, sample) in coverage.texels.iter().zip(samples.iter().flatten()) {
+    for (k, (&t, sample)) in coverage
+        .texels
+        .iter()
+        .zip(samples.iter().flatten())
+        .enumerate()
+    {
         let t = t as usize;
+        maps.normal[t] =
+            tangent_space_normal(coverage.normals[k], coverage.tangents[k], sample.normal);
         maps.covered[t] = true;
         maps.base_colour[t] = sample.base_colour;
         maps.roughness_metallic[t] = [sample.roughness, sample.metallic];
@@ -238,6 +263,7 @@ pub fn bake(
     plan.apply(&mut maps.base_colour);
     plan.apply(&mut maps.roughness_metallic);
     plan.apply(&mut maps.specular_f0);
+    plan.apply(&mut maps.normal);
     Ok(maps)
 }
 
@@ -317,6 +343,7 @@ mod tests {
     use super::*;
     use crate::atlas::build_atlas;
     use crate::simplify::tests::uv_sphere;
+    use crate::tangents::mikktspace_tangents;
 
     /// The texel of `values` (a baked map) nearest to UV `uv`.
     fn sample_nearest<const N: usize>(values: &[[f32; N]], size: u32, uv: [f32; 2]) -> [f32; N] {
@@ -343,6 +370,7 @@ mod tests {
                 roughness: 0.5 + 0.4 * n[2],
                 metallic: 0.0,
                 specular_f0: [0.04, 0.05, 0.06],
+                normal: n,
             })
             .collect()
     }
@@ -354,7 +382,7 @@ mod tests {
         let atlas = build_atlas(&sphere, size, 4).unwrap();
         // On the unit sphere the outward normal is the position.
         let normals: Vec<DVec3> = atlas.positions.iter().map(|p| p.normalize()).collect();
-        let coverage = rasterise(&atlas, &normals).unwrap();
+        let coverage = rasterise(&mikktspace_tangents(&atlas, &normals).unwrap()).unwrap();
         for (p, n) in coverage.points.iter().zip(&coverage.normals) {
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             assert!((len - 1.0).abs() < 1e-5);
@@ -385,6 +413,10 @@ mod tests {
             );
         }
         assert!(worst < 0.02, "largest colour error at a vertex {worst}");
+        // The detail normal is the mesh's own: the normal map is the unperturbed (0, 0, 1) everywhere.
+        for n in &maps.normal {
+            assert!((n[2] - 1.0).abs() < 1e-4, "{n:?}");
+        }
     }
 
     #[test]
@@ -414,15 +446,18 @@ mod tests {
     #[test]
     fn wrong_lengths_are_refused() {
         let atlas = build_atlas(&uv_sphere(6), 64, 2).unwrap();
+        let normals: Vec<DVec3> = atlas.positions.iter().map(|p| p.normalize()).collect();
+        let mut mesh = mikktspace_tangents(&atlas, &normals).unwrap();
+        let vertices = mesh.atlas.positions.len();
+        mesh.tangents.pop();
         assert_eq!(
-            rasterise(&atlas, &[DVec3::Z]).unwrap_err(),
+            rasterise(&mesh).unwrap_err(),
             BakeError::NormalCount {
-                normals: 1,
-                vertices: atlas.positions.len()
+                normals: vertices - 1,
+                vertices
             }
         );
-        let normals: Vec<DVec3> = atlas.positions.iter().map(|p| p.normalize()).collect();
-        let coverage = rasterise(&atlas, &normals).unwrap();
+        let coverage = rasterise(&mikktspace_tangents(&atlas, &normals).unwrap()).unwrap();
         let short = |_: &[[f32; 3]], _: &[[f32; 3]]| Vec::new();
         assert!(matches!(
             bake(&coverage, BakeOptions { dilation: 1 }, &short).unwrap_err(),

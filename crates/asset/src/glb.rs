@@ -1,5 +1,8 @@
-//! Binary glTF 2.0 (`.glb`) of a textured mesh: one mesh with positions, normals, TEXCOORD_0 and u32 indices, one
-//! metallic–roughness material with `KHR_materials_specular`, and its PNG textures embedded in the binary chunk.
+//! Binary glTF 2.0 (`.glb`) of a textured mesh: one mesh with positions, normals, MikkTSpace tangents, TEXCOORD_0
+//! and u32 indices, one metallic–roughness material with `KHR_materials_specular` and a tangent-space normal map,
+//! and its PNG textures embedded in the binary chunk. Tangents are written rather than left to viewers (glTF lets
+//! them compute MikkTSpace when TANGENT is absent) because three.js then falls back to screen-space derivatives, a
+//! different frame than the one the normal map was baked against.
 //!
 //! Layout (glTF 2.0 §4.4): a 12-byte header, the JSON chunk padded with spaces and the BIN chunk padded with zeros
 //! to 4 bytes; every buffer view starts on a 4-byte boundary, which every accessor's component type needs.
@@ -44,6 +47,8 @@ pub struct GlbTextures<'a> {
     pub metallic_roughness: &'a [u8],
     /// Specular F₀ colour, sRGB.
     pub specular: &'a [u8],
+    /// Tangent-space normals, linear.
+    pub normal: &'a [u8],
 }
 
 /// The bytes of a `.glb` of `mesh` (in the asset frame) with `textures`; `generator` goes into `asset.generator`.
@@ -125,6 +130,12 @@ pub fn glb_bytes(
         &floats(mesh.uvs.as_flattened()),
         target,
     );
+    let tangents = view(
+        &mut bin,
+        &mut root,
+        &floats(mesh.tangents.as_flattened()),
+        target,
+    );
     let index_bytes: Vec<u8> = mesh
         .triangles
         .iter()
@@ -148,6 +159,7 @@ pub fn glb_bytes(
     );
     let normals = accessor(&mut root, normals, vertices, F32, Type::Vec3, None);
     let uvs = accessor(&mut root, uvs, vertices, F32, Type::Vec2, None);
+    let tangents = accessor(&mut root, tangents, vertices, F32, Type::Vec4, None);
     let indices = accessor(
         &mut root,
         indices,
@@ -195,6 +207,7 @@ pub fn glb_bytes(
         "metallic_roughness",
     );
     let specular = texture(&mut root, &mut bin, textures.specular, "specular");
+    let normal = texture(&mut root, &mut bin, textures.normal, "normal");
     let material = root.push(json::Material {
         name: Some("surface".into()),
         pbr_metallic_roughness: json::material::PbrMetallicRoughness {
@@ -205,6 +218,13 @@ pub fn glb_bytes(
             roughness_factor: json::material::StrengthFactor(1.0),
             ..json::material::PbrMetallicRoughness::default()
         },
+        normal_texture: Some(json::material::NormalTexture {
+            index: normal.index,
+            scale: 1.0,
+            tex_coord: 0,
+            extensions: None,
+            extras: Default::default(),
+        }),
         extensions: Some(json::extensions::material::Material {
             specular: Some(json::extensions::material::Specular {
                 specular_factor: json::extensions::material::SpecularFactor(1.0),
@@ -225,6 +245,7 @@ pub fn glb_bytes(
             (Valid(json::mesh::Semantic::Positions), positions),
             (Valid(json::mesh::Semantic::Normals), normals),
             (Valid(json::mesh::Semantic::TexCoords(0)), uvs),
+            (Valid(json::mesh::Semantic::Tangents), tangents),
         ]),
         extensions: None,
         extras: Default::default(),
@@ -309,6 +330,7 @@ mod tests {
                 [0.0, 0.0, -1.0],
             ],
             normals: vec![[0.0, 1.0, 0.0]; 4],
+            tangents: vec![[1.0, 0.0, 0.0, 1.0]; 4],
             uvs: vec![[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]],
             triangles: vec![[0, 1, 2], [0, 2, 3]],
         }
@@ -320,10 +342,12 @@ mod tests {
         let colour = rgb_png(&[[0.5, 0.2, 0.1]; 16], 4, Encoding::Srgb).unwrap();
         let mr = rgb_png(&[[0.0, 0.7, 0.0]; 16], 4, Encoding::Linear).unwrap();
         let spec = grey_png([0.04; 16].into_iter(), 4).unwrap();
+        let normal = rgb_png(&[[0.5, 0.5, 1.0]; 16], 4, Encoding::Linear).unwrap();
         let textures = GlbTextures {
             base_colour: &colour,
             metallic_roughness: &mr,
             specular: &spec,
+            normal: &normal,
         };
         let bytes = glb_bytes(&mesh, textures, "test").unwrap();
         assert_eq!(bytes.len() % 4, 0);
@@ -332,7 +356,7 @@ mod tests {
         let doc = &glb.document;
         assert_eq!(doc.meshes().count(), 1);
         assert_eq!(doc.materials().count(), 1);
-        assert_eq!(doc.textures().count(), 3);
+        assert_eq!(doc.textures().count(), 4);
         assert_eq!(
             doc.extensions_used().collect::<Vec<_>>(),
             [SPECULAR_EXTENSION]
@@ -345,6 +369,11 @@ mod tests {
             serde_json::json!([0.0, 0.0, -1.0])
         );
         assert_eq!(primitive.get(&gltf::Semantic::Normals).unwrap().count(), 4);
+        let tangents = primitive.get(&gltf::Semantic::Tangents).unwrap();
+        assert_eq!(
+            (tangents.count(), tangents.dimensions()),
+            (4, gltf::accessor::Dimensions::Vec4)
+        );
         assert_eq!(
             primitive
                 .get(&gltf::Semantic::TexCoords(0))
@@ -377,6 +406,9 @@ mod tests {
             view_bytes(specular.specular_color_texture().unwrap().texture()),
             spec
         );
+        let normal_texture = material.normal_texture().unwrap();
+        assert_eq!(normal_texture.scale(), 1.0);
+        assert_eq!(view_bytes(normal_texture.texture()), normal);
         let index_view = primitive.indices().unwrap().view().unwrap();
         let first = &blob[index_view.offset()..index_view.offset() + 12];
         assert_eq!(first, [0u32, 1, 2].map(u32::to_le_bytes).concat());
@@ -390,6 +422,7 @@ mod tests {
             base_colour: &[],
             metallic_roughness: &[],
             specular: &[],
+            normal: &[],
         };
         let err = glb_bytes(&mesh, textures, "test").unwrap_err();
         assert!(err.contains("normals"), "{err}");

@@ -15,5 +15,6 @@ pub mod model;
 pub mod raster;
 pub mod sampling;
 pub mod simplify;
+pub mod tangents;
 pub mod textures;
 pub mod transform;

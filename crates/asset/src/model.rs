@@ -13,6 +13,8 @@ pub struct TexturedMesh {
     pub positions: Vec<[f32; 3]>,
     /// Unit normals.
     pub normals: Vec<[f32; 3]>,
+    /// MikkTSpace tangents (glTF's TANGENT: unit xyz, w = ±1 the bitangent's sign; see `tangents`).
+    pub tangents: Vec<[f32; 4]>,
     /// Texture coordinates, (0, 0) at the image's top-left corner (glTF's convention).
     pub uvs: Vec<[f32; 2]>,
     /// Triangles, counter-clockwise seen from outside.
@@ -20,14 +22,15 @@ pub struct TexturedMesh {
 }
 
 impl TexturedMesh {
-    /// Checks that every vertex has a normal and a texture coordinate, values are finite, indices are in range
-    /// and there is at least one triangle.
+    /// Checks that every vertex has a normal, a tangent and a texture coordinate, values are finite, indices are
+    /// in range and there is at least one triangle.
     pub fn check(&self) -> Result<(), String> {
         let n = self.positions.len();
-        if self.normals.len() != n || self.uvs.len() != n {
+        if self.normals.len() != n || self.tangents.len() != n || self.uvs.len() != n {
             return Err(format!(
-                "{n} positions but {} normals and {} texture coordinates",
+                "{n} positions but {} normals, {} tangents and {} texture coordinates",
                 self.normals.len(),
+                self.tangents.len(),
                 self.uvs.len()
             ));
         }
@@ -40,9 +43,12 @@ impl TexturedMesh {
             .chain(&self.normals)
             .flatten()
             .chain(self.uvs.iter().flatten())
+            .chain(self.tangents.iter().flatten())
             .all(|v| v.is_finite());
         if !finite {
-            return Err("the mesh has a non-finite position, normal or texture coordinate".into());
+            return Err(
+                "the mesh has a non-finite position, normal, tangent or texture coordinate".into(),
+            );
         }
         if let Some(t) = self
             .triangles
@@ -89,7 +95,11 @@ impl TexturedMesh {
             writeln!(w, "map_Kd {}", material.base_colour)?;
             // The PBR extension of MTL (Blender's importer reads it): the values multiply the maps.
             writeln!(w, "Pr 1\nmap_Pr {}", material.roughness)?;
-            writeln!(w, "Pm 1\nmap_Pm {}", material.metallic)
+            writeln!(w, "Pm 1\nmap_Pm {}", material.metallic)?;
+            // The tangent-space normal map: `norm` is the PBR extension's name, `map_Bump` with `-bm` the one
+            // Blender's importer turns into a Normal Map node (Blender computes the same MikkTSpace tangents).
+            writeln!(w, "norm {}", material.normal)?;
+            writeln!(w, "map_Bump -bm 1 {}", material.normal)
         })?;
         write_text(obj, |w| {
             writeln!(w, "# {}", material.comment)?;
@@ -124,6 +134,8 @@ pub struct ObjMaterial<'a> {
     pub roughness: &'a str,
     /// Metalness map (grey, linear).
     pub metallic: &'a str,
+    /// Tangent-space normal map (linear).
+    pub normal: &'a str,
     /// What the files are, for their first line.
     pub comment: &'a str,
 }
@@ -196,6 +208,7 @@ mod tests {
         TexturedMesh {
             positions: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             normals: vec![[0.0, 0.0, 1.0]; 3],
+            tangents: vec![[1.0, 0.0, 0.0, 1.0]; 3],
             uvs: vec![[0.0, 0.0], [1.0, 0.0], [0.0, 0.25]],
             triangles: vec![[0, 1, 2]],
         }
@@ -209,6 +222,7 @@ mod tests {
             base_colour: "base.png",
             roughness: "rough.png",
             metallic: "metal.png",
+            normal: "normal.png",
             comment: "test",
         };
         triangle().write_obj(&obj, &mtl, &material).unwrap();
@@ -216,7 +230,13 @@ mod tests {
         assert!(obj_text.contains("mtllib m.mtl\nusemtl surface\n"));
         assert!(obj_text.contains("vt 0 0.75\n") && obj_text.contains("f 1/1/1 2/2/2 3/3/3"));
         let mtl_text = std::fs::read_to_string(&mtl).unwrap();
-        for line in ["map_Kd base.png", "map_Pr rough.png", "map_Pm metal.png"] {
+        for line in [
+            "map_Kd base.png",
+            "map_Pr rough.png",
+            "map_Pm metal.png",
+            "norm normal.png",
+            "map_Bump -bm 1 normal.png",
+        ] {
             assert!(mtl_text.contains(line), "{mtl_text}");
         }
         // The project's own reader takes the OBJ back.

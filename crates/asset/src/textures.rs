@@ -1,5 +1,5 @@
 //! Baked maps as 8-bit PNG files, in the colour spaces glTF prescribes: base colour and specular colour
-//! sRGB-encoded, roughness and metalness linear.
+//! sRGB-encoded, roughness, metalness and the tangent-space normal map linear.
 
 use image::{ImageEncoder, codecs::png::PngEncoder};
 use scene::colour::linear_to_srgb;
@@ -64,6 +64,15 @@ pub fn metallic_roughness_rgb(maps: &MaterialMaps) -> Vec<[f32; 3]> {
     maps.roughness_metallic
         .iter()
         .map(|&[r, m]| [0.0, r, m])
+        .collect()
+}
+
+/// glTF's `normalTexture` of the maps: the tangent-space normal (x, y, z) ∈ [−1, 1]³ stored as (x, y, z)/2 + ½
+/// (encode with [`Encoding::Linear`]); the unperturbed normal is (0.5, 0.5, 1).
+pub fn normal_rgb(maps: &MaterialMaps) -> Vec<[f32; 3]> {
+    maps.normal
+        .iter()
+        .map(|n| n.map(|c| 0.5 * c + 0.5))
         .collect()
 }
 

@@ -15,11 +15,11 @@ use asset::frame::{LATLONG_MAPPING, normalised_to_asset, world_to_asset};
 use asset::glb::{GlbTextures, SPECULAR_COLOR_FACTOR, SPECULAR_EXTENSION, write_glb};
 use asset::model::{ObjMaterial, TexturedMesh, write_coloured_ply};
 use asset::simplify::simplify;
-use asset::textures::{Encoding, grey_png, metallic_roughness_rgb, rgb_png};
+use asset::tangents::mikktspace_tangents;
+use asset::textures::{Encoding, grey_png, metallic_roughness_rgb, normal_rgb, rgb_png};
 use asset::transform::Similarity;
 use glam::DVec3;
 use neus::stage3::export::{DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, light_image, write_lobes_json};
-use neus::surface::{ModelProbe, unit_normals};
 use scene::image::write_hdr;
 use scene::mesh::TriMesh;
 use serde::Serialize;
@@ -41,6 +41,7 @@ const PLY: &str = "model.ply";
 const BASE_COLOUR: &str = "base_colour.png";
 const METALLIC_ROUGHNESS: &str = "metallic_roughness.png";
 const SPECULAR: &str = "specular.png";
+const NORMAL: &str = "normal.png";
 /// Grey copies of the roughness and metalness channels, for OBJ readers (MTL names one grey map per quantity).
 const ROUGHNESS: &str = "roughness.png";
 const METALLIC: &str = "metallic.png";
@@ -48,7 +49,7 @@ const METALLIC: &str = "metallic.png";
 const ENVIRONMENT: &str = "environment.hdr";
 const ENVIRONMENT_LOBES: &str = "environment_lobes.json";
 /// Every name an export may write: an output folder holding anything else is refused.
-pub const ASSET_FILES: [&str; 12] = [
+pub const ASSET_FILES: [&str; 13] = [
     ASSET_JSON,
     GLB,
     OBJ,
@@ -57,14 +58,12 @@ pub const ASSET_FILES: [&str; 12] = [
     BASE_COLOUR,
     METALLIC_ROUGHNESS,
     SPECULAR,
+    NORMAL,
     ROUGHNESS,
     METALLIC,
     ENVIRONMENT,
     ENVIRONMENT_LOBES,
 ];
-/// A vertex normal shorter than this (before normalising) came from a flat stretch of the SDF: the faces'
-/// normal is used there instead.
-const MIN_NORMAL_LENGTH: f64 = 0.5;
 
 /// What to export.
 pub struct AssetOptions<'a> {
@@ -182,11 +181,10 @@ pub fn check_output_folder(out: &Path) -> Result<()> {
 }
 
 /// Exports the asset of `trained` (module docs) with the materials of `materials`; vertex normals come from the
-/// SDF on a stencil of `normal_scale` × stage 1's normal step.
+/// SDF as the materials' are.
 pub fn export_asset(
     trained: &Trained,
     materials: &MaterialSource<'_>,
-    normal_scale: f32,
     options: &AssetOptions<'_>,
 ) -> Result<AssetSummary> {
     let started = Instant::now();
@@ -206,7 +204,7 @@ pub fn export_asset(
         simplified.relative_error,
         started.elapsed().as_secs_f64()
     );
-    let normals = vertex_normals(trained, mesh, normal_scale);
+    let normals = vertex_normals(materials, mesh);
     let size = options.texture_size;
     let padding = default_padding(size);
     let atlas = build_atlas(mesh, size, padding)
@@ -222,7 +220,9 @@ pub fn export_asset(
         .iter()
         .map(|&v| normals[v as usize])
         .collect();
-    let coverage = rasterise(&atlas, &atlas_normals)?;
+    let tangent_atlas = mikktspace_tangents(&atlas, &atlas_normals)
+        .with_context(|| format!("the atlas of {}", options.mesh.display()))?;
+    let coverage = rasterise(&tangent_atlas)?;
     let dilation = 2 * padding;
     let sample = |p: &[[f32; 3]], n: &[[f32; 3]]| materials.samples(p, n);
     let maps = bake(&coverage, BakeOptions { dilation }, &sample)?;
@@ -256,13 +256,33 @@ pub fn export_asset(
         Encoding::Srgb,
         rgb_png(&maps.specular_f0, size, Encoding::Srgb),
     )?;
+    let normal = output.map(
+        NORMAL,
+        "tangent-space normal of the SDF against the mesh's MikkTSpace frame (glTF normalTexture; norm / map_Bump): \
+         RGB = (x, y, z)/2 + 1/2, x along the tangent, y up the image",
+        Encoding::Linear,
+        rgb_png(&normal_rgb(&maps), size, Encoding::Linear),
+    )?;
 
     let to_asset = |v: DVec3| normalised_to_asset(v).as_vec3().to_array();
     let textured = TexturedMesh {
-        positions: atlas.positions.iter().map(|&p| to_asset(p)).collect(),
-        normals: atlas_normals.iter().map(|&n| to_asset(n)).collect(),
-        uvs: atlas.uvs.clone(),
-        triangles: atlas.triangles.clone(),
+        positions: tangent_atlas
+            .atlas
+            .positions
+            .iter()
+            .map(|&p| to_asset(p))
+            .collect(),
+        normals: tangent_atlas.normals.iter().map(|&n| to_asset(n)).collect(),
+        tangents: tangent_atlas
+            .tangents
+            .iter()
+            .map(|t| {
+                let [x, y, z] = to_asset(DVec3::new(t[0].into(), t[1].into(), t[2].into()));
+                [x, y, z, t[3]]
+            })
+            .collect(),
+        uvs: tangent_atlas.atlas.uvs.clone(),
+        triangles: tangent_atlas.atlas.triangles.clone(),
     };
     let generator = format!("factored-neus {}", env!("CARGO_PKG_VERSION"));
     let mut glb_bytes = None;
@@ -275,6 +295,7 @@ pub fn export_asset(
                     base_colour: &base_colour,
                     metallic_roughness: &metallic_roughness,
                     specular: &specular,
+                    normal: &normal,
                 };
                 write_glb(&path, &textured, textures, &generator)?;
                 glb_bytes = Some(std::fs::metadata(&path)?.len());
@@ -298,6 +319,7 @@ pub fn export_asset(
                     base_colour: BASE_COLOUR,
                     roughness: ROUGHNESS,
                     metallic: METALLIC,
+                    normal: NORMAL,
                     comment: &generator,
                 };
                 textured.write_obj(&output.dir.join(OBJ), &output.dir.join(MTL), &material)?;
@@ -441,15 +463,11 @@ fn dedup(formats: &[ModelFormat]) -> Vec<ModelFormat> {
     out
 }
 
-/// Unit normals of the SDF at the vertices of `mesh` (normalised frame), from the stencil stage 3 shaded with
-/// (`normal_scale` × stage 1's normal step); where the SDF's gradient vanishes, the faces' area-weighted normal.
-fn vertex_normals(trained: &Trained, mesh: &TriMesh, normal_scale: f32) -> Vec<DVec3> {
-    let points: Vec<[f32; 3]> = mesh
-        .positions
-        .iter()
-        .map(|p| p.as_vec3().to_array())
-        .collect();
-    let sdf = unit_normals(&mut ModelProbe::new(&trained.model), &points, normal_scale);
+/// Unit normals of the SDF at the vertices of `mesh` (normalised frame, [`MaterialSource::sdf_normals`]); where
+/// the SDF's gradient vanishes, the faces' area-weighted normal.
+fn vertex_normals(materials: &MaterialSource<'_>, mesh: &TriMesh) -> Vec<DVec3> {
+    let as_f32 = |v: &DVec3| v.as_vec3().to_array();
+    let points: Vec<[f32; 3]> = mesh.positions.iter().map(as_f32).collect();
     let mut faces = vec![DVec3::ZERO; mesh.positions.len()];
     for t in &mesh.triangles {
         let [a, b, c] = t.map(|v| mesh.positions[v as usize]);
@@ -458,16 +476,14 @@ fn vertex_normals(trained: &Trained, mesh: &TriMesh, normal_scale: f32) -> Vec<D
             faces[v as usize] += n;
         }
     }
-    sdf.iter()
-        .zip(faces)
-        .map(|(g, face)| {
-            let g = DVec3::from_array(g.map(f64::from));
-            if g.length() >= MIN_NORMAL_LENGTH {
-                g.normalize()
-            } else {
-                face.normalize_or(DVec3::Z)
-            }
-        })
+    let faces: Vec<[f32; 3]> = faces
+        .iter()
+        .map(|f| as_f32(&f.normalize_or(DVec3::Z)))
+        .collect();
+    materials
+        .sdf_normals(&points, &faces)
+        .into_iter()
+        .map(|n| DVec3::from_array(n.map(f64::from)).normalize_or(DVec3::Z))
         .collect()
 }
 

@@ -9,12 +9,13 @@
 //!   1, metalness 0, F₀ = 0.04 (glTF's default dielectric).
 //!
 //! Points are first moved onto the SDF's zero level along their normal (one Newton step, x − f(x)·n): the
-//! simplified mesh lies a little off the surface where the material fields were fitted.
+//! simplified mesh lies a little off the surface where the material fields were fitted. There the SDF's normal (on
+//! the stencil stage 3 shaded with) is the detail the normal map keeps, and the normal the materials are read with.
 
 use asset::bake::PbrSample;
 use neus::stage1::Stage1Model;
 use neus::stage3::{Stage3Model, SurfacePixel};
-use neus::surface::ModelProbe;
+use neus::surface::{ModelProbe, unit_normals};
 
 /// Roughness of a run without stage 3 (fully rough: the base colour then looks as the photos did).
 const STAGE1_ROUGHNESS: f32 = 1.0;
@@ -24,6 +25,9 @@ const STAGE1_F0: f32 = 0.04;
 /// The largest move onto the surface (normalised units, 1 % of the unit sphere's diameter): the simplified mesh is
 /// far closer than that, so a larger |f| means a point where the SDF is no distance and the move would mislead.
 const MAX_SNAP: f32 = 0.02;
+/// An SDF normal shorter than this (before normalising) came from a flat stretch of the SDF, where the caller's
+/// normal is used instead.
+const MIN_NORMAL_LENGTH: f32 = 0.5;
 
 /// Where the materials come from.
 pub struct MaterialSource<'a> {
@@ -31,6 +35,8 @@ pub struct MaterialSource<'a> {
     pub stage1: &'a Stage1Model,
     /// The stage-3 model, when the run has one.
     pub stage3: Option<Stage3Model>,
+    /// The SDF normals' stencil, × stage 1's normal step (`stage3.shading_normal_scale`).
+    pub normal_scale: f32,
 }
 
 impl MaterialSource<'_> {
@@ -47,6 +53,8 @@ impl MaterialSource<'_> {
     /// The materials at `points` (normalised frame) with unit normals `normals`.
     pub fn samples(&self, points: &[[f32; 3]], normals: &[[f32; 3]]) -> Vec<PbrSample> {
         let points = onto_surface(self.stage1, points, normals);
+        let normals = self.sdf_normals(&points, normals);
+        let normals = normals.as_slice();
         match &self.stage3 {
             Some(model) => {
                 let pixels: Vec<SurfacePixel> = points
@@ -79,6 +87,7 @@ impl MaterialSource<'_> {
                         } else {
                             grey_f0[i]
                         },
+                        normal: normals[i],
                     })
                     .collect()
             }
@@ -87,15 +96,33 @@ impl MaterialSource<'_> {
                 ModelProbe::new(self.stage1).diffuse_colour(&points, &mut colour);
                 colour
                     .into_iter()
-                    .map(|base_colour| PbrSample {
+                    .zip(normals)
+                    .map(|(base_colour, &normal)| PbrSample {
                         base_colour,
                         roughness: STAGE1_ROUGHNESS,
                         metallic: 0.0,
                         specular_f0: [STAGE1_F0; 3],
+                        normal,
                     })
                     .collect()
             }
         }
+    }
+
+    /// The SDF's unit normals at `points` (normalised frame); where its gradient vanishes, `fallback`'s.
+    pub fn sdf_normals(&self, points: &[[f32; 3]], fallback: &[[f32; 3]]) -> Vec<[f32; 3]> {
+        let sdf = unit_normals(&mut ModelProbe::new(self.stage1), points, self.normal_scale);
+        sdf.into_iter()
+            .zip(fallback)
+            .map(|(g, &f)| {
+                let length = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+                if length >= MIN_NORMAL_LENGTH {
+                    g.map(|c| c / length)
+                } else {
+                    f
+                }
+            })
+            .collect()
     }
 }
 

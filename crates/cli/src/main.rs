@@ -10,6 +10,7 @@ mod ground_truth;
 mod images;
 mod machine;
 mod mesh_export;
+mod orbit;
 mod plot;
 mod report;
 mod run_folder;

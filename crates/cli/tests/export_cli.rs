@@ -65,6 +65,7 @@ fn export_writes_a_textured_asset_and_refuses_bad_input() {
         "base_colour.png",
         "metallic_roughness.png",
         "specular.png",
+        "normal.png",
         "roughness.png",
         "metallic.png",
         "environment.hdr",
@@ -99,21 +100,43 @@ fn export_writes_a_textured_asset_and_refuses_bad_input() {
         .into_rgb32f();
     assert_eq!(env.dimensions(), (512, 256));
 
-    // The glb parses back with the mesh, the material, its three embedded textures and the specular extension.
+    // The glb parses back with the mesh, the material, its four embedded textures and the specular extension.
     let glb = gltf::Gltf::open(asset.join("model.glb")).unwrap();
     let doc = &glb.document;
     assert_eq!(
         doc.extensions_used().collect::<Vec<_>>(),
         ["KHR_materials_specular"]
     );
-    assert_eq!(doc.textures().count(), 3);
+    assert_eq!(doc.textures().count(), 4);
     let primitive = doc.meshes().next().unwrap().primitives().next().unwrap();
     assert_eq!(primitive.indices().unwrap().count() as u64, 3 * triangles);
     let vertices = primitive.get(&gltf::Semantic::Positions).unwrap().count();
     assert_eq!(description["vertices"].as_u64().unwrap(), vertices as u64);
     assert!(primitive.get(&gltf::Semantic::TexCoords(0)).is_some());
     assert!(primitive.material().specular().is_some());
-    for name in ["base_colour.png", "metallic_roughness.png", "specular.png"] {
+    let tangents = primitive.get(&gltf::Semantic::Tangents).unwrap();
+    assert_eq!(tangents.count(), vertices);
+    assert!(primitive.material().normal_texture().is_some());
+    // The SDF's normal stays close to the simplified mesh's: the tangent-space map is mostly (0.5, 0.5, 1).
+    let normal = image::open(asset.join("normal.png")).unwrap().to_rgb8();
+    let mean = |c: usize| {
+        normal.pixels().map(|p| f64::from(p.0[c])).sum::<f64>() / f64::from(256 * 256) / 255.0
+    };
+    assert!(
+        mean(2) > 0.9 && (mean(0) - 0.5).abs() < 0.05 && (mean(1) - 0.5).abs() < 0.05,
+        "mean normal-map code ({}, {}, {})",
+        mean(0),
+        mean(1),
+        mean(2)
+    );
+    let mtl = std::fs::read_to_string(asset.join("model.mtl")).unwrap();
+    assert!(mtl.contains("map_Bump -bm 1 normal.png"), "{mtl}");
+    for name in [
+        "base_colour.png",
+        "metallic_roughness.png",
+        "specular.png",
+        "normal.png",
+    ] {
         let map = image::open(asset.join(name)).unwrap();
         assert_eq!((map.width(), map.height()), (256, 256), "{name}");
     }
@@ -123,6 +146,50 @@ fn export_writes_a_textured_asset_and_refuses_bad_input() {
     assert_eq!(ply.triangles.len() as u64, triangles);
     assert!(colours.is_some());
     validate_if_installed(&asset.join("model.glb"));
+
+    // Turntables: N cameras around the object, their PNGs and a looping GIF of as many frames.
+    let orbit = dir.path().join("orbit");
+    let (ok, log) = run(&[
+        "render",
+        path(&run_dir),
+        "--orbit",
+        "4",
+        "--out",
+        path(&orbit),
+    ]);
+    assert!(ok, "{log}");
+    let envmap = asset.join("environment.hdr");
+    let relit = dir.path().join("relit");
+    let (ok, log) = run(&[
+        "relight",
+        path(&run_dir),
+        "--envmap",
+        path(&envmap),
+        "--orbit",
+        "3",
+        "--out",
+        path(&relit),
+    ]);
+    assert!(ok, "{log}");
+    for (folder, views) in [(&orbit, 4), (&relit, 3)] {
+        for i in 0..views {
+            assert!(folder.join(format!("orbit_{i:03}.png")).is_file(), "{i}");
+        }
+        let gif = std::fs::File::open(folder.join("orbit.gif")).unwrap();
+        let decoder = image::codecs::gif::GifDecoder::new(std::io::BufReader::new(gif)).unwrap();
+        use image::AnimationDecoder;
+        assert_eq!(decoder.into_frames().count(), views);
+    }
+    assert!(orbit.join("orbit_000_rerender.png").is_file());
+    let (ok, log) = run(&[
+        "render",
+        path(&run_dir),
+        "--orbit",
+        "0",
+        "--out",
+        path(&orbit),
+    ]);
+    assert!(!ok && log.contains("--orbit 0"), "{log}");
 
     // A second export replaces the first; nothing temporary is left beside it.
     let (ok, log) = run(&["export", path(&run_dir), "--texture-size", "64"]);

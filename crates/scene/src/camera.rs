@@ -207,6 +207,24 @@ pub fn look_at_pose(eye: DVec3, target: DVec3, up: DVec3) -> DMat4 {
     )
 }
 
+/// `count` camera-to-world poses evenly spaced on a circle about the z axis (the normalised frame's up), at
+/// distance `radius` from the origin and `elevation` radians above the xy plane, each looking at the origin with z
+/// up in the image: a turntable. The first looks from +x.
+pub fn orbit_poses(radius: f64, elevation: f64, count: usize) -> Vec<DMat4> {
+    (0..count)
+        .map(|i| {
+            let azimuth = i as f64 / count as f64 * std::f64::consts::TAU;
+            let eye = radius
+                * DVec3::new(
+                    elevation.cos() * azimuth.cos(),
+                    elevation.cos() * azimuth.sin(),
+                    elevation.sin(),
+                );
+            look_at_pose(eye, DVec3::ZERO, DVec3::Z)
+        })
+        .collect()
+}
+
 /// A camera: intrinsics, optional distortion and a camera-to-world pose in OpenCV axes.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Camera {
@@ -279,6 +297,37 @@ impl Camera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn orbit_cameras_look_at_the_centre_from_the_radius_and_elevation() {
+        let intrinsics = Intrinsics {
+            fx: 50.0,
+            fy: 50.0,
+            cx: 31.5,
+            cy: 23.5,
+            width: 64,
+            height: 48,
+        };
+        let poses = orbit_poses(3.0, 25f64.to_radians(), 8);
+        assert_eq!(poses.len(), 8);
+        for (i, &camera_to_world) in poses.iter().enumerate() {
+            let camera = Camera {
+                intrinsics,
+                distortion: None,
+                camera_to_world,
+            };
+            let c = camera.centre();
+            assert!((c.length() - 3.0).abs() < 1e-12);
+            assert!(((c.z / 3.0).asin().to_degrees() - 25.0).abs() < 1e-9);
+            let azimuth = c.y.atan2(c.x).rem_euclid(std::f64::consts::TAU);
+            assert!((azimuth - i as f64 * std::f64::consts::TAU / 8.0).abs() < 1e-9);
+            // The centre projects onto the principal point; up (+z) is up in the image.
+            let p = camera.project(DVec3::ZERO).unwrap();
+            assert!((p - DVec2::new(31.5, 23.5)).length() < 1e-9, "{p}");
+            let above = camera.project(DVec3::new(0.0, 0.0, 0.2)).unwrap();
+            assert!(above.y < p.y && (above.x - p.x).abs() < 1e-9);
+        }
+    }
 
     /// The fox's intrinsics from its transforms.json (cx, cy shifted to the OpenCV centre convention).
     fn fox_camera() -> Camera {

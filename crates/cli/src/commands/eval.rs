@@ -26,8 +26,8 @@ use eval::image_metrics::{
     ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou,
 };
 use eval::normals::normal_errors;
-use glam::{DMat4, DVec3};
-use scene::camera::look_at_pose;
+use glam::DVec3;
+use scene::camera::orbit_poses;
 use scene::colour::linear_to_srgb;
 use scene::dataset::{Dataset, Split};
 use scene::image::{ColourSpace, write_png};
@@ -38,6 +38,7 @@ use crate::commands::render::StageRenderers;
 use crate::dataset_args::DatasetArgs;
 use crate::ground_truth::{GroundTruth, pixels_of};
 use crate::images::{display_image, render_view, write_view_set};
+use crate::orbit::ORBIT_ELEVATION;
 use crate::summary;
 use crate::trained::Trained;
 
@@ -260,11 +261,11 @@ fn write_turntable(trained: &Trained) -> Result<()> {
     let k = reference.intrinsics.width.div_ceil(TURNTABLE_WIDTH).max(1);
     let dir = trained.run.path("turntable");
     std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let up = DVec3::Z;
-    for i in 0..TURNTABLE_VIEWS {
-        let angle = i as f64 / TURNTABLE_VIEWS as f64 * std::f64::consts::TAU;
-        let eye = distance * DVec3::new(angle.cos() * 0.9, angle.sin() * 0.9, 0.43);
-        let pose: DMat4 = look_at_pose(eye, DVec3::ZERO, up);
+    for (i, pose) in orbit_poses(distance, ORBIT_ELEVATION.to_radians(), TURNTABLE_VIEWS)
+        .into_iter()
+        .enumerate()
+    {
+        let eye = pose.w_axis.truncate();
         let camera = scene::camera::Camera {
             camera_to_world: pose,
             distortion: None,

@@ -98,6 +98,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let materials = MaterialSource {
         stage1: &trained.model,
         stage3: crate::stage3_run::load_model(&trained, &config)?,
+        normal_scale: config.stage3.shading_normal_scale,
     };
     if materials.stage3.is_none() && !quiet {
         eprintln!(
@@ -108,7 +109,6 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let summary = export_asset(
         &trained,
         &materials,
-        config.stage3.shading_normal_scale,
         &AssetOptions {
             mesh: &mesh,
             out: &out,

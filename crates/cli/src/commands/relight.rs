@@ -11,6 +11,7 @@ use scene::image::write_png;
 
 use crate::choices::SplitChoice;
 use crate::dataset_args::DatasetArgs;
+use crate::orbit::{orbit_frames, write_orbit_gif};
 use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::trained::Trained;
 
@@ -37,6 +38,10 @@ pub struct Args {
     /// Output folder for `<frame>.png`.
     #[arg(long)]
     pub out: PathBuf,
+    /// Instead of the split's cameras, N cameras on a circle around the object (as `render --orbit`):
+    /// orbit_000.png … and the animated orbit.gif.
+    #[arg(long, value_name = "N")]
+    pub orbit: Option<usize>,
 }
 
 /// The relighting map named by `<dataset>/transforms_test_relight.json` (relative to the dataset folder), if any.
@@ -73,7 +78,11 @@ pub fn load_lights(path: &Path, rotate: f32, lobes: usize) -> Result<Vec<Sg<f32>
 /// Runs `relight`.
 pub fn run(args: Args) -> Result<()> {
     let split = scene::dataset::Split::from(args.split);
-    let trained = Trained::open(&args.run, &args.dataset)?;
+    let mut trained = Trained::open(&args.run, &args.dataset)?;
+    let orbit = match args.orbit {
+        Some(views) => Some(orbit_frames(&mut trained, split, views)?),
+        None => None,
+    };
     let Some(renderer) = Stage3Renderer::open(&trained)? else {
         bail!(
             "{} has no stage-3 checkpoint ({}); run `train --stage 3 --out {}` first",
@@ -92,7 +101,7 @@ pub fn run(args: Args) -> Result<()> {
         })?,
     };
     let lights = load_lights(&envmap, args.rotate, renderer.model.config.light_lobes)?;
-    let indices = trained.dataset.indices(split);
+    let indices = orbit.unwrap_or_else(|| trained.dataset.indices(split));
     if indices.is_empty() {
         bail!(
             "{} has no {} frames",
@@ -108,6 +117,15 @@ pub fn run(args: Args) -> Result<()> {
         let image = relit_image(&view, &out, RelitScale::NONE);
         write_png(&args.out.join(format!("{}.png", frame.name)), &image, None)?;
         tracing::info!("relit {}", frame.name);
+    }
+    if args.orbit.is_some() {
+        let names: Vec<String> = trained
+            .dataset
+            .frames
+            .iter()
+            .map(|f| f.name.clone())
+            .collect();
+        write_orbit_gif(&args.out, &names)?;
     }
     println!(
         "wrote {} views lit by {} to {}",

@@ -1,4 +1,5 @@
-//! `factored-neus render`: render a run's views of a dataset split with every auxiliary image.
+//! `factored-neus render`: render a run's views of a dataset split with every auxiliary image, or a turntable
+//! around the object (`--orbit N`).
 
 use std::path::PathBuf;
 
@@ -8,6 +9,7 @@ use scene::dataset::Split;
 use crate::choices::SplitChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::images::{render_view, write_view_set};
+use crate::orbit::{orbit_frames, write_orbit_gif};
 use crate::stage2_images::Stage2Renderer;
 use crate::stage3_images::Stage3Renderer;
 use crate::trained::Trained;
@@ -28,13 +30,20 @@ pub struct Args {
     /// when its materials are metallic–roughness).
     #[arg(long)]
     pub out: PathBuf,
+    /// Instead of the split's cameras, N cameras on a circle around the object (25° up, at the dataset cameras'
+    /// mean distance, the split's first camera's intrinsics): orbit_000.png … and the animated orbit.gif.
+    #[arg(long, value_name = "N")]
+    pub orbit: Option<usize>,
 }
 
 /// Runs `render`.
 pub fn run(args: Args) -> Result<()> {
     let split = Split::from(args.split);
-    let trained = Trained::open(&args.run, &args.dataset)?;
-    let indices = trained.dataset.indices(split);
+    let mut trained = Trained::open(&args.run, &args.dataset)?;
+    let indices = match args.orbit {
+        Some(views) => orbit_frames(&mut trained, split, views)?,
+        None => trained.dataset.indices(split),
+    };
     if indices.is_empty() {
         bail!(
             "{} has no {} frames",
@@ -59,7 +68,22 @@ pub fn run(args: Args) -> Result<()> {
         stages.write_view(&trained, index, &args.out, &frame.name)?;
         tracing::info!("rendered {}", frame.name);
     }
-    println!("wrote {} views to {}", indices.len(), args.out.display());
+    if args.orbit.is_some() {
+        let names: Vec<String> = trained
+            .dataset
+            .frames
+            .iter()
+            .map(|f| f.name.clone())
+            .collect();
+        let gif = write_orbit_gif(&args.out, &names)?;
+        println!(
+            "wrote {} turntable views and {}",
+            indices.len(),
+            gif.display()
+        );
+    } else {
+        println!("wrote {} views to {}", indices.len(), args.out.display());
+    }
     Ok(())
 }
 
