@@ -27,6 +27,7 @@ use serde::Serialize;
 use crate::asset_materials::MaterialSource;
 use crate::choices::ModelFormat;
 use crate::trained::Trained;
+use crate::viewer_page::{ViewerSources, data_url, viewer_html};
 
 /// The description of the asset.
 pub const ASSET_JSON: &str = "asset.json";
@@ -45,11 +46,13 @@ const NORMAL: &str = "normal.png";
 /// Grey copies of the roughness and metalness channels, for OBJ readers (MTL names one grey map per quantity).
 const ROUGHNESS: &str = "roughness.png";
 const METALLIC: &str = "metallic.png";
+/// The self-contained viewer page (model and light inlined; see `viewer_page`).
+pub const VIEWER: &str = "viewer.html";
 /// The learned light.
 const ENVIRONMENT: &str = "environment.hdr";
 const ENVIRONMENT_LOBES: &str = "environment_lobes.json";
 /// Every name an export may write: an output folder holding anything else is refused.
-pub const ASSET_FILES: [&str; 13] = [
+pub const ASSET_FILES: [&str; 14] = [
     ASSET_JSON,
     GLB,
     OBJ,
@@ -63,6 +66,7 @@ pub const ASSET_FILES: [&str; 13] = [
     METALLIC,
     ENVIRONMENT,
     ENVIRONMENT_LOBES,
+    VIEWER,
 ];
 
 /// What to export.
@@ -369,6 +373,22 @@ pub fn export_asset(
         }
         None => None,
     };
+    if glb_bytes.is_some() {
+        let read = |name: &str| {
+            let path = output.dir.join(name);
+            std::fs::read(&path).with_context(|| format!("cannot read {}", path.display()))
+        };
+        let sources = ViewerSources {
+            model: data_url("model/gltf-binary", &read(GLB)?),
+            environment: match light {
+                Some(_) => Some(data_url("image/vnd.radiance", &read(ENVIRONMENT)?)),
+                None => None,
+            },
+            user_environment: None,
+        };
+        let title = format!("{} — factored-neus asset", trained.run.root().display());
+        output.write(VIEWER, viewer_html(&title, &sources).as_bytes())?;
+    }
     let m = world_to_asset(&to_world);
     let description = AssetJson {
         generator,

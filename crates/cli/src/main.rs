@@ -26,6 +26,7 @@ mod stage3_run;
 mod summary;
 mod summary_stages;
 mod trained;
+mod viewer_page;
 
 use std::process::ExitCode;
 
@@ -62,6 +63,9 @@ enum Command {
     Relight(commands::relight::Args),
     /// Write a trained run as a textured asset (model.glb, maps, light, asset.json), or its mesh alone.
     Export(commands::export::Args),
+    /// Show an exported asset in the browser: serves it on 127.0.0.1 and prints the URL (orbit, zoom, switch and
+    /// turn the light).
+    View(commands::view::Args),
     /// Measure a run against ground truth (PSNR/SSIM, Chamfer, silhouette IoU) into metrics.json.
     Eval(commands::eval::Args),
 }
@@ -85,6 +89,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => commands::eval::run(args),
         Command::Relight(args) => commands::relight::run(args),
         Command::Export(args) => commands::export::run(args, cli.quiet),
+        Command::View(args) => commands::view::run(args),
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
         Command::Inspect(args) => commands::inspect::run(args),

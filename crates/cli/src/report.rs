@@ -70,6 +70,17 @@ impl Report {
         self.body.push_str("</div>\n");
     }
 
+    /// An interactive page (relative to the report) in a frame, with a link to open it on its own.
+    pub fn embed(&mut self, src: &str, caption: &str) {
+        let src = escape(src);
+        let _ = writeln!(
+            self.body,
+            "<figure><iframe src=\"{src}\" title=\"{cap}\" loading=\"lazy\"></iframe>\
+             <figcaption>{cap} (<a href=\"{src}\">open on its own</a>)</figcaption></figure>",
+            cap = escape(caption)
+        );
+    }
+
     /// The finished HTML document.
     pub fn finish(&self) -> String {
         format!(
@@ -88,6 +99,7 @@ th { background: #f3f3f3; }
 figure { margin: 0; }
 img { width: 100%; image-rendering: pixelated; border: 1px solid #ddd; }
 figcaption { font-size: 0.85em; color: #555; }
+iframe { width: 100%; height: 640px; border: 1px solid #ddd; }
 ";
 
 /// Escapes text for HTML element content and attribute values.
@@ -134,5 +146,11 @@ mod tests {
         assert!(html.contains("<td>31.2</td>"));
         assert_eq!(html.matches("<figure>").count(), 2);
         assert!(html.contains("view &quot;a&quot;"));
+        report.embed("asset/viewer.html", "the asset");
+        assert!(
+            report
+                .finish()
+                .contains("<iframe src=\"asset/viewer.html\" title=\"the asset\"")
+        );
     }
 }

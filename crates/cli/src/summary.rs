@@ -112,6 +112,14 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         report.figures(&test_figures, 5);
     }
     crate::summary_stages::stage_sections(&mut report, run, dataset, metrics.as_ref())?;
+    let viewer = format!("{}/{}", crate::commands::export::DEFAULT_ASSET_FOLDER, crate::asset_export::VIEWER);
+    if run.path(&viewer).is_file() {
+        report.heading("Asset (model.glb under the learned light)");
+        report.embed(
+            &viewer,
+            "drag to orbit, wheel to zoom; the panel switches the light, turns it and shows the unlit base colour",
+        );
+    }
     let turntable = listed(run, "turntable");
     if !turntable.is_empty() {
         report.heading("Mesh turntable (SDF normals)");

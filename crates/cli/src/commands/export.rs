@@ -19,7 +19,7 @@ const MAX_TEXTURE_SIZE: u32 = 8192;
 /// The smallest map size (a few charts need some texels each).
 const MIN_TEXTURE_SIZE: u32 = 16;
 /// The asset folder inside the run when `--out` is not given.
-const DEFAULT_ASSET_FOLDER: &str = "asset";
+pub const DEFAULT_ASSET_FOLDER: &str = "asset";
 
 /// Options of `export`.
 #[derive(clap::Args)]
@@ -126,6 +126,10 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     } else {
         " (no stage 3: base colour from stage 1)"
     };
+    // The report embeds the asset's viewer: refresh one that exists.
+    if trained.run.path("report.html").is_file() {
+        crate::summary::write_report(&trained.run, &trained.dataset)?;
+    }
     println!(
         "asset with {} triangles and {s}×{s} maps in {} ({}{glb}) in {:.1} s{source}",
         summary.triangles,

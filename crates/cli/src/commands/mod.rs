@@ -10,3 +10,4 @@ pub mod relight;
 pub mod render;
 pub mod synth;
 pub mod train;
+pub mod view;
