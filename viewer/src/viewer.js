@@ -10,7 +10,7 @@
 //
 // `window.viewer` is the page's programmatic side (bench/browser_check.mjs drives it): `ready` (a promise),
 // `setView({ cameraToWorld, projection, width, height })` (column-major 4 × 4 arrays, three.js's camera axes),
-// `setMode('lit' | 'base' | 'normal')`, `setLightRotation(degrees)` and `render()`.
+// `setMode('lit' | 'base' | 'normal' | 'coverage')`, `setLightRotation(degrees)` and `render()`.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -36,7 +36,9 @@ controls.addEventListener('change', () => render());
 
 const state = { mode: 'lit', rotation: 0, background: false, light: null, fixedView: false };
 const lights = {};
-const materials = { lit: new Map(), base: new Map(), normal: new Map() };
+// 'coverage' (white on black) is not in the panel: checks use it to find the pixels the model covers.
+const materials = { lit: new Map(), base: new Map(), normal: new Map(), coverage: new Map() };
+const white = new THREE.MeshBasicMaterial({ color: 0xffffff });
 let model = null;
 
 function render() {
@@ -92,6 +94,7 @@ function loadModel(url) {
       materials.lit.set(object, lit);
       materials.base.set(object, new THREE.MeshBasicMaterial({ map: lit.map }));
       materials.normal.set(object, new THREE.MeshNormalMaterial({ normalMap: lit.normalMap }));
+      materials.coverage.set(object, white);
     });
     scene.add(model);
     frame(model);
@@ -211,7 +214,7 @@ window.viewer = {
   },
   setMode(mode) {
     state.mode = mode;
-    $('mode').value = mode;
+    if (mode !== 'coverage') $('mode').value = mode;
     applyMode();
   },
   setLightRotation,

@@ -126,8 +126,8 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     } else {
         " (no stage 3: base colour from stage 1)"
     };
-    // The report embeds the asset's viewer: refresh one that exists.
-    if trained.run.path("report.html").is_file() {
+    // The report embeds the viewer of RUN/asset: refresh one that exists when that is what was written.
+    if args.out.is_none() && trained.run.path("report.html").is_file() {
         crate::summary::write_report(&trained.run, &trained.dataset)?;
     }
     println!(
