@@ -78,12 +78,15 @@ try {
     const name = path.basename(frame.file_path).replace(/\.[a-z]+$/i, '');
     const reference = (suffix) => path.join(args.renders, `${name}${suffix}.png`);
     const unlitReference = fs.existsSync(reference('_base_color')) ? '_base_color' : '_albedo';
-    const w = frame.w || transforms.w;
-    const h = frame.h || transforms.h;
-    const fx = frame.fl_x || transforms.fl_x || (0.5 * w) / Math.tan(0.5 * transforms.camera_angle_x);
-    const fy = frame.fl_y || transforms.fl_y || fx;
-    const cx = frame.cx ?? transforms.cx ?? 0.5 * w;
-    const cy = frame.cy ?? transforms.cy ?? 0.5 * h;
+    // The renders may be downscaled (`render --downscale k`): the intrinsics scale with the PNG's width.
+    const header = fs.readFileSync(reference('_opacity'));
+    const [w, h] = [header.readUInt32BE(16), header.readUInt32BE(20)];
+    const fullWidth = frame.w || transforms.w || w;
+    const k = fullWidth / w;
+    const fx = (frame.fl_x || transforms.fl_x || (0.5 * fullWidth) / Math.tan(0.5 * transforms.camera_angle_x)) / k;
+    const fy = (frame.fl_y || transforms.fl_y || fx * k) / k;
+    const cx = (frame.cx ?? transforms.cx ?? 0.5 * fullWidth) / k;
+    const cy = (frame.cy ?? transforms.cy ?? (0.5 * h * k)) / k;
     const view = { cameraToWorld: cameraToAsset(frame.transform_matrix), projection: projection(fx, fy, cx, cy, w, h, 0.01, 100), width: w, height: h };
     const measured = await page.evaluate(
       async ({ view, refs }) => {

@@ -112,7 +112,11 @@ pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {
         report.figures(&test_figures, 5);
     }
     crate::summary_stages::stage_sections(&mut report, run, dataset, metrics.as_ref())?;
-    let viewer = format!("{}/{}", crate::commands::export::DEFAULT_ASSET_FOLDER, crate::asset_export::VIEWER);
+    let viewer = format!(
+        "{}/{}",
+        crate::commands::export::DEFAULT_ASSET_FOLDER,
+        crate::asset_export::VIEWER
+    );
     if run.path(&viewer).is_file() {
         report.heading("Asset (model.glb under the learned light)");
         report.embed(

@@ -71,7 +71,13 @@ mod tests {
         assert!(page.contains(r#""model":"model.glb""#), "{}", &page[..600]);
         assert!(page.contains("\\u003c/script>.hdr"));
         assert_eq!(page.matches("</script>").count(), 2);
-        assert!(page.contains("SPDX-License-Identifier: MIT"), "three.js's licence");
-        assert_eq!(data_url("text/plain", b"hi!"), "data:text/plain;base64,aGkh");
+        assert!(
+            page.contains("SPDX-License-Identifier: MIT"),
+            "three.js's licence"
+        );
+        assert_eq!(
+            data_url("text/plain", b"hi!"),
+            "data:text/plain;base64,aGkh"
+        );
     }
 }

@@ -147,6 +147,13 @@ fn export_writes_a_textured_asset_and_refuses_bad_input() {
     assert!(colours.is_some());
     validate_if_installed(&asset.join("model.glb"));
 
+    // The viewer: a self-contained page in the asset, and `view` serving it on 127.0.0.1 only.
+    let page = std::fs::read_to_string(asset.join("viewer.html")).unwrap();
+    assert!(
+        page.contains("data:model/gltf-binary;base64,") && page.contains("data:image/vnd.radiance")
+    );
+    check_view_server(&run_dir);
+
     // Turntables: N cameras around the object, their PNGs and a looping GIF of as many frames.
     let orbit = dir.path().join("orbit");
     let (ok, log) = run(&[
@@ -308,6 +315,52 @@ fn a_run_without_stage3_exports_the_stage1_colour_and_says_so() {
         path(&dir.path().join("x")),
     ]);
     assert!(!ok && log.contains("stage1.safetensors"), "{log}");
+}
+
+/// Starts `view RUN --port 0`, fetches the page, the model and a path outside the asset, then stops it.
+fn check_view_server(run_dir: &Path) {
+    use std::io::{BufRead, Read, Write};
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_factored-neus"))
+        .args(["view", path(run_dir), "--port", "0"])
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    std::io::BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let url = line
+        .split_whitespace()
+        .find(|w| w.starts_with("http://127.0.0.1:"));
+    let address = url
+        .unwrap()
+        .trim_start_matches("http://")
+        .trim_end_matches('/')
+        .to_owned();
+    let get = |target: &str| {
+        let mut stream = std::net::TcpStream::connect(&address).unwrap();
+        write!(stream, "GET {target} HTTP/1.1\r\nHost: x\r\n\r\n").unwrap();
+        let mut reply = Vec::new();
+        stream.read_to_end(&mut reply).unwrap();
+        reply
+    };
+    let page = String::from_utf8_lossy(&get("/")).into_owned();
+    let model = get("/model.glb");
+    let outside = String::from_utf8_lossy(&get("/../run.json")).into_owned();
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        page.starts_with("HTTP/1.1 200") && page.contains(r#""model":"model.glb""#),
+        "{line}"
+    );
+    assert!(model.starts_with(b"HTTP/1.1 200") && model.windows(4).any(|w| w == b"glTF"));
+    assert!(outside.starts_with("HTTP/1.1 404"), "{outside}");
+    // A run without an export is refused, naming the missing model.
+    let (ok, log) = run(&["view", path(&run_dir.join("checkpoints"))]);
+    assert!(
+        !ok && log.contains("model.glb") && log.contains("export"),
+        "{log}"
+    );
 }
 
 /// Runs bench/gltf_validate.mjs on `glb` when node and the validator are installed; prints a notice otherwise.
