@@ -281,6 +281,21 @@ fn export_writes_a_textured_asset_and_refuses_bad_input() {
         "64",
     ]);
     assert!(!ok && log.contains("--mesh-only"), "{log}");
+
+    // A stage-3 checkpoint that is not this version's (here stage 2's tensors) is refused, naming the file and
+    // what it lacks, and nothing is written.
+    let checkpoints = run_dir.join("checkpoints");
+    std::fs::copy(
+        checkpoints.join("stage2.safetensors"),
+        checkpoints.join("stage3.safetensors"),
+    )
+    .unwrap();
+    let (ok, log) = run(&["export", path(&run_dir), "--out", path(&never)]);
+    assert!(
+        !ok && log.contains("stage3.safetensors") && log.contains("missing"),
+        "{log}"
+    );
+    assert!(!never.exists());
 }
 
 #[test]
