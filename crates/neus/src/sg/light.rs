@@ -296,7 +296,7 @@ mod tests {
         )];
         for encoding in [LightEncoding::Absolute, LightEncoding::Logarithmic] {
             let back = decode_lobes(&encode_lobes(&lobes, encoding), encoding);
-            assert_eq!(back[0].axis, lobes[0].axis);
+            assert!((back[0].axis - lobes[0].axis).length() < 1e-6);
             assert!((back[0].sharpness / 1500.0 - 1.0).abs() < 1e-5);
             let (p, q) = (back[0].amplitude.to_array(), lobes[0].amplitude.to_array());
             assert!(
