@@ -6,13 +6,16 @@
 #
 #     bash bench/gltf_check.sh            # or: bash bench/gltf_check.sh path/to/model.glb ... to validate files
 set -euo pipefail
+# Files given relative to the caller's folder, resolved before the cd below.
+files=()
+for f in "$@"; do files+=("$(realpath "$f")"); done
 cd "$(dirname "$0")/.."
 bench=bench
 if [ ! -d "$bench/node_modules/gltf-validator" ]; then
   npm install --no-save --no-audit --no-fund --prefix "$bench" gltf-validator >/dev/null
 fi
-if [ "$#" -gt 0 ]; then
-  exec node "$bench/gltf_validate.mjs" "$@"
+if [ "${#files[@]}" -gt 0 ]; then
+  exec node "$bench/gltf_validate.mjs" "${files[@]}"
 fi
 cargo build --release --quiet -p cli
 bin=target/release/factored-neus
