@@ -20,14 +20,7 @@ caller=$PWD
 run=$(realpath "$run")
 [ -f "$run/run.json" ] || { echo "$run/run.json is missing: not a run folder" >&2; exit 1; }
 cd "$(dirname "$0")/.."
-[ -d viewer/node_modules/puppeteer-core ] || (cd viewer && npm ci --no-audit --no-fund >/dev/null)
-command -v chromium >/dev/null || { echo "chromium is not installed (apt-get install -y chromium)" >&2; exit 1; }
-cargo build --release --quiet --bin factored-neus
-bin=target/release/factored-neus
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-"$bin" --quiet export "$run" --texture-size 1024 --out "$work/asset" >/dev/null
-"$bin" --quiet render "$run" --split test --downscale "$downscale" --out "$work/renders" >/dev/null
+# Checked before the export and the renders (minutes), which a dataset without test cameras would waste.
 data=$(node -e 'console.log(JSON.parse(require("fs").readFileSync(process.argv[1])).dataset.data)' "$run/run.json")
 if [[ "$data" != /* ]]; then
   if [ -d "$run/$data" ]; then data="$run/$data"; else data="$caller/$data"; fi
@@ -36,6 +29,14 @@ fi
   echo "$data/transforms_test.json is missing: the check takes its cameras from synth's (NeRF) layout" >&2
   exit 1
 }
+[ -d viewer/node_modules/puppeteer-core ] || (cd viewer && npm ci --no-audit --no-fund >/dev/null)
+command -v chromium >/dev/null || { echo "chromium is not installed (apt-get install -y chromium)" >&2; exit 1; }
+cargo build --release --quiet --bin factored-neus
+bin=target/release/factored-neus
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$bin" --quiet export "$run" --texture-size 1024 --out "$work/asset" >/dev/null
+"$bin" --quiet render "$run" --split test --downscale "$downscale" --out "$work/renders" >/dev/null
 node viewer/browser_check.mjs --asset "$work/asset" --renders "$work/renders" --data "$data" --views 3 \
   --shots "${SHOTS:-$work/shots}" | tee "$work/result.json"
 node -e '
