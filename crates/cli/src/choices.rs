@@ -54,6 +54,24 @@ pub enum ModelFormat {
     Ply,
 }
 
+/// How `prepare` pairs images for matching, named by `--matcher`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MatcherChoice {
+    /// Every pair of images (photos in any order).
+    Exhaustive,
+    /// Each image with its neighbours in name order (video frames).
+    Sequential,
+}
+
+impl From<MatcherChoice> for scene::capture::colmap_run::Matcher {
+    fn from(choice: MatcherChoice) -> Self {
+        match choice {
+            MatcherChoice::Exhaustive => Self::Exhaustive,
+            MatcherChoice::Sequential => Self::Sequential,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use clap::Parser;

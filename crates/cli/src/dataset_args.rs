@@ -155,6 +155,7 @@ impl DatasetSpec {
             masks: self.masks != MaskMode::Off,
             ..LoadOptions::default()
         };
+        check_memory(&self.data, &options)?;
         let dataset = Dataset::load(&self.data, &options)?;
         for warning in &dataset.warnings {
             tracing::warn!("{warning}");
@@ -189,4 +190,42 @@ mod tests {
         assert!(parse_roi("1,2,3,-1").is_err());
         assert!(parse_roi("1,2,x,1").unwrap_err().contains("`x`"));
     }
+}
+
+/// Refuses a load whose decoded pixels would not fit in the memory available now, naming the figure and the
+/// `--downscale` that fits, instead of letting the kernel kill the run part-way.
+fn check_memory(data: &std::path::Path, options: &LoadOptions) -> Result<()> {
+    let Some(available) = crate::machine::available_memory_bytes() else {
+        return Ok(());
+    };
+    let sizes_only = LoadOptions {
+        pixels: false,
+        masks: false,
+        downscale: 1,
+        ..options.clone()
+    };
+    let sizes: Vec<(u32, u32)> = Dataset::load(data, &sizes_only)?
+        .frames
+        .iter()
+        .map(|f| (f.camera.intrinsics.width, f.camera.intrinsics.height))
+        .collect();
+    let need = scene::dataset::pixel_bytes(&sizes, options.downscale, options.masks);
+    if need <= available {
+        return Ok(());
+    }
+    let fits = (options.downscale..=64)
+        .find(|&k| scene::dataset::pixel_bytes(&sizes, k, options.masks) <= available);
+    let advice = match fits {
+        Some(k) => format!("pass --downscale {k} (or larger) to fit"),
+        None => "no --downscale up to 64 fits".into(),
+    };
+    bail!(
+        "{}: its {} images at --downscale {} need {} in memory (12 bytes a pixel, 4 more with masks) but {} is \
+         available; {advice}",
+        data.display(),
+        sizes.len(),
+        options.downscale,
+        crate::machine::gigabytes(need),
+        crate::machine::gigabytes(available)
+    )
 }

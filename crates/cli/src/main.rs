@@ -49,6 +49,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// Render a ground-truth scene (views in three dataset layouts, material maps, relit views).
     Synth(commands::synth::Args),
+    /// Pose a folder of photos (or a video) with COLMAP into an upright dataset.
+    Prepare(commands::prepare::Args),
     /// Load a dataset and print its cameras, region of interest and warnings.
     Inspect(commands::inspect::Args),
     /// Reconstruct a dataset into a run folder (stage 1: mesh with a diffuse/specular split; 2: visibility and
@@ -87,6 +89,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => commands::bench::run(args),
         Command::Synth(args) => commands::synth::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
+        Command::Prepare(args) => commands::prepare::run(args, cli.quiet),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

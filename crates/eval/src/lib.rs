@@ -11,4 +11,5 @@ pub mod envmap;
 pub mod error;
 pub mod image_metrics;
 pub mod normals;
+pub mod poses;
 pub mod ssim;

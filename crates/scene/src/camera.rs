@@ -141,6 +141,21 @@ impl Intrinsics {
         }
     }
 
+    /// The intrinsics of the same camera with its image resampled to `width` × `height` (each axis scaled by its
+    /// own ratio; the image corners stay the image corners, so pixel centres map through the +½ shift).
+    pub fn resized(&self, width: u32, height: u32) -> Self {
+        let sx = f64::from(width) / f64::from(self.width);
+        let sy = f64::from(height) / f64::from(self.height);
+        Self {
+            fx: self.fx * sx,
+            fy: self.fy * sy,
+            cx: (self.cx + 0.5) * sx - 0.5,
+            cy: (self.cy + 0.5) * sy - 0.5,
+            width,
+            height,
+        }
+    }
+
     /// True when pixel coordinates `p` fall on the image.
     pub fn contains(&self, p: DVec2) -> bool {
         p.x >= -0.5

@@ -108,6 +108,23 @@ impl Default for LoadOptions {
     }
 }
 
+/// Bytes per pixel the loader holds for an image: linear RGB as three f32 ([`RgbImage`]).
+pub const IMAGE_BYTES_PER_PIXEL: u64 = 12;
+/// Bytes per pixel of a mask: coverage as one f32 ([`Mask`]).
+pub const MASK_BYTES_PER_PIXEL: u64 = 4;
+
+/// Bytes the loader holds for the decoded images (and masks, when `masks`) of frames of `sizes` loaded at
+/// `downscale`: what a training run of the dataset keeps in memory for its pixels, which dominates everything else
+/// it holds for photo-sized inputs.
+pub fn pixel_bytes(sizes: &[(u32, u32)], downscale: u32, masks: bool) -> u64 {
+    let per_pixel = IMAGE_BYTES_PER_PIXEL + if masks { MASK_BYTES_PER_PIXEL } else { 0 };
+    let k = downscale.max(1);
+    sizes
+        .iter()
+        .map(|&(w, h)| u64::from(w / k) * u64::from(h / k) * per_pixel)
+        .sum()
+}
+
 /// A frame's decoded content.
 struct Decoded {
     image: Option<RgbImage>,

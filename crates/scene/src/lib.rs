@@ -4,6 +4,7 @@
 //! see the module docs of [`camera`] for the pixel-centre convention. [`dataset::Dataset::load`] is the entry point.
 
 pub mod camera;
+pub mod capture;
 pub mod colour;
 pub mod dataset;
 pub mod envmap;

@@ -22,6 +22,8 @@ const FRUSTUM_DEPTH_FRACTION: f64 = 0.2;
 const OUTLINE_SAMPLES: usize = 4096;
 /// Half-width in pixels of the outline stroke in roi.png.
 const OUTLINE_HALF_WIDTH: i64 = 1;
+/// The `--downscale` factors whose memory the summary lists.
+const MEMORY_DOWNSCALES: [u32; 4] = [1, 2, 4, 8];
 /// Colour of the outline (linear red).
 const OUTLINE_COLOUR: [f32; 3] = [1.0, 0.0, 0.0];
 
@@ -45,6 +47,13 @@ pub struct Args {
     /// Region of interest in world units, `cx,cy,cz,r`, instead of the automatic one.
     #[arg(long, value_parser = crate::dataset_args::parse_roi, allow_hyphen_values = true)]
     pub roi: Option<Sphere>,
+    /// Compare the cameras with those of another dataset of the same photos (frames matched by name) after the
+    /// best similarity: rotation and centre errors, e.g. of a `prepare`d dataset against shipped poses.
+    #[arg(long)]
+    pub compare_to: Option<PathBuf>,
+    /// Read the --compare-to dataset as this format instead of detecting it.
+    #[arg(long, requires = "compare_to")]
+    pub compare_format: Option<DatasetFormat>,
 }
 
 /// Runs `inspect`.
@@ -58,14 +67,39 @@ pub fn run(args: Args) -> Result<()> {
         ..LoadOptions::default()
     };
     let dataset = Dataset::load(&args.data, &options)?;
+    let comparison = match &args.compare_to {
+        Some(reference) => Some(compare(&dataset, reference, args.compare_format)?),
+        None => None,
+    };
     if args.json {
         // The summary lists warnings itself; with --json they go to stderr so stdout stays one JSON object.
         for warning in &dataset.warnings {
             tracing::warn!("{warning}");
         }
-        println!("{}", serde_json::to_string_pretty(&to_json(&dataset))?);
+        let mut value = to_json(&dataset);
+        if let Some(c) = &comparison {
+            value["comparison"] = serde_json::to_value(c)?;
+        }
+        println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
         print!("{}", summary(&dataset));
+        if let Some(c) = &comparison {
+            println!(
+                "poses       vs {}: {} cameras, rotation error median {:.3}° (max {:.3}°), centre error median \
+                 {:.2} % (max {:.2} %) of the orbit radius {:.4}, up differs by {:.2}°",
+                args.compare_to
+                    .as_deref()
+                    .unwrap_or(Path::new(""))
+                    .display(),
+                c.cameras,
+                c.median_rotation_error_deg,
+                c.max_rotation_error_deg,
+                100.0 * c.median_centre_error_fraction,
+                100.0 * c.max_centre_error_fraction,
+                c.orbit_radius,
+                c.up_error_deg
+            );
+        }
     }
     if let Some(out) = &args.out {
         std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
@@ -78,6 +112,41 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// The cameras of `dataset` against those of the dataset in `reference`, frames matched by name.
+fn compare(
+    dataset: &Dataset,
+    reference: &Path,
+    format: Option<DatasetFormat>,
+) -> Result<eval::poses::PoseComparison> {
+    let options = LoadOptions {
+        format,
+        pixels: false,
+        masks: false,
+        ..LoadOptions::default()
+    };
+    let other = Dataset::load(reference, &options)?;
+    let pose = |c: &Camera| eval::poses::Pose {
+        rotation: c.rotation(),
+        centre: c.centre(),
+    };
+    let (estimated, truth): (Vec<_>, Vec<_>) = dataset
+        .frames
+        .iter()
+        .filter_map(|f| {
+            let r = other.frames.iter().find(|r| r.name == f.name)?;
+            Some((pose(&f.camera), pose(&r.camera)))
+        })
+        .unzip();
+    eval::poses::compare_poses(&estimated, &truth).with_context(|| {
+        format!(
+            "{}: only {} frame names in common with {} (at least 3 needed, with distinct camera centres)",
+            reference.display(),
+            estimated.len(),
+            dataset.root.display()
+        )
+    })
 }
 
 /// The JSON description of a dataset (see the module docs).
@@ -178,6 +247,25 @@ fn summary(d: &Dataset) -> String {
         c.z,
         roi.radius,
         d.roi_source.describe()
+    );
+    let sizes: Vec<(u32, u32)> = d
+        .frames
+        .iter()
+        .map(|f| (f.camera.intrinsics.width, f.camera.intrinsics.height))
+        .collect();
+    let memory: Vec<String> = MEMORY_DOWNSCALES
+        .iter()
+        .map(|&k| {
+            let bytes = scene::dataset::pixel_bytes(&sizes, k, masks > 0);
+            format!("{k}: {}", crate::machine::gigabytes(bytes))
+        })
+        .collect();
+    let _ = writeln!(
+        s,
+        "memory      images held by training at --downscale {} (available now: {})",
+        memory.join(", "),
+        crate::machine::available_memory_bytes()
+            .map_or("unknown".into(), crate::machine::gigabytes)
     );
     let _ = writeln!(s, "warnings    {}", d.warnings.len());
     for w in &d.warnings {

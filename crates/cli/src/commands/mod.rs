@@ -6,6 +6,7 @@ pub mod demo;
 pub mod eval;
 pub mod export;
 pub mod inspect;
+pub mod prepare;
 pub mod relight;
 pub mod render;
 pub mod synth;

@@ -51,7 +51,11 @@ pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
         for &i in &indices {
             let name = &dataset.frames[i].name;
             write_frame_image(dataset, i, &dir.join(folder), name, true)?;
-            frames.push(frame_json(dataset, i, &format!("./{folder}/{name}"), None));
+            frames.push(frame_json(
+                &dataset.frames[i].camera,
+                &format!("./{folder}/{name}"),
+                None,
+            ));
         }
         let value = serde_json::json!({
             "camera_angle_x": camera_angle_x(&dataset.frames[first].camera),

@@ -63,6 +63,7 @@ struct ColmapCamera {
 
 /// One registered image.
 struct ColmapImage {
+    id: i64,
     quaternion: [f64; 4],
     translation: [f64; 3],
     camera_id: i64,
@@ -153,9 +154,40 @@ fn pose_from_colmap(q: [f64; 4], t: [f64; 3]) -> std::result::Result<DMat4, Stri
     ))
 }
 
-pub(crate) fn read(root: &Path) -> Result<RawDataset> {
-    let dir = model_dir(root)
-        .ok_or_else(|| SceneError::new(root, "no COLMAP model (cameras.bin or cameras.txt)"))?;
+/// A triangulated point of a sparse model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SparsePoint {
+    /// Position in the model's world units.
+    pub position: DVec3,
+    /// Mean reprojection error in pixels, as COLMAP stores it.
+    pub error: f64,
+    /// Ids of the images that observe it (one per observation, so an image may repeat).
+    pub track: Vec<i64>,
+}
+
+/// A registered image of a sparse model.
+#[derive(Clone, Debug)]
+pub struct RegisteredImage {
+    /// COLMAP's image id, which point tracks refer to.
+    pub id: i64,
+    /// The file name relative to the image folder.
+    pub name: String,
+    /// Its camera (OpenCV axes and pixel centres, camera-to-world, model units).
+    pub camera: Camera,
+}
+
+/// A whole sparse model as read from one folder: what `prepare` needs beyond the loader (tracks and errors).
+#[derive(Clone, Debug, Default)]
+pub struct SparseModel {
+    /// Registered images in file order.
+    pub images: Vec<RegisteredImage>,
+    /// Triangulated points (empty when the model has no points file).
+    pub points: Vec<SparsePoint>,
+}
+
+/// Reads the model in `dir` (text or binary, by which `cameras` file is present). A missing points file gives an
+/// empty point list; the caller decides whether that matters.
+pub fn read_model(dir: &Path) -> Result<SparseModel> {
     let encoding = if dir.join("cameras.bin").is_file() {
         Encoding::Binary
     } else {
@@ -171,20 +203,15 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
             binary::images(&images_path)?,
         ),
     };
-    let mut raw = RawDataset::default();
-    if points_path.is_file() {
-        raw.sparse_points = match encoding {
-            Encoding::Text => text::points(&points_path)?,
-            Encoding::Binary => binary::points(&points_path)?,
-        };
-    } else {
-        raw.warnings.push(format!(
-            "{}: missing; no sparse points for the ROI",
-            points_path.display()
-        ));
-    }
-    let image_dir = root.join("images");
-    let mask_dir = root.join("masks");
+    let points = match (points_path.is_file(), encoding) {
+        (false, _) => Vec::new(),
+        (true, Encoding::Text) => text::points(&points_path)?,
+        (true, Encoding::Binary) => binary::points(&points_path)?,
+    };
+    let mut model = SparseModel {
+        images: Vec::with_capacity(images.len()),
+        points,
+    };
     for image in images {
         let camera = cameras.get(&image.camera_id).ok_or_else(|| {
             SceneError::new(
@@ -197,6 +224,58 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         })?;
         let pose = pose_from_colmap(image.quaternion, image.translation)
             .map_err(|e| SceneError::new(&images_path, format!("image {}: {e}", image.name)))?;
+        model.images.push(RegisteredImage {
+            id: image.id,
+            name: image.name,
+            camera: Camera {
+                intrinsics: camera.intrinsics,
+                distortion: camera.distortion,
+                camera_to_world: pose,
+            },
+        });
+    }
+    Ok(model)
+}
+
+/// The `cameras` file of the model in `dir`, which errors about intrinsics name.
+fn cameras_file(dir: &Path) -> PathBuf {
+    let binary = dir.join("cameras.bin");
+    if binary.is_file() {
+        binary
+    } else {
+        dir.join("cameras.txt")
+    }
+}
+
+/// The sparse points of the COLMAP model in `root` (see [`model_dir`]), if there is one: formats without points
+/// of their own (a `transforms.json` written beside the model it came from) take their ROI from them.
+pub(crate) fn sparse_points_in(root: &Path) -> Result<Vec<DVec3>> {
+    match model_dir(root) {
+        Some(dir) => Ok(read_model(&dir)?
+            .points
+            .into_iter()
+            .map(|p| p.position)
+            .collect()),
+        None => Ok(Vec::new()),
+    }
+}
+
+pub(crate) fn read(root: &Path) -> Result<RawDataset> {
+    let dir = model_dir(root)
+        .ok_or_else(|| SceneError::new(root, "no COLMAP model (cameras.bin or cameras.txt)"))?;
+    let model = read_model(&dir)?;
+    let cameras_path = cameras_file(&dir);
+    let mut raw = RawDataset::default();
+    if model.points.is_empty() {
+        raw.warnings.push(format!(
+            "{}: no points3D file or no points; no sparse points for the ROI",
+            dir.display()
+        ));
+    }
+    raw.sparse_points = model.points.iter().map(|p| p.position).collect();
+    let image_dir = root.join("images");
+    let mask_dir = root.join("masks");
+    for image in model.images {
         let mask_path = [
             mask_dir.join(format!("{}.png", image.name)),
             mask_dir.join(&image.name),
@@ -206,11 +285,7 @@ pub(crate) fn read(root: &Path) -> Result<RawDataset> {
         raw.frames.push(RawFrame {
             name: super::neus::stem(Path::new(&image.name)),
             split: Split::Train,
-            camera: Camera {
-                intrinsics: camera.intrinsics,
-                distortion: camera.distortion,
-                camera_to_world: pose,
-            },
+            camera: image.camera,
             image_path: image_dir.join(&image.name),
             mask_path,
             intrinsics_file: cameras_path.clone(),
@@ -310,6 +385,7 @@ mod text {
             }
             let v = |i: usize, what: &str| number::<f64>(path, *n, f[i], what);
             out.push(ColmapImage {
+                id: number(path, *n, f[0], "image id")?,
                 quaternion: [v(1, "QW")?, v(2, "QX")?, v(3, "QY")?, v(4, "QZ")?],
                 translation: [v(5, "TX")?, v(6, "TY")?, v(7, "TZ")?],
                 camera_id: number(path, *n, f[8], "camera id")?,
@@ -321,23 +397,33 @@ mod text {
         Ok(out)
     }
 
-    pub(super) fn points(path: &Path) -> Result<Vec<DVec3>> {
+    pub(super) fn points(path: &Path) -> Result<Vec<SparsePoint>> {
         let mut out = Vec::new();
         for (n, line) in lines(path)?.into_iter().filter(|(_, l)| !l.is_empty()) {
             let f: Vec<&str> = line.split_whitespace().collect();
-            if f.len() < 8 {
+            if f.len() < 8 || (f.len() - 8) % 2 != 0 {
                 return Err(SceneError::new(
                     path,
                     format!(
-                        "line {n}: expected POINT3D_ID X Y Z R G B ERROR TRACK[] (file truncated?)"
+                        "line {n}: expected POINT3D_ID X Y Z R G B ERROR TRACK[] with (IMAGE_ID, POINT2D_IDX) \
+                         pairs (file truncated?)"
                     ),
                 ));
             }
-            out.push(DVec3::new(
-                number(path, n, f[1], "X")?,
-                number(path, n, f[2], "Y")?,
-                number(path, n, f[3], "Z")?,
-            ));
+            let track = f[8..]
+                .iter()
+                .step_by(2)
+                .map(|v| number(path, n, v, "track image id"))
+                .collect::<Result<Vec<i64>>>()?;
+            out.push(SparsePoint {
+                position: DVec3::new(
+                    number(path, n, f[1], "X")?,
+                    number(path, n, f[2], "Y")?,
+                    number(path, n, f[3], "Z")?,
+                ),
+                error: number(path, n, f[7], "ERROR")?,
+                track,
+            });
         }
         Ok(out)
     }
@@ -444,7 +530,7 @@ mod binary {
         let n = r.count(73)?;
         let mut out = Vec::with_capacity(n);
         for _ in 0..n {
-            let _id = r.i32()?;
+            let id = i64::from(r.i32()?);
             let quaternion = [r.f64()?, r.f64()?, r.f64()?, r.f64()?];
             let translation = [r.f64()?, r.f64()?, r.f64()?];
             let camera_id = i64::from(r.i32()?);
@@ -452,6 +538,7 @@ mod binary {
             let points = r.count(24)?;
             r.skip(points * 24)?;
             out.push(ColmapImage {
+                id,
                 quaternion,
                 translation,
                 camera_id,
@@ -461,16 +548,26 @@ mod binary {
         Ok(out)
     }
 
-    pub(super) fn points(path: &Path) -> Result<Vec<DVec3>> {
+    pub(super) fn points(path: &Path) -> Result<Vec<SparsePoint>> {
         let mut r = Reader::open(path)?;
         let n = r.count(51)?;
         let mut out = Vec::with_capacity(n);
         for _ in 0..n {
             let _id = r.u64()?;
-            out.push(DVec3::new(r.f64()?, r.f64()?, r.f64()?));
-            r.skip(3 + 8)?; // colour and reprojection error
-            let track = r.count(8)?;
-            r.skip(track * 8)?;
+            let position = DVec3::new(r.f64()?, r.f64()?, r.f64()?);
+            r.skip(3)?; // colour
+            let error = r.f64()?;
+            let length = r.count(8)?;
+            let mut track = Vec::with_capacity(length);
+            for _ in 0..length {
+                track.push(i64::from(r.i32()?));
+                r.skip(4)?; // the observation's 2-D point index
+            }
+            out.push(SparsePoint {
+                position,
+                error,
+                track,
+            });
         }
         Ok(out)
     }
@@ -500,20 +597,9 @@ fn colmap_pose(camera: &Camera) -> ([f64; 4], [f64; 3]) {
 
 /// Writes `dataset` as a COLMAP model in `dir/sparse/0` with images in `dir/images` (one camera per frame).
 pub fn write(dataset: &Dataset, dir: &Path, encoding: Encoding) -> Result<()> {
-    let model = dir.join("sparse").join("0");
-    create_dir(&model)?;
     create_dir(&dir.join("images"))?;
     let mut names = Vec::with_capacity(dataset.frames.len());
     for (i, frame) in dataset.frames.iter().enumerate() {
-        if frame.camera.distortion.is_some_and(|d| d.k3 != 0.0) {
-            return Err(SceneError::new(
-                &model,
-                format!(
-                    "frame {}: k3 has no place in COLMAP's OPENCV model",
-                    frame.name
-                ),
-            ));
-        }
         names.push(write_frame_image(
             dataset,
             i,
@@ -522,10 +608,41 @@ pub fn write(dataset: &Dataset, dir: &Path, encoding: Encoding) -> Result<()> {
             false,
         )?);
     }
+    let cameras: Vec<Camera> = dataset.frames.iter().map(|f| f.camera).collect();
+    write_model(
+        &dir.join("sparse").join("0"),
+        &cameras,
+        &names,
+        &dataset.sparse_points,
+        encoding,
+    )
+}
+
+/// Writes the model files (`cameras`, `images`, `points3D`) of `cameras` (one COLMAP camera each) viewing the
+/// images `names` and of `points` (empty tracks) into `model`.
+pub fn write_model(
+    model: &Path,
+    cameras: &[Camera],
+    names: &[String],
+    points: &[DVec3],
+    encoding: Encoding,
+) -> Result<()> {
+    create_dir(model)?;
+    if let Some(name) = cameras
+        .iter()
+        .zip(names)
+        .find(|(c, _)| c.distortion.is_some_and(|d| d.k3 != 0.0))
+        .map(|(_, n)| n)
+    {
+        return Err(SceneError::new(
+            model,
+            format!("image {name}: k3 has no place in COLMAP's OPENCV model"),
+        ));
+    }
     let file = |stem: &str| model.join(format!("{stem}.{}", encoding.extension()));
     let (cameras, images, points) = match encoding {
-        Encoding::Text => text_files(dataset, &names),
-        Encoding::Binary => binary_files(dataset, &names),
+        Encoding::Text => text_files(cameras, names, points),
+        Encoding::Binary => binary_files(cameras, names, points),
     };
     for (path, bytes) in [
         (file("cameras"), cameras),
@@ -539,14 +656,14 @@ pub fn write(dataset: &Dataset, dir: &Path, encoding: Encoding) -> Result<()> {
     Ok(())
 }
 
-fn text_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
+fn text_files(cams: &[Camera], names: &[String], sparse: &[DVec3]) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
     let mut cameras = String::from("# CAMERA_ID MODEL WIDTH HEIGHT PARAMS[]\n");
     let mut images = String::from(
         "# IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME\n# POINTS2D[] as (X, Y, POINT3D_ID)\n",
     );
-    for (i, (frame, name)) in dataset.frames.iter().zip(names).enumerate() {
-        let (_, model, params) = model_of(&frame.camera);
-        let k = &frame.camera.intrinsics;
+    for (i, (camera, name)) in cams.iter().zip(names).enumerate() {
+        let (_, model, params) = model_of(camera);
+        let k = &camera.intrinsics;
         let params: Vec<String> = params.iter().map(f64::to_string).collect();
         cameras += &format!(
             "{} {model} {} {} {}\n",
@@ -555,7 +672,7 @@ fn text_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>
             k.height,
             params.join(" ")
         );
-        let (q, t) = colmap_pose(&frame.camera);
+        let (q, t) = colmap_pose(camera);
         images += &format!(
             "{} {} {} {} {} {} {} {} {} {name}\n\n",
             i + 1,
@@ -570,7 +687,7 @@ fn text_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>
         );
     }
     let mut points = String::from("# POINT3D_ID X Y Z R G B ERROR TRACK[]\n");
-    for (i, p) in dataset.sparse_points.iter().enumerate() {
+    for (i, p) in sparse.iter().enumerate() {
         points += &format!("{} {} {} {} 128 128 128 0\n", i + 1, p.x, p.y, p.z);
     }
     (
@@ -580,14 +697,18 @@ fn text_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>
     )
 }
 
-fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
+fn binary_files(
+    cams: &[Camera],
+    names: &[String],
+    sparse: &[DVec3],
+) -> (Vec<u8>, Vec<u8>, Vec<u8>) {
     let count = |n: usize| (n as u64).to_le_bytes();
-    let mut cameras = count(dataset.frames.len()).to_vec();
+    let mut cameras = count(cams.len()).to_vec();
     let mut images = cameras.clone();
-    for (i, (frame, name)) in dataset.frames.iter().zip(names).enumerate() {
+    for (i, (camera, name)) in cams.iter().zip(names).enumerate() {
         let id = (i as i32 + 1).to_le_bytes();
-        let (model_id, _, params) = model_of(&frame.camera);
-        let k = &frame.camera.intrinsics;
+        let (model_id, _, params) = model_of(camera);
+        let k = &camera.intrinsics;
         cameras.extend(id.iter().chain(&model_id.to_le_bytes()));
         cameras.extend(
             u64::from(k.width)
@@ -596,7 +717,7 @@ fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u
                 .chain(&u64::from(k.height).to_le_bytes()),
         );
         params.iter().for_each(|p| cameras.extend(p.to_le_bytes()));
-        let (q, t) = colmap_pose(&frame.camera);
+        let (q, t) = colmap_pose(camera);
         images.extend(id);
         q.iter()
             .chain(&t)
@@ -606,8 +727,8 @@ fn binary_files(dataset: &Dataset, names: &[String]) -> (Vec<u8>, Vec<u8>, Vec<u
         images.push(0);
         images.extend(count(0));
     }
-    let mut points = count(dataset.sparse_points.len()).to_vec();
-    for (i, p) in dataset.sparse_points.iter().enumerate() {
+    let mut points = count(sparse.len()).to_vec();
+    for (i, p) in sparse.iter().enumerate() {
         points.extend((i as u64 + 1).to_le_bytes());
         p.to_array()
             .iter()

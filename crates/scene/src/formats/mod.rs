@@ -7,7 +7,7 @@ pub mod blender;
 pub mod colmap;
 pub mod neus;
 pub mod ngp;
-mod transforms;
+pub(crate) mod transforms;
 
 use std::path::{Path, PathBuf};
 

@@ -1,5 +1,7 @@
 //! instant-ngp / nerfstudio: one `transforms.json`, `file_path` with extension, shared or per-frame intrinsics with
 //! OPENCV distortion, optional `mask_path`. Every frame is a training frame (holdouts come from the load options).
+//! A COLMAP model beside the file (`sparse/0`, as `prepare` writes it, in the same frame as the poses) lends its
+//! sparse points to the region of interest.
 
 use std::path::Path;
 
@@ -14,6 +16,7 @@ pub const FILE: &str = "transforms.json";
 pub(crate) fn read(root: &Path) -> Result<RawDataset> {
     Ok(RawDataset {
         frames: read_file(&root.join(FILE), Split::Train, &[])?,
+        sparse_points: super::colmap::sparse_points_in(root)?,
         ..RawDataset::default()
     })
 }
@@ -36,8 +39,7 @@ pub(crate) fn write(dataset: &Dataset, dir: &Path) -> Result<()> {
             _ => None,
         };
         frames.push(frame_json(
-            dataset,
-            i,
+            &frame.camera,
             &format!("images/{file}"),
             mask.as_deref(),
         ));

@@ -11,7 +11,7 @@ use serde::Deserialize;
 
 use super::RawFrame;
 use crate::camera::{Camera, Distortion, Intrinsics};
-use crate::dataset::{Dataset, Split};
+use crate::dataset::Split;
 use crate::error::{Result, SceneError};
 
 /// Largest deviation of RᵀR from I accepted in a `transform_matrix`.
@@ -236,12 +236,10 @@ fn resolve_image(base: &Path, file_path: &str, default_extensions: &[&str]) -> P
 
 /// The JSON of one frame: pose in OpenGL axes and its own intrinsics (corner pixel convention).
 pub(crate) fn frame_json(
-    dataset: &Dataset,
-    index: usize,
+    camera: &Camera,
     file_path: &str,
     mask_path: Option<&str>,
 ) -> serde_json::Value {
-    let camera = &dataset.frames[index].camera;
     let k = &camera.intrinsics;
     let pose = flip_gl_cv(camera.camera_to_world)
         .transpose()
