@@ -1,8 +1,9 @@
-//! `prepare` end to end: photos and a video of a synthetic scene posed by the real COLMAP (and ffmpeg), compared
-//! with the scene's true cameras, and every kind of bad input refused with a message naming what failed.
+//! `prepare` end to end: photos and a video of the shared fox capture posed by the real COLMAP (and ffmpeg),
+//! compared with the poses shipped with it, and every kind of bad input refused with a message naming what failed.
 //!
 //! COLMAP and ffmpeg are Debian packages (`.ci/run` installs them). Without them these tests print a notice and
-//! pass, unless `FACTORED_NEUS_REQUIRE_TOOLS` is set (CI sets it), when a missing program fails them.
+//! pass, unless `FACTORED_NEUS_REQUIRE_TOOLS` is set (CI sets it), when a missing program fails them. Like every
+//! test of a real capture, the fox tests skip with a notice when ../shared/data is absent.
 
 mod common;
 
@@ -33,50 +34,55 @@ fn have(program: &str) -> bool {
     found
 }
 
-/// Renders the textured scene (checker albedo: SIFT needs texture) with `views` views at 192² into `dir`.
-fn textured_scene(dir: &Path, views: u32) {
-    let (ok, log) = run(&[
-        "synth",
-        "--preset",
-        "textured-mid",
-        "--views",
-        &views.to_string(),
-        "--test-views",
-        "1",
-        "--resolution",
-        "192",
-        "--spp",
-        "4",
-        "--out",
-        path(dir),
-    ]);
-    assert!(ok, "{log}");
-}
-
-/// Copies the scene's training views (NeuS layout: sRGB composited on black) into `photos`, as a user's photos.
-fn copy_photos(scene: &Path, photos: &Path, views: u32) {
-    std::fs::create_dir_all(photos).unwrap();
-    for i in 0..views {
-        let name = format!("{i:03}.png");
-        std::fs::copy(scene.join("image").join(&name), photos.join(&name)).unwrap();
+/// The shared fox capture (50 phone photos of one object, with instant-ngp's poses), or `None` with a notice.
+/// Rendered synthetic views did not register: path-tracing noise and the repeated patterns of procedural textures
+/// leave SIFT too few distinct features at test sizes (docs/NOTEBOOK.md, "prepare").
+fn fox() -> Option<std::path::PathBuf> {
+    // `../shared` beside the repository, or `$FACTORED_NEUS_SHARED`, as the other tests of real captures.
+    let shared = std::env::var_os("FACTORED_NEUS_SHARED")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
+    let fox = shared.join("data").join("fox");
+    if fox.join("images").is_dir() {
+        Some(fox)
+    } else {
+        eprintln!("notice: {} is absent; skipping this test", fox.display());
+        None
     }
 }
 
-/// The `comparison` object of `inspect DATA --compare-to SCENE --compare-format neus --json`.
-fn compare_with_truth(data: &Path, scene: &Path) -> serde_json::Value {
+/// The fox photos `first..first + count` in name order, each copied into `photos` scaled to half size (540 × 960:
+/// COLMAP's time is the test's budget).
+fn fox_photos(fox: &Path, photos: &Path, first: usize, count: usize) -> Vec<String> {
+    std::fs::create_dir_all(photos).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(fox.join("images"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let names = names[first..first + count].to_vec();
+    for name in &names {
+        let image = image::open(fox.join("images").join(name)).unwrap();
+        image
+            .resize_exact(540, 960, image::imageops::FilterType::Triangle)
+            .to_rgb8()
+            .save(photos.join(name))
+            .unwrap();
+    }
+    names
+}
+
+/// The `inspect DATA --compare-to REFERENCE --json` object.
+fn compare(data: &Path, reference: &Path) -> serde_json::Value {
     let (ok, log) = run(&[
         "inspect",
         path(data),
         "--compare-to",
-        path(scene),
-        "--compare-format",
-        "neus",
+        path(reference),
         "--json",
     ]);
     assert!(ok, "{log}");
-    let json: serde_json::Value =
-        serde_json::from_str(&log[..log.rfind('}').unwrap() + 1]).unwrap();
-    json
+    serde_json::from_str(&log[log.find('{').unwrap()..log.rfind('}').unwrap() + 1]).unwrap()
 }
 
 /// Asserts a failed `prepare` left neither DATA nor its temporary folder behind.
@@ -95,29 +101,37 @@ fn assert_nothing_written(data: &Path) {
 }
 
 #[test]
-fn photos_are_posed_upright_inside_the_unit_sphere_and_match_the_true_cameras() {
+fn photos_are_posed_upright_inside_the_unit_sphere_and_match_the_shipped_poses() {
+    let Some(fox) = fox() else { return };
     if !have("colmap") {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let (scene, photos, data) = (
-        tmp.path().join("scene"),
-        tmp.path().join("photos"),
-        tmp.path().join("data"),
-    );
-    textured_scene(&scene, 16);
-    copy_photos(&scene, &photos, 16);
-    let (ok, log) = run(&["prepare", path(&photos), "--out", path(&data)]);
+    let (photos, data) = (tmp.path().join("photos"), tmp.path().join("data"));
+    fox_photos(&fox, &photos, 0, 12);
+    let (ok, log) = run(&[
+        "prepare",
+        path(&photos),
+        "--out",
+        path(&data),
+        "--max-size",
+        "480",
+    ]);
     assert!(ok, "{log}");
-    assert!(log.contains("registered  16 of 16 images"), "{log}");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(data.join("prepare.json")).unwrap()).unwrap();
-    assert_eq!(summary["images_registered"], 16);
+    let registered = summary["images_registered"].as_u64().unwrap();
+    assert!(registered >= 11, "{summary}");
+    assert!(
+        log.contains(&format!("registered  {registered} of 12 images")),
+        "{log}"
+    );
     let error = summary["mean_reprojection_error_px"].as_f64().unwrap();
     assert!(error > 0.0 && error < 1.5, "{error}");
+    assert_eq!(summary["image_size"], serde_json::json!([270, 480]));
     assert!(data.join("colmap.log").is_file() && data.join("sparse/0/points3D.txt").is_file());
-    let json = compare_with_truth(&data, &scene);
-    // The loader finds the region the similarity made the unit sphere (the region's points were written with it).
+    let json = compare(&data, &fox);
+    // The loader finds the region the similarity made the unit sphere (its points were written with the poses).
     let scale = json["normalization"]["scale"].as_f64().unwrap();
     let centre: Vec<f64> = serde_json::from_value(json["normalization"]["center"].clone()).unwrap();
     assert!(
@@ -126,43 +140,44 @@ fn photos_are_posed_upright_inside_the_unit_sphere_and_match_the_true_cameras() 
     );
     assert_eq!(json["roi_source"], "sparse_points");
     let c = &json["comparison"];
-    assert_eq!(c["cameras"], 16);
+    assert_eq!(c["cameras"].as_u64(), Some(registered));
     let rotation = c["median_rotation_error_deg"].as_f64().unwrap();
     let centre_error = c["median_centre_error_fraction"].as_f64().unwrap();
-    let up = c["up_error_deg"].as_f64().unwrap();
     assert!(rotation < 1.0 && centre_error < 0.02, "{c}");
-    // The scene is z-up; the cameras' agreed up must land on it.
-    assert!(up < 5.0, "{c}");
+    // instant-ngp's poses are z-up too; the cameras' agreed up must land near theirs.
+    assert!(c["up_error_deg"].as_f64().unwrap() < 10.0, "{c}");
 }
 
 #[test]
-fn a_video_of_an_orbit_goes_through_every_and_registers_its_frames() {
+fn a_video_goes_through_every_and_registers_its_frames() {
+    let Some(fox) = fox() else { return };
     if !have("colmap") || !have("ffmpeg") {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
-    let (scene, data) = (tmp.path().join("scene"), tmp.path().join("data"));
-    textured_scene(&scene, 24);
+    let (frames, data) = (tmp.path().join("frames"), tmp.path().join("data"));
+    let names = fox_photos(&fox, &frames, 0, 24);
+    let list = tmp.path().join("frames.txt");
+    let lines: Vec<String> = names
+        .iter()
+        .map(|n| format!("file '{}'\nduration 0.1", frames.join(n).display()))
+        .collect();
+    std::fs::write(&list, lines.join("\n") + "\n").unwrap();
     let video = tmp.path().join("orbit.mp4");
     let out = Command::new("ffmpeg")
         .args([
             "-hide_banner",
             "-loglevel",
             "error",
-            "-framerate",
-            "10",
+            "-f",
+            "concat",
+            "-safe",
+            "0",
             "-i",
         ])
-        .arg(scene.join("image").join("%03d.png"))
+        .arg(&list)
         .args([
-            "-frames:v",
-            "24",
-            "-c:v",
-            "libx264",
-            "-crf",
-            "10",
-            "-pix_fmt",
-            "yuv420p",
+            "-r", "10", "-c:v", "libx264", "-crf", "12", "-pix_fmt", "yuv420p",
         ])
         .arg(&video)
         .output()
@@ -177,18 +192,26 @@ fn a_video_of_an_orbit_goes_through_every_and_registers_its_frames() {
         path(&video),
         "--every",
         "2",
+        "--matcher",
+        "sequential",
+        "--max-size",
+        "480",
         "--out",
         path(&data),
     ]);
     assert!(ok, "{log}");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(data.join("prepare.json")).unwrap()).unwrap();
-    assert_eq!(summary["video_frames"], 12, "{summary}");
-    let found = summary["images_found"].as_u64().unwrap();
+    let taken = summary["video_frames"].as_u64().unwrap();
+    let dropped = summary["dropped_blurred"].as_array().unwrap().len() as u64;
+    assert!((12..=13).contains(&taken), "{summary}");
+    assert_eq!(
+        summary["images_found"].as_u64(),
+        Some(taken - dropped),
+        "{summary}"
+    );
     let registered = summary["images_registered"].as_u64().unwrap();
-    // Synthetic frames are all equally sharp: none is dropped, and at most one fails to register.
-    assert_eq!(found, 12, "{summary}");
-    assert!(registered >= 11, "{summary}");
+    assert!(registered + 1 >= taken - dropped, "{summary}");
 }
 
 #[test]

@@ -120,7 +120,7 @@ impl Colmap {
         let sparse = work.join("sparse");
         std::fs::create_dir_all(&sparse)
             .map_err(|e| SceneError::new(&sparse, format!("cannot create folder: {e}")))?;
-        self.run(
+        let mapped = self.run(
             "mapper",
             &[
                 os("--database_path"),
@@ -144,8 +144,13 @@ impl Colmap {
                 Some((k.min(n), n))
             },
             progress,
-        )?;
-        self.largest_model(&sparse)
+        );
+        // The mapper exits non-zero when it found no initial pair; that case has its own, clearer message.
+        match (mapped, self.largest_model(&sparse)) {
+            (Ok(()), found) => found,
+            (Err(failed), Ok(_)) => Err(failed),
+            (Err(_), Err(no_model)) => Err(no_model),
+        }
     }
 
     /// The model with the most registered images among `sparse/N`, its folder and the number of models.
