@@ -178,20 +178,6 @@ impl DatasetSpec {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn roi_argument_parses_four_numbers_with_a_positive_radius() {
-        let s = parse_roi("1, -2.5,3,0.5").unwrap();
-        assert_eq!((s.center, s.radius), (DVec3::new(1.0, -2.5, 3.0), 0.5));
-        assert!(parse_roi("1,2,3").is_err());
-        assert!(parse_roi("1,2,3,-1").is_err());
-        assert!(parse_roi("1,2,x,1").unwrap_err().contains("`x`"));
-    }
-}
-
 /// Refuses a load whose decoded pixels would not fit in the memory available now, naming the figure and the
 /// `--downscale` that fits, instead of letting the kernel kill the run part-way.
 fn check_memory(data: &std::path::Path, options: &LoadOptions) -> Result<()> {
@@ -228,4 +214,18 @@ fn check_memory(data: &std::path::Path, options: &LoadOptions) -> Result<()> {
         crate::machine::gigabytes(need),
         crate::machine::gigabytes(available)
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn roi_argument_parses_four_numbers_with_a_positive_radius() {
+        let s = parse_roi("1, -2.5,3,0.5").unwrap();
+        assert_eq!((s.center, s.radius), (DVec3::new(1.0, -2.5, 3.0), 0.5));
+        assert!(parse_roi("1,2,3").is_err());
+        assert!(parse_roi("1,2,3,-1").is_err());
+        assert!(parse_roi("1,2,x,1").unwrap_err().contains("`x`"));
+    }
 }

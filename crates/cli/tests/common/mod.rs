@@ -27,6 +27,10 @@ pub fn path(p: &Path) -> &str {
 
 /// Renders the tiny `glossy-sphere-blob` scene the end-to-end tests train on (`views` training views and one test
 /// view at `resolution`², 2 samples per pixel) into `out`; fails the test when `synth` fails.
+#[allow(
+    dead_code,
+    reason = "prepare's tests use real photos, not this scene; each test binary compiles this module"
+)]
 pub fn synth_scene(out: &Path, views: u32, resolution: u32) {
     let (views, resolution) = (views.to_string(), resolution.to_string());
     let (ok, log) = run(&[

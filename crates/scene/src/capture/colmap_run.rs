@@ -29,6 +29,9 @@ pub enum Matcher {
     Sequential,
 }
 
+/// Reads a step's progress (done, total) from one line of COLMAP's output, if the line reports it.
+type ProgressParser = fn(&str) -> Option<(u64, u64)>;
+
 /// One step's progress as COLMAP reports it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct StepProgress {
@@ -94,7 +97,7 @@ impl Colmap {
             &|line| bracket_count(line, "Processed file [").map(|(d, _)| (d, n)),
             progress,
         )?;
-        let (step, parse): (&'static str, fn(&str) -> Option<(u64, u64)>) = match matcher {
+        let (step, parse): (&'static str, ProgressParser) = match matcher {
             Matcher::Exhaustive => ("exhaustive_matcher", |line| {
                 // "Matching block [i/B, j/B]": blocks in row-major order.
                 let (i, b) = bracket_count(line, "Matching block [")?;

@@ -64,7 +64,7 @@ mod tests {
 
     #[test]
     fn a_checkerboard_is_sharper_than_its_blur_and_flat_images_score_zero() {
-        let (w, h) = (16, 16);
+        let (w, h): (usize, usize) = (16, 16);
         let checker: Vec<u8> = (0..w * h)
             .map(|i| {
                 if ((i % w) / 2 + (i / w) / 2) % 2 == 0 {

@@ -401,7 +401,7 @@ mod text {
         let mut out = Vec::new();
         for (n, line) in lines(path)?.into_iter().filter(|(_, l)| !l.is_empty()) {
             let f: Vec<&str> = line.split_whitespace().collect();
-            if f.len() < 8 || (f.len() - 8) % 2 != 0 {
+            if f.len() < 8 || !(f.len() - 8).is_multiple_of(2) {
                 return Err(SceneError::new(
                     path,
                     format!(
