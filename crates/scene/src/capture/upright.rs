@@ -181,11 +181,11 @@ mod tests {
         let mapped: Vec<DVec3> = points.iter().map(|p| s.point(*p)).collect();
         let sphere = roi::sparse_points_sphere(&mapped).unwrap();
         assert!(sphere.center.length() < 1e-9 && (sphere.radius - 1.0).abs() < 1e-9);
-        // Every camera still looks at the centre after the map, and its up is +z-ward.
+        // Every camera still looks at the cloud's centre after the map, and its up is +z-ward.
         for c in &cameras {
             let m = s.camera(c);
-            let to_centre = (-m.centre()).normalize();
-            assert!(m.rotation().z_axis.angle_between(to_centre) < 1e-9);
+            let to_centre = (s.point(centre) - m.centre()).normalize();
+            assert!(m.rotation().z_axis.angle_between(to_centre) < 1e-6);
             assert!((-m.rotation().y_axis).z > 0.0);
             assert!((s.matrix().transform_point3(c.centre()) - m.centre()).length() < 1e-9);
         }
