@@ -20,6 +20,7 @@ use asset::textures::{Encoding, grey_png, metallic_roughness_rgb, normal_rgb, rg
 use asset::transform::Similarity;
 use glam::DVec3;
 use neus::stage3::export::{DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, light_image, write_lobes_json};
+use pipeline::AssetLayout;
 use scene::image::write_hdr;
 use scene::mesh::TriMesh;
 use serde::Serialize;
@@ -28,46 +29,6 @@ use crate::asset_materials::MaterialSource;
 use crate::choices::ModelFormat;
 use crate::trained::Trained;
 use crate::viewer_page::{ViewerSources, data_url, viewer_html};
-
-/// The description of the asset.
-pub const ASSET_JSON: &str = "asset.json";
-/// The binary glTF model.
-const GLB: &str = "model.glb";
-/// The OBJ model and its material file.
-const OBJ: &str = "model.obj";
-const MTL: &str = "model.mtl";
-/// The PLY model (vertex normals and colours).
-const PLY: &str = "model.ply";
-/// The maps.
-const BASE_COLOUR: &str = "base_colour.png";
-const METALLIC_ROUGHNESS: &str = "metallic_roughness.png";
-const SPECULAR: &str = "specular.png";
-const NORMAL: &str = "normal.png";
-/// Grey copies of the roughness and metalness channels, for OBJ readers (MTL names one grey map per quantity).
-const ROUGHNESS: &str = "roughness.png";
-const METALLIC: &str = "metallic.png";
-/// The self-contained viewer page (model and light inlined; see `viewer_page`).
-pub const VIEWER: &str = "viewer.html";
-/// The learned light.
-const ENVIRONMENT: &str = "environment.hdr";
-const ENVIRONMENT_LOBES: &str = "environment_lobes.json";
-/// Every name an export may write: an output folder holding anything else is refused.
-pub const ASSET_FILES: [&str; 14] = [
-    ASSET_JSON,
-    GLB,
-    OBJ,
-    MTL,
-    PLY,
-    BASE_COLOUR,
-    METALLIC_ROUGHNESS,
-    SPECULAR,
-    NORMAL,
-    ROUGHNESS,
-    METALLIC,
-    ENVIRONMENT,
-    ENVIRONMENT_LOBES,
-    VIEWER,
-];
 
 /// What to export.
 pub struct AssetOptions<'a> {
@@ -173,7 +134,7 @@ pub fn check_output_folder(out: &Path) -> Result<()> {
     for entry in entries {
         let entry = entry.with_context(|| format!("cannot read {}", out.display()))?;
         let name = entry.file_name();
-        if !ASSET_FILES.iter().any(|f| name == *f) || !entry.path().is_file() {
+        if !AssetLayout::FILES.iter().any(|f| name == *f) || !entry.path().is_file() {
             bail!(
                 "{} holds other files ({}); choose an empty or new --out",
                 out.display(),
@@ -243,25 +204,25 @@ pub fn export_asset(
         maps: Vec::new(),
     };
     let base_colour = output.map(
-        BASE_COLOUR,
+        AssetLayout::BASE_COLOUR,
         "base colour (glTF baseColorTexture; map_Kd)",
         Encoding::Srgb,
         rgb_png(&maps.base_colour, size, Encoding::Srgb),
     )?;
     let metallic_roughness = output.map(
-        METALLIC_ROUGHNESS,
+        AssetLayout::METALLIC_ROUGHNESS,
         "glTF metallicRoughnessTexture: G = roughness (GGX alpha = roughness²), B = metalness, R unused (0)",
         Encoding::Linear,
         rgb_png(&metallic_roughness_rgb(&maps), size, Encoding::Linear),
     )?;
     let specular = output.map(
-        SPECULAR,
+        AssetLayout::SPECULAR,
         "specular F0 at normal incidence (KHR_materials_specular specularColorTexture)",
         Encoding::Srgb,
         rgb_png(&maps.specular_f0, size, Encoding::Srgb),
     )?;
     let normal = output.map(
-        NORMAL,
+        AssetLayout::NORMAL,
         "tangent-space normal of the SDF against the mesh's MikkTSpace frame (glTF normalTexture; norm / map_Bump): \
          RGB = (x, y, z)/2 + 1/2, x along the tangent, y up the image",
         Encoding::Linear,
@@ -294,7 +255,7 @@ pub fn export_asset(
     for format in dedup(options.formats) {
         match format {
             ModelFormat::Glb => {
-                let path = output.dir.join(GLB);
+                let path = output.dir.join(AssetLayout::GLB);
                 let textures = GlbTextures {
                     base_colour: &base_colour,
                     metallic_roughness: &metallic_roughness,
@@ -303,31 +264,35 @@ pub fn export_asset(
                 };
                 write_glb(&path, &textured, textures, &generator)?;
                 glb_bytes = Some(std::fs::metadata(&path)?.len());
-                models.push(GLB);
+                models.push(AssetLayout::GLB);
             }
             ModelFormat::Obj => {
                 let channel = |c: usize| maps.roughness_metallic.iter().map(move |v| v[c]);
                 output.map(
-                    ROUGHNESS,
+                    AssetLayout::ROUGHNESS,
                     "roughness, grey (map_Pr)",
                     Encoding::Linear,
                     grey_png(channel(0), size),
                 )?;
                 output.map(
-                    METALLIC,
+                    AssetLayout::METALLIC,
                     "metalness, grey (map_Pm)",
                     Encoding::Linear,
                     grey_png(channel(1), size),
                 )?;
                 let material = ObjMaterial {
-                    base_colour: BASE_COLOUR,
-                    roughness: ROUGHNESS,
-                    metallic: METALLIC,
-                    normal: NORMAL,
+                    base_colour: AssetLayout::BASE_COLOUR,
+                    roughness: AssetLayout::ROUGHNESS,
+                    metallic: AssetLayout::METALLIC,
+                    normal: AssetLayout::NORMAL,
                     comment: &generator,
                 };
-                textured.write_obj(&output.dir.join(OBJ), &output.dir.join(MTL), &material)?;
-                models.extend([OBJ, MTL]);
+                textured.write_obj(
+                    &output.dir.join(AssetLayout::OBJ),
+                    &output.dir.join(AssetLayout::MTL),
+                    &material,
+                )?;
+                models.extend([AssetLayout::OBJ, AssetLayout::MTL]);
             }
             ModelFormat::Ply => {
                 let as_f32 = |v: &DVec3| v.as_vec3().to_array();
@@ -342,13 +307,13 @@ pub fn export_asset(
                     mesh.positions.iter().map(|&p| to_asset(p)).collect();
                 let turned: Vec<[f32; 3]> = normals.iter().map(|&n| to_asset(n)).collect();
                 write_coloured_ply(
-                    &output.dir.join(PLY),
+                    &output.dir.join(AssetLayout::PLY),
                     &positions,
                     &turned,
                     &colours,
                     &mesh.triangles,
                 )?;
-                models.push(PLY);
+                models.push(AssetLayout::PLY);
             }
         }
     }
@@ -358,16 +323,18 @@ pub fn export_asset(
         Some(model) => {
             let lobes = model.lights();
             let image = light_image(&lobes, DEFAULT_ENV_WIDTH, DEFAULT_ENV_HEIGHT)?;
-            write_hdr(&output.dir.join(ENVIRONMENT), &image)?;
-            write_lobes_json(&output.dir.join(ENVIRONMENT_LOBES), &lobes)?;
-            output.files.extend([ENVIRONMENT, ENVIRONMENT_LOBES]);
+            write_hdr(&output.dir.join(AssetLayout::ENVIRONMENT), &image)?;
+            write_lobes_json(&output.dir.join(AssetLayout::ENVIRONMENT_LOBES), &lobes)?;
+            output
+                .files
+                .extend([AssetLayout::ENVIRONMENT, AssetLayout::ENVIRONMENT_LOBES]);
             Some(LightJson {
-                file: ENVIRONMENT,
+                file: AssetLayout::ENVIRONMENT,
                 width: DEFAULT_ENV_WIDTH,
                 height: DEFAULT_ENV_HEIGHT,
                 frame: "asset (y up)",
                 mapping: LATLONG_MAPPING,
-                lobes: ENVIRONMENT_LOBES,
+                lobes: AssetLayout::ENVIRONMENT_LOBES,
                 lobes_frame: "the normalised scene's axes (z up): an asset direction (X, Y, Z) is the lobes' (X, −Z, Y)",
             })
         }
@@ -379,15 +346,21 @@ pub fn export_asset(
             std::fs::read(&path).with_context(|| format!("cannot read {}", path.display()))
         };
         let sources = ViewerSources {
-            model: data_url("model/gltf-binary", &read(GLB)?),
+            model: data_url("model/gltf-binary", &read(AssetLayout::GLB)?),
             environment: match light {
-                Some(_) => Some(data_url("image/vnd.radiance", &read(ENVIRONMENT)?)),
+                Some(_) => Some(data_url(
+                    "image/vnd.radiance",
+                    &read(AssetLayout::ENVIRONMENT)?,
+                )),
                 None => None,
             },
             user_environment: None,
         };
         let title = format!("{} — factored-neus asset", trained.run.root().display());
-        output.write(VIEWER, viewer_html(&title, &sources).as_bytes())?;
+        output.write(
+            AssetLayout::VIEWER,
+            viewer_html(&title, &sources).as_bytes(),
+        )?;
     }
     let m = world_to_asset(&to_world);
     let description = AssetJson {
@@ -423,7 +396,7 @@ pub fn export_asset(
         seconds: started.elapsed().as_secs_f64(),
     };
     let text = serde_json::to_string_pretty(&description)?;
-    output.write(ASSET_JSON, text.as_bytes())?;
+    output.write(AssetLayout::ASSET_JSON, text.as_bytes())?;
     let files = output.files.iter().map(|f| f.to_string()).collect();
     staging.commit()?;
     Ok(AssetSummary {

@@ -8,11 +8,10 @@ use neus::occupancy::OccupancyGrid;
 use neus::render::srgb::SurfaceCurve;
 use neus::stage1::trace::TraceOptions;
 use neus::stage1::{RenderedImage, Stage1Model, render_image};
+use pipeline::RunFolder;
 use scene::colour::srgb_to_linear;
 use scene::dataset::Dataset;
 use scene::image::{ColourSpace, RgbImage, write_png};
-
-use crate::run_folder::RunFolder;
 
 /// Width of validation renders during training (views are box-downscaled to about this).
 pub const VALIDATION_WIDTH: u32 = 160;

@@ -12,11 +12,9 @@ use asset::raster::rasterise_depth;
 use asset::transform::Similarity;
 use glam::DVec3;
 use neus::stage1::Stage1Model;
+use pipeline::RunLayout;
 use scene::dataset::{Dataset, Split};
 use scene::mesh::{PlyEncoding, TriMesh};
-
-/// The stage-1 mesh's PLY file, in the run folder (or an `export --mesh-only` folder).
-pub const MESH_PLY: &str = "mesh.ply";
 
 /// SDF evaluations per batch while filling the grid.
 const FIELD_BATCH: usize = 1 << 15;
@@ -160,7 +158,7 @@ fn clean_with_training_masks(mesh: &TriMesh, dataset: &Dataset) -> Result<TriMes
 
 /// Writes `mesh.ply` (binary) and `mesh.obj` into `dir`.
 fn write_mesh(dir: &std::path::Path, mesh: &TriMesh) -> Result<()> {
-    let ply = dir.join(MESH_PLY);
+    let ply = dir.join(RunLayout::MESH_PLY);
     mesh.write_ply(&ply, PlyEncoding::BinaryLittleEndian)
         .with_context(|| format!("writing {}", ply.display()))?;
     let obj = dir.join("mesh.obj");

@@ -1,6 +1,7 @@
 //! `report.html`: one self-contained page per run folder (images are linked by relative path inside the folder).
 
 use std::fmt::Write;
+use std::path::Path;
 
 /// A figure: an image file (relative to the run folder) with a caption.
 pub struct Figure {
@@ -116,6 +117,16 @@ pub fn escape(text: &str) -> String {
         }
     }
     out
+}
+
+/// `path` relative to `root` when it lies inside it, else as an absolute file URL-able path.
+pub(crate) fn relative(root: &Path, path: &Path) -> Option<String> {
+    let absolute = std::path::absolute(path).ok()?;
+    let root = std::path::absolute(root).ok()?;
+    match absolute.strip_prefix(&root) {
+        Ok(inside) => Some(inside.display().to_string()),
+        Err(_) => Some(format!("file://{}", absolute.display())),
+    }
 }
 
 #[cfg(test)]

@@ -5,13 +5,10 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use neus::config::Config;
+use pipeline::{RunFolder, RunLayout};
 use serde::{Deserialize, Serialize};
 
 use crate::dataset_args::DatasetSpec;
-use crate::run_folder::{MARKER, RunFolder};
-
-/// The resolved configuration inside a run folder.
-pub const CONFIG: &str = "config.toml";
 
 /// Contents of `run.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -45,7 +42,7 @@ impl RunMeta {
 
     /// Reads `run.json` of `run`.
     pub fn read(run: &RunFolder) -> Result<Self> {
-        let path = run.path(MARKER);
+        let path = run.path(RunLayout::MARKER);
         let text = std::fs::read_to_string(&path)
             .with_context(|| format!("cannot read {}", path.display()))?;
         serde_json::from_str(&text)
@@ -54,7 +51,7 @@ impl RunMeta {
 
     /// Replaces `run.json` of `run` with this description (atomically).
     pub fn write(&self, run: &RunFolder) -> Result<()> {
-        run.write_json(MARKER, &self.to_json())
+        run.write_json(RunLayout::MARKER, &self.to_json())
     }
 
     /// As JSON, for [`RunFolder::create`].
@@ -65,7 +62,7 @@ impl RunMeta {
 
 /// Reads the run's resolved configuration.
 pub fn read_config(run: &RunFolder, meta: &RunMeta) -> Result<Config> {
-    let path = run.path(CONFIG);
+    let path = run.path(RunLayout::CONFIG);
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("cannot read {}", path.display()))?;
     Ok(Config::from_toml(

@@ -5,21 +5,17 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use indicatif::{ProgressBar, ProgressStyle};
 use neus::config::Config;
 use neus::stage1::rays::TrainingRays;
-use neus::stage2::{Stage2Fields, Stage2StepRecord, Stage2Trainer, build_pool};
+use neus::stage2::{Stage2Fields, Stage2Trainer, build_pool};
 use neus::surface::ModelProbe;
+use neus::trainer::StageTrainer;
+use pipeline::{RunLayout, Schedule, Stage, check_resume};
 
 use crate::dataset_args::DatasetArgs;
-use crate::run_folder::check_resume;
 use crate::run_meta::read_config;
+use crate::stage1_run::progress_bar;
 use crate::trained::Trained;
-
-/// Where stage 2 keeps its checkpoint inside the run folder.
-pub const CHECKPOINT: &str = "checkpoints/stage2.safetensors";
-/// The stage-2 training log inside the run folder.
-pub const LOG: &str = "log_stage2.jsonl";
 
 /// How to run stage 2.
 pub struct Stage2Run<'a> {
@@ -41,7 +37,7 @@ pub struct Stage2Run<'a> {
 
 /// The run's configuration and trained stage-2 fields, or `None` when it has no stage-2 checkpoint.
 pub fn load_fields(trained: &Trained) -> Result<Option<(Config, Stage2Fields)>> {
-    let path = trained.run.path(CHECKPOINT);
+    let path = trained.run.path(RunLayout::checkpoint(Stage::Two));
     if !path.is_file() {
         return Ok(None);
     }
@@ -73,7 +69,7 @@ pub fn run(options: &Stage2Run) -> Result<()> {
         bail!(
             "--config {}: stage 2 continues the run with its own {}; edit its [stage2] section instead",
             path.display(),
-            options.root.join(crate::run_meta::CONFIG).display()
+            options.root.join(RunLayout::CONFIG).display()
         );
     }
     if options.time_budget.is_some() {
@@ -82,7 +78,10 @@ pub fn run(options: &Stage2Run) -> Result<()> {
     let (steps, seconds, targets) = train(options)?;
     println!(
         "stage 2 done: {steps} steps in {seconds:.0} s after {targets:.0} s of targets; checkpoint in {}",
-        options.root.join(CHECKPOINT).display()
+        options
+            .root
+            .join(RunLayout::checkpoint(Stage::Two))
+            .display()
     );
     Ok(())
 }
@@ -94,8 +93,7 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
         config.stage2.iterations = iters;
     }
     let stage = &config.stage2;
-    let checkpoint = trained.run.path(CHECKPOINT);
-    check_resume(options.root, CHECKPOINT, 2, options.resume)?;
+    check_resume(options.root, Stage::Two, options.resume)?;
     let rays = TrainingRays::new(&trained.dataset, false)?;
     let inv_s = trained.model.inv_s().value;
     let targets_started = Instant::now();
@@ -118,61 +116,25 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
         stage.pool_rays
     );
     let mut trainer = Stage2Trainer::new(stage, pool, trained.meta.seed)?;
-    if options.resume {
-        trainer
-            .load(&checkpoint)
-            .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
-        tracing::info!("resuming stage 2 from step {}", trainer.step_count());
-    }
-    if let Some(dir) = checkpoint.parent() {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    }
-    let mut log = trained.run.log(LOG, trainer.step_count())?;
-    let start_step = trainer.step_count();
-    let bar = progress_bar("stage 2", stage.iterations, start_step, options.quiet);
-    let started = Instant::now();
-    while trainer.step_count() < stage.iterations {
-        let record = trainer.step()?;
-        let elapsed = started.elapsed().as_secs_f64();
-        bar.set_position(record.step);
-        bar.set_message(format!(
-            "loss {:.4}  vis {:.4}  ind {:.4}",
-            record.loss, record.loss_visibility, record.loss_indirect
-        ));
-        if record.step % stage.log_every == 0 || record.step == stage.iterations {
-            log.append(&log_record(&record, elapsed))?;
-        }
-        if record.step % stage.checkpoint_every == 0 {
-            trainer.save(&checkpoint)?;
-        }
-    }
-    trainer.save(&checkpoint)?;
+    let schedule = Schedule {
+        iterations: stage.iterations,
+        log_every: stage.log_every,
+        checkpoint_every: stage.checkpoint_every,
+        time_budget: None,
+    };
+    let bar = progress_bar("stage 2", stage.iterations, 0, options.quiet);
+    let outcome = pipeline::train(
+        &mut trainer,
+        &trained.run,
+        Stage::Two,
+        &schedule,
+        options.resume,
+        |_, record, progress| {
+            bar.set_position(progress.step);
+            bar.set_message(Stage2Trainer::summary(record));
+            Ok(())
+        },
+    )?;
     bar.finish_and_clear();
-    Ok((
-        trainer.step_count() - start_step,
-        started.elapsed().as_secs_f64(),
-        targets_seconds,
-    ))
-}
-
-/// A progress bar over `total` steps starting at `position` (hidden when `quiet`).
-pub(crate) fn progress_bar(what: &str, total: u64, position: u64, quiet: bool) -> ProgressBar {
-    if quiet {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(total).with_position(position);
-    bar.set_style(
-        ProgressStyle::with_template(&format!(
-            "{what} {{bar:30}} {{pos}}/{{len}} {{msg}} [{{elapsed_precise}} < {{eta_precise}}]"
-        ))
-        .expect("the template is valid"),
-    );
-    bar
-}
-
-fn log_record(record: &Stage2StepRecord, elapsed: f64) -> serde_json::Value {
-    let mut value = serde_json::to_value(record).expect("a step record serialises");
-    value["stage"] = 2.into();
-    value["elapsed_s"] = elapsed.into();
-    value
+    Ok((outcome.steps, outcome.seconds, targets_seconds))
 }

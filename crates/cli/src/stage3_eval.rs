@@ -35,8 +35,8 @@ use scene::image::{RgbImage, read_image, write_png};
 use crate::ground_truth::{GroundTruth, first_channel, pixels_of};
 use serde_json::json;
 
-use crate::commands::relight::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
 use crate::images::display_image;
+use crate::relight_lights::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
 use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
 use crate::stage3_pixels::ViewPixels;
 use crate::trained::Trained;

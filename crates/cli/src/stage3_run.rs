@@ -3,7 +3,6 @@
 //! `envmap.exr` (lat-long HDR) and `envmap_lobes.json`, and the object's mean material as `material.gltf`.
 
 use std::path::Path;
-use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use neus::config::Config;
@@ -12,24 +11,16 @@ use neus::stage3::export::{
     DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, write_gltf_material, write_light_exr, write_lobes_json,
 };
 use neus::stage3::gltf_material::object_material;
-use neus::stage3::{Stage3Model, StepRecord, TrainOptions, Trainer};
+use neus::stage3::train::TrainerUnder;
+use neus::stage3::{Stage3Model, TrainOptions, Trainer};
+use neus::trainer::StageTrainer;
+use pipeline::{RunLayout, Schedule, Stage, check_resume};
 
 use crate::dataset_args::DatasetArgs;
-use crate::run_folder::check_resume;
-use crate::stage2_run::{load_fields, open_stage1, progress_bar};
+use crate::stage1_run::progress_bar;
+use crate::stage2_run::{load_fields, open_stage1};
 use crate::stage3_pixels::training_pixels;
 use crate::trained::Trained;
-
-/// Where stage 3 keeps its checkpoint inside the run folder.
-pub const CHECKPOINT: &str = "checkpoints/stage3.safetensors";
-/// The stage-3 training log inside the run folder.
-pub const LOG: &str = "log_stage3.jsonl";
-/// The learned environment light as a lat-long HDR image.
-pub const ENVMAP: &str = "envmap.exr";
-/// The learned light lobes.
-pub const ENVMAP_LOBES: &str = "envmap_lobes.json";
-/// The object's mean material over the training pixels, a glTF 2.0 document with that one material.
-pub const MATERIAL_GLTF: &str = "material.gltf";
 
 /// How to run stage 3.
 pub struct Stage3Run<'a> {
@@ -56,7 +47,10 @@ pub fn open_with_transport(
         bail!(
             "{} has no stage-2 checkpoint ({}); run `train --stage 2 --out {}` first",
             root.display(),
-            trained.run.path(crate::stage2_run::CHECKPOINT).display(),
+            trained
+                .run
+                .path(RunLayout::checkpoint(Stage::Two))
+                .display(),
             root.display()
         );
     };
@@ -65,7 +59,7 @@ pub fn open_with_transport(
 
 /// The run's trained stage-3 model, or `None` when it has no stage-3 checkpoint.
 pub fn load_model(trained: &Trained, config: &Config) -> Result<Option<Stage3Model>> {
-    let path = trained.run.path(CHECKPOINT);
+    let path = trained.run.path(RunLayout::checkpoint(Stage::Three));
     if !path.is_file() {
         return Ok(None);
     }
@@ -79,9 +73,9 @@ pub fn run(options: &Stage3Run) -> Result<()> {
     let (steps, seconds, pixels) = train(options)?;
     println!(
         "stage 3 done: {steps} steps in {seconds:.0} s on {pixels} surface pixels; light in {} and {}, material in {}",
-        options.root.join(ENVMAP).display(),
-        options.root.join(ENVMAP_LOBES).display(),
-        options.root.join(MATERIAL_GLTF).display()
+        options.root.join(RunLayout::ENVMAP).display(),
+        options.root.join(RunLayout::ENVMAP_LOBES).display(),
+        options.root.join(RunLayout::MATERIAL_GLTF).display()
     );
     Ok(())
 }
@@ -93,8 +87,7 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
         config.stage3.iterations = iters;
     }
     let stage = &config.stage3;
-    let checkpoint = trained.run.path(CHECKPOINT);
-    check_resume(options.root, CHECKPOINT, 3, options.resume)?;
+    check_resume(options.root, Stage::Three, options.resume)?;
     let use_masks = trained.meta.dataset.use_masks(&trained.dataset);
     let pixels = training_pixels(&trained, use_masks, stage.shading_normal_scale)?;
     let pixel_count = pixels.len();
@@ -105,57 +98,36 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     };
     let mut trainer = Trainer::new(stage, pixels, train_options)
         .with_context(|| format!("cannot start stage 3 in {}", options.root.display()))?;
-    if options.resume {
-        trainer
-            .load(&checkpoint)
-            .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
-        tracing::info!("resuming stage 3 from step {}", trainer.step_count());
-    }
-    if let Some(dir) = checkpoint.parent() {
-        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    }
-    let mut log = trained.run.log(LOG, trainer.step_count())?;
-    let start_step = trainer.step_count();
-    let bar = progress_bar("stage 3", stage.iterations, start_step, options.quiet);
-    let started = Instant::now();
-    while trainer.step_count() < stage.iterations {
-        let record = trainer.step(&transport)?;
-        let elapsed = started.elapsed().as_secs_f64();
-        bar.set_position(record.step);
-        bar.set_message(format!(
-            "loss {:.4}  rgb {:.4}  vis {:.3}",
-            record.loss, record.loss_rgb, record.mean_visibility
-        ));
-        if record.step % stage.log_every == 0 || record.step == stage.iterations {
-            log.append(&log_record(&record, elapsed))?;
-        }
-        if record.step % stage.checkpoint_every == 0 {
-            trainer.save(&checkpoint)?;
-        }
-    }
-    trainer.save(&checkpoint)?;
+    let schedule = Schedule {
+        iterations: stage.iterations,
+        log_every: stage.log_every,
+        checkpoint_every: stage.checkpoint_every,
+        time_budget: None,
+    };
+    let bar = progress_bar("stage 3", stage.iterations, 0, options.quiet);
+    let outcome = pipeline::train(
+        &mut trainer.under(&transport),
+        &trained.run,
+        Stage::Three,
+        &schedule,
+        options.resume,
+        |_, record, progress| {
+            bar.set_position(progress.step);
+            bar.set_message(TrainerUnder::summary(record));
+            Ok(())
+        },
+    )?;
     bar.finish_and_clear();
     let lights = trainer.model.lights();
     write_light_exr(
-        &trained.run.path(ENVMAP),
+        &trained.run.path(RunLayout::ENVMAP),
         &lights,
         DEFAULT_ENV_WIDTH,
         DEFAULT_ENV_HEIGHT,
     )?;
-    write_lobes_json(&trained.run.path(ENVMAP_LOBES), &lights)?;
+    write_lobes_json(&trained.run.path(RunLayout::ENVMAP_LOBES), &lights)?;
     if let Some(material) = object_material(&trainer.model, trainer.pixels()) {
-        write_gltf_material(&trained.run.path(MATERIAL_GLTF), &material)?;
+        write_gltf_material(&trained.run.path(RunLayout::MATERIAL_GLTF), &material)?;
     }
-    Ok((
-        trainer.step_count() - start_step,
-        started.elapsed().as_secs_f64(),
-        pixel_count,
-    ))
-}
-
-fn log_record(record: &StepRecord, elapsed: f64) -> serde_json::Value {
-    let mut value = serde_json::to_value(record).expect("a step record serialises");
-    value["stage"] = 3.into();
-    value["elapsed_s"] = elapsed.into();
-    value
+    Ok((outcome.steps, outcome.seconds, pixel_count))
 }

@@ -4,23 +4,19 @@
 //! the relit test views beside their ground truth, and the stage-2 and stage-3 rows of the metrics table.
 
 use anyhow::Result;
+use pipeline::{RunFolder, RunLayout, Stage};
 use scene::dataset::{Dataset, Split};
 use scene::envmap::EnvMap;
 
-use crate::commands::eval::{RELIT_RENDERS, TEST_RENDERS};
+use crate::curves::{CurvePlot, LOSS_COLOUR, PSNR_COLOUR, write_curves};
 use crate::envmap_preview::{exposure_for, write_preview};
 use crate::plot::YScale;
-use crate::report::{Figure, Report};
-use crate::run_folder::RunFolder;
-use crate::summary::{CurvePlot, LOSS_COLOUR, PSNR_COLOUR, relative, write_curves};
+use crate::report::{Figure, Report, relative};
 
 /// Test views whose stage-2 images the report shows.
 const STAGE2_VIEWS: usize = 2;
 /// The ground-truth training light `synth` writes, inside the dataset folder.
 const GT_TRAIN_LIGHT: &str = "gt/env_train.exr";
-/// The report's previews of the learned and the ground-truth light, inside the run folder.
-const LIGHT_PREVIEW: &str = "plots/envmap.png";
-const GT_LIGHT_PREVIEW: &str = "plots/envmap_gt.png";
 
 /// Adds the stage-2 and stage-3 training curves (nothing for a run without those logs).
 pub fn training_curves(report: &mut Report, run: &RunFolder) -> Result<()> {
@@ -33,7 +29,7 @@ pub fn training_curves(report: &mut Report, run: &RunFolder) -> Result<()> {
         scale: YScale::Log,
         caption: "visibility loss (red) and indirect-light loss (blue) per step (log scale)",
     }];
-    if let Some(curves) = write_curves(run, crate::stage2_run::LOG, &stage2)? {
+    if let Some(curves) = write_curves(run, RunLayout::log(Stage::Two), &stage2)? {
         report.heading("Training curves: stage 2");
         report.figures(&curves, 2);
     }
@@ -51,7 +47,7 @@ pub fn training_curves(report: &mut Report, run: &RunFolder) -> Result<()> {
             caption: "mean direct-light visibility of the batch",
         },
     ];
-    if let Some(curves) = write_curves(run, crate::stage3_run::LOG, &stage3)? {
+    if let Some(curves) = write_curves(run, RunLayout::log(Stage::Three), &stage3)? {
         report.heading("Training curves: stage 3");
         report.figures(&curves, 2);
     }
@@ -201,7 +197,7 @@ fn light(
     dataset: &Dataset,
     metrics: Option<&serde_json::Value>,
 ) -> Result<()> {
-    let learned_path = run.path(crate::stage3_run::ENVMAP);
+    let learned_path = run.path(RunLayout::ENVMAP);
     if !learned_path.is_file() {
         return Ok(());
     }
@@ -213,19 +209,19 @@ fn light(
         None
     };
     let exposure = exposure_for(truth.as_ref().unwrap_or(&learned));
-    write_preview(&learned, exposure, &run.path(LIGHT_PREVIEW))?;
+    write_preview(&learned, exposure, &run.path(RunLayout::LIGHT_PREVIEW))?;
     let psnr = metrics
         .and_then(|m| m["materials"]["envmap"]["psnr_aligned"].as_f64())
         .map(|p| format!(" (PSNR {p:.1} dB after per-channel scale)"))
         .unwrap_or_default();
     let mut figures = vec![Figure {
-        src: LIGHT_PREVIEW.into(),
-        caption: format!("learned light, {}{psnr}", crate::stage3_run::ENVMAP),
+        src: RunLayout::LIGHT_PREVIEW.into(),
+        caption: format!("learned light, {}{psnr}", RunLayout::ENVMAP),
     }];
     if let Some(truth) = &truth {
-        write_preview(truth, exposure, &run.path(GT_LIGHT_PREVIEW))?;
+        write_preview(truth, exposure, &run.path(RunLayout::GT_LIGHT_PREVIEW))?;
         figures.push(Figure {
-            src: GT_LIGHT_PREVIEW.into(),
+            src: RunLayout::GT_LIGHT_PREVIEW.into(),
             caption: format!("ground-truth training light, {GT_TRAIN_LIGHT}"),
         });
     }
@@ -256,7 +252,7 @@ fn relighting(
     };
     let mut figures = Vec::new();
     for name in names {
-        let file = |suffix: &str| format!("{RELIT_RENDERS}/{name}{suffix}.png");
+        let file = |suffix: &str| format!("{}/{name}{suffix}.png", RunLayout::RELIT_RENDERS);
         if !run.path(&file("")).is_file() || !run.path(&file("_gt")).is_file() {
             continue;
         }
@@ -315,5 +311,5 @@ fn has_render(run: &RunFolder, name: &str, suffix: &str) -> bool {
 
 /// The test render `<name><suffix>.png` relative to the run folder.
 fn render_path(name: &str, suffix: &str) -> String {
-    format!("{TEST_RENDERS}/{name}{suffix}.png")
+    format!("{}/{name}{suffix}.png", RunLayout::TEST_RENDERS)
 }

@@ -5,13 +5,12 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use neus::occupancy::OccupancyGrid;
 use neus::stage1::Stage1Model;
+use pipeline::{RunFolder, RunLayout, Stage};
 use scene::dataset::Dataset;
 use scene::image::ColourSpace;
 
 use crate::dataset_args::DatasetArgs;
-use crate::run_folder::RunFolder;
 use crate::run_meta::{RunMeta, read_config};
-use crate::stage1_run::CHECKPOINT;
 
 /// A finished (or checkpointed) stage-1 run, ready to render.
 pub struct Trained {
@@ -42,7 +41,7 @@ impl Trained {
         let run = RunFolder::open(root)?;
         let meta = RunMeta::read(&run)?;
         let config = read_config(&run, &meta)?;
-        let checkpoint = run.path(CHECKPOINT);
+        let checkpoint = run.path(RunLayout::checkpoint(Stage::One));
         if !checkpoint.is_file() {
             bail!(
                 "{} has no stage-1 checkpoint ({}); train it first",

@@ -11,3 +11,4 @@ pub mod stage2;
 pub mod stage3;
 pub mod stencil;
 pub mod surface;
+pub mod trainer;

@@ -3,6 +3,7 @@
 use glam::{DMat4, DVec2, DVec3};
 use neus::config::Config;
 use neus::stage1::{TrainOptions, Trainer};
+use neus::trainer::Optimised;
 use scene::camera::{Camera, Intrinsics, look_at_pose};
 use scene::dataset::{Dataset, Frame, Split};
 use scene::formats::DatasetFormat;

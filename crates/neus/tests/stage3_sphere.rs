@@ -10,6 +10,7 @@ use neus::stage3::cone::{ConeSamples, ConeScratch};
 use neus::stage3::model::LIGHT_PARAM;
 use neus::stage3::shading::{ShadingModel, output_colour, render_point};
 use neus::stage3::{Stage3Model, SurfacePixel, TrainOptions, Trainer, Unoccluded};
+use neus::trainer::Optimised;
 use rand::SeedableRng;
 use scene::image::ColourSpace;
 

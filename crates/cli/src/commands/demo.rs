@@ -9,13 +9,13 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use neus::config::Config;
 use neus::stage1::TrainOptions;
+use pipeline::{RunFolder, RunLayout};
 use synth::SceneDesc;
 
-use crate::commands::eval::evaluate;
 use crate::dataset_args::{DatasetArgs, DatasetSpec, MaskMode};
+use crate::evaluation::evaluate;
 use crate::mesh_export::MeshArgs;
-use crate::run_folder::RunFolder;
-use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides};
+use crate::run_meta::{RunMeta, preset_with_overrides};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
 use crate::trained::Trained;
@@ -110,7 +110,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         .context("rendering the demo scene")?;
     println!("demo: scene rendered in {:.0} s", synth.seconds);
 
-    run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
+    run.write_bytes(RunLayout::CONFIG, config.to_toml().as_bytes())?;
     let dataset = spec.load()?;
     // The scene exists only now: record the ROI it is normalised with, as `train` does.
     spec.pin_roi(&dataset);
@@ -153,7 +153,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     println!("demo: evaluating against the ground truth");
     let trained = Trained::open(run.root(), &DatasetArgs::default())?;
     let metrics = evaluate(&trained, None)?;
-    run.write_json("metrics.json", &metrics)?;
+    run.write_json(RunLayout::METRICS, &metrics)?;
     summary::write_report(&run, &dataset)?;
     print_metrics(&metrics);
     if args.stages == DemoStages::One {
@@ -163,7 +163,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     }
     let seconds = started.elapsed().as_secs();
     println!("demo: done in {} min {} s", seconds / 60, seconds % 60);
-    println!("report: {}", run.path("report.html").display());
+    println!("report: {}", run.path(RunLayout::REPORT).display());
     Ok(())
 }
 

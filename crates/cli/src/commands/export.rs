@@ -4,13 +4,13 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
+use pipeline::{RunFolder, RunLayout};
 
 use crate::asset_export::{AssetOptions, check_output_folder, export_asset};
 use crate::asset_materials::MaterialSource;
 use crate::choices::ModelFormat;
 use crate::dataset_args::DatasetArgs;
-use crate::mesh_export::{MESH_PLY, MeshArgs};
-use crate::run_folder::RunFolder;
+use crate::mesh_export::MeshArgs;
 use crate::run_meta::read_config;
 use crate::trained::Trained;
 
@@ -18,8 +18,6 @@ use crate::trained::Trained;
 const MAX_TEXTURE_SIZE: u32 = 8192;
 /// The smallest map size (a few charts need some texels each).
 const MIN_TEXTURE_SIZE: u32 = 16;
-/// The asset folder inside the run when `--out` is not given.
-pub const DEFAULT_ASSET_FOLDER: &str = "asset";
 
 /// Options of `export`.
 #[derive(clap::Args)]
@@ -83,14 +81,17 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| args.run.join(DEFAULT_ASSET_FOLDER));
+        .unwrap_or_else(|| args.run.join(RunLayout::ASSET));
     check_output_folder(&out)?;
-    let mesh = args.mesh.clone().unwrap_or_else(|| args.run.join(MESH_PLY));
+    let mesh = args
+        .mesh
+        .clone()
+        .unwrap_or_else(|| args.run.join(RunLayout::MESH_PLY));
     if !mesh.is_file() {
         bail!(
             "{}: no such mesh; train stage 1 first (it writes {}) or pass --mesh",
             mesh.display(),
-            MESH_PLY
+            RunLayout::MESH_PLY
         );
     }
     let trained = Trained::open(&args.run, &args.dataset)?;
@@ -127,7 +128,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
         " (no stage 3: base colour from stage 1)"
     };
     // The report embeds the viewer of RUN/asset: refresh one that exists when that is what was written.
-    if args.out.is_none() && trained.run.path("report.html").is_file() {
+    if args.out.is_none() && trained.run.path(RunLayout::REPORT).is_file() {
         crate::summary::write_report(&trained.run, &trained.dataset)?;
     }
     println!(
@@ -153,7 +154,7 @@ fn mesh_only(args: Args) -> Result<()> {
     println!(
         "mesh with {} triangles in {}",
         mesh.triangles.len(),
-        out.join(MESH_PLY).display()
+        out.join(RunLayout::MESH_PLY).display()
     );
     Ok(())
 }

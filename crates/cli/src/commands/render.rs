@@ -10,8 +10,7 @@ use crate::choices::SplitChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::images::{render_view, write_view_set};
 use crate::orbit::{orbit_frames, write_orbit_gif};
-use crate::stage2_images::Stage2Renderer;
-use crate::stage3_images::Stage3Renderer;
+use crate::stage_renderers::StageRenderers;
 use crate::trained::Trained;
 
 /// Options of `render`.
@@ -85,40 +84,4 @@ pub fn run(args: Args) -> Result<()> {
         println!("wrote {} views to {}", indices.len(), args.out.display());
     }
     Ok(())
-}
-
-/// The renderers of a run's later stages, each present when the run has that stage: they add the stage-2 and
-/// stage-3 companions to a view's stage-1 images.
-pub struct StageRenderers {
-    /// Visibility and indirect light (stage 2).
-    pub stage2: Option<Stage2Renderer>,
-    /// Materials and light (stage 3).
-    pub stage3: Option<Stage3Renderer>,
-}
-
-impl StageRenderers {
-    /// The renderers of the stages `trained` has.
-    pub fn open(trained: &Trained) -> Result<Self> {
-        Ok(Self {
-            stage2: Stage2Renderer::open(trained)?,
-            stage3: Stage3Renderer::open(trained)?,
-        })
-    }
-
-    /// Writes the stage-2 and stage-3 images `<stem>_*.png` of frame `index` into `dir` (none for a stage-1 run).
-    pub fn write_view(
-        &self,
-        trained: &Trained,
-        index: usize,
-        dir: &std::path::Path,
-        stem: &str,
-    ) -> Result<()> {
-        if let Some(stage2) = &self.stage2 {
-            stage2.write_view(trained, index, dir, stem)?;
-        }
-        if let Some(stage3) = &self.stage3 {
-            stage3.write_view(trained, index, dir, stem)?;
-        }
-        Ok(())
-    }
 }

@@ -5,11 +5,12 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use neus::stage1::TrainOptions;
 
+use pipeline::{RunFolder, RunLayout, Stage, check_resume};
+
 use crate::choices::PresetChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::MeshArgs;
-use crate::run_folder::{MARKER, RunFolder, check_resume};
-use crate::run_meta::{CONFIG, RunMeta, preset_with_overrides, read_config};
+use crate::run_meta::{RunMeta, preset_with_overrides, read_config};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
 
@@ -73,16 +74,6 @@ fn parse_stages(text: &str) -> Result<Vec<u32>> {
     Ok(stages)
 }
 
-/// The checkpoint of a stage inside the run folder.
-fn checkpoint(stage: u32) -> Option<&'static str> {
-    match stage {
-        1 => Some(stage1_run::CHECKPOINT),
-        2 => Some(crate::stage2_run::CHECKPOINT),
-        3 => Some(crate::stage3_run::CHECKPOINT),
-        _ => None,
-    }
-}
-
 /// Runs `train`.
 pub fn run(args: Args, quiet: bool) -> Result<()> {
     let stages = match (&args.stages, args.stage) {
@@ -108,7 +99,9 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     // --resume continues the first stage of the command; a later one continues its own checkpoint when the run
     // has one and otherwise starts, as it would have after an uninterrupted run of the stage before.
     let resume = args.resume
-        && (first || checkpoint(stage).is_some_and(|relative| args.out.join(relative).exists()));
+        && (first
+            || Stage::from_number(stage)
+                .is_some_and(|s| args.out.join(RunLayout::checkpoint(s)).exists()));
     if stage == 2 {
         return crate::stage2_run::run(&crate::stage2_run::Stage2Run {
             root: &args.out,
@@ -125,7 +118,7 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
             bail!(
                 "--config {}: stage 3 continues the run with its own {}; edit its [stage3] section instead",
                 path.display(),
-                args.out.join(CONFIG).display()
+                args.out.join(RunLayout::CONFIG).display()
             );
         }
         if time_budget.is_some() {
@@ -146,7 +139,7 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     }
     let (run, meta, config, dataset) = if resume {
         let run = RunFolder::open(&args.out)?;
-        check_resume(&args.out, stage1_run::CHECKPOINT, 1, true)?;
+        check_resume(&args.out, Stage::One, true)?;
         let meta = RunMeta::read(&run)?;
         let mut config = read_config(&run, &meta)?;
         if let Some(iters) = args.iters {
@@ -166,8 +159,8 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
     } else {
         // A run stopped before its first checkpoint holds nothing to continue: a fresh start takes its folder over
         // (any other run is refused by `RunFolder::create`).
-        let restart =
-            args.out.join(MARKER).is_file() && !args.out.join(stage1_run::CHECKPOINT).exists();
+        let restart = args.out.join(RunLayout::MARKER).is_file()
+            && !args.out.join(RunLayout::checkpoint(Stage::One)).exists();
         let mut config = preset_with_overrides(args.preset.name(), args.config.as_deref())?;
         if let Some(iters) = args.iters {
             config.stage1.iterations = iters;
@@ -178,9 +171,9 @@ fn run_stage(args: &Args, stage: u32, first: bool, quiet: bool) -> Result<()> {
         let meta = RunMeta::new(args.preset.name(), args.seed, !args.no_surface_branch, spec);
         let run = RunFolder::create(&args.out, &meta.to_json(), restart)?;
         if restart {
-            run.write_json(MARKER, &meta.to_json())?;
+            run.write_json(RunLayout::MARKER, &meta.to_json())?;
         }
-        run.write_bytes(CONFIG, config.to_toml().as_bytes())?;
+        run.write_bytes(RunLayout::CONFIG, config.to_toml().as_bytes())?;
         (run, meta, config, dataset)
     };
     let use_masks = meta.dataset.use_masks(&dataset);

@@ -10,14 +10,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::{Context, Result, bail};
+use pipeline::{AssetLayout, RunLayout};
 
-use crate::asset_export::VIEWER;
-use crate::commands::export::DEFAULT_ASSET_FOLDER;
 use crate::viewer_page::{ViewerSources, viewer_html};
 
-/// The model and light files the page asks for, as they are named in the asset folder.
-const MODEL: &str = "model.glb";
-const ENVIRONMENT: &str = "environment.hdr";
 /// The URL stem of the user's light (`--envmap`); its extension tells the page which loader to use.
 const USER_LIGHT: &str = "your-light";
 
@@ -44,15 +40,15 @@ struct Served {
 
 /// The asset folder of `run`: `run/asset` when it holds a model, else `run` itself when it does.
 fn asset_folder(run: &Path) -> Result<PathBuf> {
-    let nested = run.join(DEFAULT_ASSET_FOLDER);
+    let nested = run.join(RunLayout::ASSET);
     for folder in [nested.as_path(), run] {
-        if folder.join(MODEL).is_file() {
+        if folder.join(AssetLayout::GLB).is_file() {
             return Ok(folder.to_path_buf());
         }
     }
     bail!(
         "{}: no such file; export the run first (`factored-neus export {}`)",
-        nested.join(MODEL).display(),
+        nested.join(AssetLayout::GLB).display(),
         run.display()
     )
 }
@@ -79,10 +75,10 @@ fn user_light(path: &Path) -> Result<(String, PathBuf)> {
 pub fn run(args: Args) -> Result<()> {
     let asset = asset_folder(&args.run)?;
     let user_light = args.envmap.as_deref().map(user_light).transpose()?;
-    let has_light = asset.join(ENVIRONMENT).is_file();
+    let has_light = asset.join(AssetLayout::ENVIRONMENT).is_file();
     let sources = ViewerSources {
-        model: MODEL.into(),
-        environment: has_light.then(|| ENVIRONMENT.into()),
+        model: AssetLayout::GLB.into(),
+        environment: has_light.then(|| AssetLayout::ENVIRONMENT.into()),
         user_environment: user_light.as_ref().map(|(url, path)| {
             let name = path.file_name().unwrap_or_default().to_string_lossy();
             (url.clone(), name.into_owned())
@@ -101,7 +97,7 @@ pub fn run(args: Args) -> Result<()> {
     println!(
         "viewer of {} at http://127.0.0.1:{port}/ (Ctrl-C stops; {} opens without a server)",
         asset.display(),
-        asset.join(VIEWER).display()
+        asset.join(AssetLayout::VIEWER).display()
     );
     std::io::stdout().flush()?;
     for stream in listener.incoming() {
@@ -134,11 +130,11 @@ fn answer(stream: TcpStream, served: &Served) -> Result<()> {
         ("GET", "/" | "/index.html") => Some(("text/html; charset=utf-8", served.page.clone())),
         ("GET", "/model.glb") => Some((
             "model/gltf-binary",
-            std::fs::read(served.asset.join(MODEL))?,
+            std::fs::read(served.asset.join(AssetLayout::GLB))?,
         )),
         ("GET", "/environment.hdr") if served.has_light => Some((
             "image/vnd.radiance",
-            std::fs::read(served.asset.join(ENVIRONMENT))?,
+            std::fs::read(served.asset.join(AssetLayout::ENVIRONMENT))?,
         )),
         ("GET", p) => match &served.user_light {
             Some((name, file)) if p.strip_prefix('/') == Some(name.as_str()) => {

@@ -5,9 +5,7 @@
 //! is recomputed from the SDF at the resume step, which equals the uninterrupted run's grid because checkpoints fall
 //! on grid-update steps (the configuration enforces it).
 
-use std::path::Path;
-
-use nn::{Adam, AdamConfig, LrSchedule};
+use nn::{Adam, AdamConfig, LrSchedule, Parameter};
 use rand::{RngExt, SeedableRng};
 use scene::dataset::Dataset;
 use scene::image::ColourSpace;
@@ -26,6 +24,7 @@ use crate::render::loss::{
     surface_l1_loss,
 };
 use crate::render::srgb::{SurfaceCurve, pixel_curve_backward, pixel_curve_forward};
+use crate::trainer::{Optimised, StageTrainer};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -123,30 +122,6 @@ impl Trainer {
             colour: Vec::new(),
             pixel_slope: Vec::new(),
         })
-    }
-
-    /// Steps completed.
-    pub fn step_count(&self) -> u64 {
-        self.adam.step
-    }
-
-    /// Changes the step at which the cosine schedule ends (a time budget shortens the run).
-    pub fn set_total_steps(&mut self, total: u64) {
-        self.adam.schedule.total_steps = total.max(self.adam.schedule.warmup_steps + 1);
-    }
-
-    /// Writes the model and optimiser state to `path` (safetensors).
-    pub fn save(&self, path: &Path) -> Result<()> {
-        nn::checkpoint::save(path, &self.model.params, &self.adam)
-            .map_err(|e| checkpoint_error(path, e))
-    }
-
-    /// Restores the model and optimiser state from `path`.
-    pub fn load(&mut self, path: &Path) -> Result<()> {
-        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam)
-            .map_err(|e| checkpoint_error(path, e))?;
-        self.grid_step = None;
-        Ok(())
     }
 
     /// Recomputes the occupancy grid from the current SDF.
@@ -355,10 +330,41 @@ impl Trainer {
     }
 }
 
-fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
-    NeusError::Checkpoint {
-        path: path.to_path_buf(),
-        message: e.to_string(),
+impl Optimised for Trainer {
+    fn params(&self) -> &[Parameter] {
+        &self.model.params
+    }
+
+    fn adam(&self) -> &Adam {
+        &self.adam
+    }
+
+    fn state_mut(&mut self) -> (&mut [Parameter], &mut Adam) {
+        (&mut self.model.params, &mut self.adam)
+    }
+
+    /// The occupancy grid is rebuilt from the restored SDF at the next step.
+    fn restored(&mut self) {
+        self.grid_step = None;
+    }
+}
+
+impl StageTrainer for Trainer {
+    type Record = StepRecord;
+
+    fn step(&mut self) -> Result<StepRecord> {
+        Trainer::step(self)
+    }
+
+    fn summary(record: &StepRecord) -> String {
+        format!(
+            "loss {:.4}  psnr {:.2}  inv_s {:.0}",
+            record.loss, record.psnr, record.inv_s
+        )
+    }
+
+    fn rays_per_step(&self) -> Option<usize> {
+        Some(self.model.config.batch_rays)
     }
 }
 

@@ -6,9 +6,7 @@
 //! directions. Determinism: the draws of step k come from a generator seeded by (seed, k), so a run resumed from a
 //! checkpoint at step k draws exactly what the uninterrupted run drew (the pool itself is rebuilt from the seed).
 
-use std::path::Path;
-
-use nn::{Adam, AdamConfig, LrSchedule};
+use nn::{Adam, AdamConfig, LrSchedule, Parameter};
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
 
@@ -19,6 +17,7 @@ use super::targets::TargetPool;
 use crate::config::Stage2Config;
 use crate::error::{NeusError, Result};
 use crate::sg::V3;
+use crate::trainer::{Optimised, StageTrainer};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -91,28 +90,6 @@ impl Stage2Trainer {
             seed,
             buffers: StepBuffers::default(),
         })
-    }
-
-    /// Steps completed.
-    pub fn step_count(&self) -> u64 {
-        self.adam.step
-    }
-
-    /// Changes the step at which the cosine schedule ends (a time budget shortens the run).
-    pub fn set_total_steps(&mut self, total: u64) {
-        self.adam.schedule.total_steps = total.max(self.adam.schedule.warmup_steps + 1);
-    }
-
-    /// Writes the fields and optimiser state to `path` (safetensors).
-    pub fn save(&self, path: &Path) -> Result<()> {
-        nn::checkpoint::save(path, &self.fields.params, &self.adam)
-            .map_err(|e| checkpoint_error(path, e))
-    }
-
-    /// Restores the fields and optimiser state from `path`.
-    pub fn load(&mut self, path: &Path) -> Result<()> {
-        nn::checkpoint::load(path, &mut self.fields.params, &mut self.adam)
-            .map_err(|e| checkpoint_error(path, e))
     }
 
     /// Runs one optimisation step; fails (naming the step) if a loss or gradient is not finite.
@@ -222,10 +199,32 @@ impl Stage2Trainer {
     }
 }
 
-fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
-    NeusError::Checkpoint {
-        path: path.to_path_buf(),
-        message: e.to_string(),
+impl Optimised for Stage2Trainer {
+    fn params(&self) -> &[Parameter] {
+        &self.fields.params
+    }
+
+    fn adam(&self) -> &Adam {
+        &self.adam
+    }
+
+    fn state_mut(&mut self) -> (&mut [Parameter], &mut Adam) {
+        (&mut self.fields.params, &mut self.adam)
+    }
+}
+
+impl StageTrainer for Stage2Trainer {
+    type Record = Stage2StepRecord;
+
+    fn step(&mut self) -> Result<Stage2StepRecord> {
+        Stage2Trainer::step(self)
+    }
+
+    fn summary(record: &Stage2StepRecord) -> String {
+        format!(
+            "loss {:.4}  vis {:.4}  ind {:.4}",
+            record.loss, record.loss_visibility, record.loss_indirect
+        )
     }
 }
 

@@ -6,9 +6,7 @@
 //! and the cone directions) comes from a generator seeded by (seed, k), so a run resumed from a checkpoint at step
 //! k continues exactly as the uninterrupted run (the smoothness jitter is drawn from the same stream).
 
-use std::path::Path;
-
-use nn::{Adam, AdamConfig, LrSchedule};
+use nn::{Adam, AdamConfig, LrSchedule, Parameter};
 use rand::{RngExt, SeedableRng};
 use scene::image::ColourSpace;
 use serde::Serialize;
@@ -27,6 +25,7 @@ use crate::render::srgb::SurfaceCurve;
 use crate::sg::light::{decode_lobes, decode_lobes_backward};
 use crate::sg::shade::MaterialGrad;
 use crate::sg::{Sg, V3};
+use crate::trainer::{Optimised, StageTrainer};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -151,34 +150,12 @@ impl Trainer {
         &self.pixels
     }
 
-    /// Steps completed.
-    pub fn step_count(&self) -> u64 {
-        self.adam.step
-    }
-
     /// The output curve of the training colour space.
     pub fn curve(&self) -> SurfaceCurve {
         match self.options.colour_space {
             ColourSpace::Srgb => SurfaceCurve::Srgb,
             ColourSpace::Linear => SurfaceCurve::Linear,
         }
-    }
-
-    /// Changes the step at which the cosine schedule ends (a time budget shortens the run).
-    pub fn set_total_steps(&mut self, total: u64) {
-        self.adam.schedule.total_steps = total.max(self.adam.schedule.warmup_steps + 1);
-    }
-
-    /// Writes the model and optimiser state to `path` (safetensors).
-    pub fn save(&self, path: &Path) -> Result<()> {
-        nn::checkpoint::save(path, &self.model.params, &self.adam)
-            .map_err(|e| checkpoint_error(path, e))
-    }
-
-    /// Restores the model and optimiser state from `path`.
-    pub fn load(&mut self, path: &Path) -> Result<()> {
-        nn::checkpoint::load(path, &mut self.model.params, &mut self.adam)
-            .map_err(|e| checkpoint_error(path, e))
     }
 
     /// Runs one optimisation step on a fresh batch under `transport`; fails (naming the step) if the loss or a
@@ -350,10 +327,62 @@ impl Trainer {
     }
 }
 
-fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
-    NeusError::Checkpoint {
-        path: path.to_path_buf(),
-        message: e.to_string(),
+impl Optimised for Trainer {
+    fn params(&self) -> &[Parameter] {
+        &self.model.params
+    }
+
+    fn adam(&self) -> &Adam {
+        &self.adam
+    }
+
+    fn state_mut(&mut self) -> (&mut [Parameter], &mut Adam) {
+        (&mut self.model.params, &mut self.adam)
+    }
+}
+
+/// The stage-3 trainer under one light transport: what the training loop steps.
+pub struct TrainerUnder<'a> {
+    trainer: &'a mut Trainer,
+    transport: &'a dyn LightTransport,
+}
+
+impl Trainer {
+    /// This trainer stepping under `transport` (stage 2's visibility and indirect light).
+    pub fn under<'a>(&'a mut self, transport: &'a dyn LightTransport) -> TrainerUnder<'a> {
+        TrainerUnder {
+            trainer: self,
+            transport,
+        }
+    }
+}
+
+impl Optimised for TrainerUnder<'_> {
+    fn params(&self) -> &[Parameter] {
+        self.trainer.params()
+    }
+
+    fn adam(&self) -> &Adam {
+        self.trainer.adam()
+    }
+
+    fn state_mut(&mut self) -> (&mut [Parameter], &mut Adam) {
+        self.trainer.state_mut()
+    }
+}
+
+impl StageTrainer for TrainerUnder<'_> {
+    type Record = StepRecord;
+
+    fn step(&mut self) -> Result<StepRecord> {
+        self.trainer.step(self.transport)
+    }
+
+    fn summary(record: &StepRecord) -> String {
+        format!(
+            "loss {:.4}  rgb {:.4}  vis {:.3}",
+            record.loss, record.loss_rgb, record.mean_visibility
+        )
     }
 }
 

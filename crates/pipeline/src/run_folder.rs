@@ -9,8 +9,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
-/// Name of the marker file that identifies a directory as a factored-neus run.
-pub const MARKER: &str = "run.json";
+use crate::layout::{RunLayout, Stage};
+
+/// The marker file that identifies a directory as a factored-neus run.
+const MARKER: &str = RunLayout::MARKER;
 
 /// A run folder on disk.
 pub struct RunFolder {
@@ -123,10 +125,11 @@ fn record_step(line: &str) -> Option<u64> {
     serde_json::from_str::<serde_json::Value>(line).ok()?["step"].as_u64()
 }
 
-/// Checks `--resume` against a stage's checkpoint (`checkpoint`, relative to the run folder `root`): continuing
-/// needs one, and a fresh start must not train over one.
-pub fn check_resume(root: &Path, checkpoint: &str, stage: u32, resume: bool) -> Result<()> {
-    let path = root.join(checkpoint);
+/// Checks `--resume` against the checkpoint of `stage` in the run folder `root`: continuing needs one, and a
+/// fresh start must not train over one.
+pub fn check_resume(root: &Path, stage: Stage, resume: bool) -> Result<()> {
+    let path = root.join(RunLayout::checkpoint(stage));
+    let stage = stage.number();
     match (resume, path.exists()) {
         (false, true) => bail!(
             "{} already has a stage-{stage} checkpoint ({}); pass --resume to continue it",
@@ -271,7 +274,7 @@ mod tests {
     #[test]
     fn resume_needs_a_checkpoint_and_a_fresh_start_refuses_one() {
         let dir = tempfile::tempdir().unwrap();
-        let err = check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, true)
+        let err = check_resume(dir.path(), Stage::Two, true)
             .unwrap_err()
             .to_string();
         assert_eq!(
@@ -282,11 +285,11 @@ mod tests {
                 dir.path().display()
             )
         );
-        assert!(check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, false).is_ok());
+        assert!(check_resume(dir.path(), Stage::Two, false).is_ok());
         fs::create_dir(dir.path().join("checkpoints")).unwrap();
         fs::write(dir.path().join("checkpoints/stage2.safetensors"), b"").unwrap();
-        assert!(check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, true).is_ok());
-        let err = check_resume(dir.path(), "checkpoints/stage2.safetensors", 2, false)
+        assert!(check_resume(dir.path(), Stage::Two, true).is_ok());
+        let err = check_resume(dir.path(), Stage::Two, false)
             .unwrap_err()
             .to_string();
         assert!(
