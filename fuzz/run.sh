@@ -2,7 +2,7 @@
 # Every parser fuzz target for FUZZ_SECONDS (default 15) each, from the committed seeds; a crash fails the script.
 # FUZZ_RUNS=N runs N inputs a target from a fixed seed instead: the same inputs every time, so a failure is the
 # change's, not the draw's (what a CI step needs).
-# Not yet a CI step: run it by hand (bash fuzz/run.sh) until a clean run from a fresh clone has been timed.
+# .ci/run runs it with FUZZ_RUNS=10000 (about 1 minute of runs after a 5–7 minute cold build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Nightly and cargo-fuzz (libFuzzer with sanitizers). The corpus grows in fuzz/corpus (ignored by git), the seeds in
