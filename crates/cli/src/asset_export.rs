@@ -20,14 +20,13 @@ use asset::textures::{Encoding, grey_png, metallic_roughness_rgb, normal_rgb, rg
 use asset::transform::Similarity;
 use glam::DVec3;
 use neus::stage3::export::{DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, light_image, write_lobes_json};
-use pipeline::AssetLayout;
+use pipeline::{AssetLayout, Trained};
 use scene::image::write_hdr;
 use scene::mesh::TriMesh;
 use serde::Serialize;
 
 use crate::asset_materials::MaterialSource;
 use crate::choices::ModelFormat;
-use crate::trained::Trained;
 use crate::viewer_page::{ViewerSources, data_url, viewer_html};
 
 /// What to export.

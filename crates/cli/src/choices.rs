@@ -1,6 +1,7 @@
 //! The command line's closed sets of words, as clap value enums: `--help` lists them, and a typo is refused
 //! with the valid words before any file is read.
 
+use pipeline::MaskMode;
 use scene::dataset::Split;
 
 /// A dataset split named by `--split`.
@@ -101,5 +102,26 @@ mod tests {
             .unwrap()
             .to_string();
         assert!(err.contains("[possible values: fast, paper]"), "{err}");
+    }
+}
+
+/// Whether to train with masks, as `--masks` names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum MaskChoice {
+    /// Use masks when every frame has one.
+    Auto,
+    /// Require masks.
+    On,
+    /// Ignore masks.
+    Off,
+}
+
+impl From<MaskChoice> for MaskMode {
+    fn from(choice: MaskChoice) -> Self {
+        match choice {
+            MaskChoice::Auto => MaskMode::Auto,
+            MaskChoice::On => MaskMode::On,
+            MaskChoice::Off => MaskMode::Off,
+        }
     }
 }

@@ -28,7 +28,7 @@ use eval::image_metrics::{
 };
 use eval::normals::normal_errors;
 use glam::DVec3;
-use pipeline::RunLayout;
+use pipeline::{RunLayout, Trained};
 use scene::camera::orbit_poses;
 use scene::colour::linear_to_srgb;
 use scene::dataset::{Dataset, Split};
@@ -40,7 +40,6 @@ use crate::ground_truth::{GroundTruth, pixels_of};
 use crate::images::{display_image, render_view, write_view_set};
 use crate::orbit::ORBIT_ELEVATION;
 use crate::stage_renderers::StageRenderers;
-use crate::trained::Trained;
 
 /// Surface samples per mesh for the Chamfer distance.
 const CHAMFER_SAMPLES: usize = 100_000;

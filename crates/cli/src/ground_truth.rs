@@ -9,9 +9,8 @@ use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
+use pipeline::Trained;
 use scene::image::{RgbImage, read_image};
-
-use crate::trained::Trained;
 
 /// Ground-truth mask values above this are foreground.
 const MASK_THRESHOLD: f32 = 0.5;

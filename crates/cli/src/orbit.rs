@@ -11,10 +11,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, Frame as GifFrame};
+use pipeline::Trained;
 use scene::camera::{Camera, orbit_poses};
 use scene::dataset::{Frame, Split};
-
-use crate::trained::Trained;
 
 /// Elevation of the turntable's cameras above the equator, degrees (eval's turntable uses it too).
 pub const ORBIT_ELEVATION: f64 = 25.0;

@@ -16,14 +16,13 @@ use neus::stage2::sampler::DIRECTIONS_PER_POINT;
 use neus::stage2::targets::start_offset;
 use neus::stage2::{FieldWorkspace, Stage2Fields, TargetPool};
 use neus::surface::{ModelProbe, SurfaceHit, surface_points};
+use pipeline::Trained;
 use rand::{RngExt, SeedableRng};
 use rayon::prelude::*;
 use scene::dataset::Split;
 use scene::mesh::TriMesh;
 use serde_json::json;
 use synth::bvh::{Bvh, Ray};
-
-use crate::trained::Trained;
 
 /// (point, direction) pairs evaluated.
 const PAIRS: usize = 100_000;

@@ -13,12 +13,12 @@ use neus::stage2::decode::{INDIRECT_RAW, decode_lobes};
 use neus::stage2::sampler::sample_directions;
 use neus::stage2::{FieldWorkspace, Stage2Fields};
 use neus::surface::surface_points;
+use pipeline::Trained;
 use rand::SeedableRng;
 use scene::colour::linear_to_srgb;
 use scene::image::{ColourSpace, write_png};
 
 use crate::images::display_image;
-use crate::trained::Trained;
 
 /// Hemisphere directions averaged per pixel for the ambient occlusion.
 const AO_DIRECTIONS: usize = 32;

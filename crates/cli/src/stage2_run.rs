@@ -10,12 +10,10 @@ use neus::stage1::rays::TrainingRays;
 use neus::stage2::{Stage2Fields, Stage2Trainer, build_pool};
 use neus::surface::ModelProbe;
 use neus::trainer::StageTrainer;
-use pipeline::{RunLayout, Schedule, Stage, check_resume};
+use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, read_config};
 
 use crate::dataset_args::DatasetArgs;
-use crate::run_meta::read_config;
 use crate::stage1_run::progress_bar;
-use crate::trained::Trained;
 
 /// How to run stage 2.
 pub struct Stage2Run<'a> {
@@ -50,7 +48,7 @@ pub fn load_fields(trained: &Trained) -> Result<Option<(Config, Stage2Fields)>> 
 /// Opens the stage-1 run, refusing one made by another version of the program (its stage-1 model would not be
 /// the one this version's stage 2 expects), and returns it with its configuration.
 pub fn open_stage1(root: &Path, dataset: &DatasetArgs) -> Result<(Trained, Config)> {
-    let trained = Trained::open(root, dataset)?;
+    let trained = dataset.open_run(root)?;
     let version = env!("CARGO_PKG_VERSION");
     if trained.meta.version != version {
         bail!(

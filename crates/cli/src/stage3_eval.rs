@@ -27,6 +27,7 @@ use eval::image_metrics::{
     ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, psnr,
 };
 use neus::stage3::export::light_image;
+use pipeline::{Trained, stage3_pixels::ViewPixels};
 use scene::colour::linear_to_srgb;
 use scene::dataset::Split;
 use scene::envmap::EnvMap;
@@ -38,8 +39,6 @@ use serde_json::json;
 use crate::images::display_image;
 use crate::relight_lights::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
 use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
-use crate::stage3_pixels::ViewPixels;
-use crate::trained::Trained;
 
 /// Predicted and true values of one figure over the test views that have its ground truth.
 struct Paired<T> {

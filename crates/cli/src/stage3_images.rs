@@ -15,12 +15,11 @@ use neus::sg::Sg;
 use neus::stage2::Stage2Transport;
 use neus::stage3::relight::relight;
 use neus::stage3::{RenderedPixels, Stage3Model};
+use pipeline::{Trained, stage3_pixels::ViewPixels};
 use scene::image::{ColourSpace, RgbImage, write_png};
 use scene::rays::PixelRays;
 
 use crate::images::display_image;
-use crate::stage3_pixels::ViewPixels;
-use crate::trained::Trained;
 
 /// Seed of the cone directions of the visibility (the same for every view, so images are reproducible).
 pub const RENDER_SEED: u64 = 0x5EED_C0DE;

@@ -14,13 +14,11 @@ use neus::stage3::gltf_material::object_material;
 use neus::stage3::train::TrainerUnder;
 use neus::stage3::{Stage3Model, TrainOptions, Trainer};
 use neus::trainer::StageTrainer;
-use pipeline::{RunLayout, Schedule, Stage, check_resume};
+use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, stage3_pixels::training_pixels};
 
 use crate::dataset_args::DatasetArgs;
 use crate::stage1_run::progress_bar;
 use crate::stage2_run::{load_fields, open_stage1};
-use crate::stage3_pixels::training_pixels;
-use crate::trained::Trained;
 
 /// How to run stage 3.
 pub struct Stage3Run<'a> {

@@ -2,10 +2,10 @@
 //! (`render`, `eval`).
 
 use anyhow::Result;
+use pipeline::Trained;
 
 use crate::stage2_images::Stage2Renderer;
 use crate::stage3_images::Stage3Renderer;
-use crate::trained::Trained;
 
 /// The renderers of a run's later stages, each present when the run has that stage: they add the stage-2 and
 /// stage-3 companions to a view's stage-1 images.

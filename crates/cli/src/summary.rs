@@ -2,13 +2,12 @@
 //! validation renders, test renders beside ground truth, the turntable and the metrics.
 
 use anyhow::Result;
-use pipeline::{AssetLayout, RunFolder, RunLayout, Stage};
+use pipeline::{AssetLayout, RunFolder, RunLayout, RunMeta, Stage};
 use scene::dataset::{Dataset, Split};
 
 use crate::curves::{CurvePlot, LOSS_COLOUR, PSNR_COLOUR, write_curves};
 use crate::plot::YScale;
 use crate::report::{Figure, Report, relative};
-use crate::run_meta::RunMeta;
 
 /// Writes `report.html` into the run folder.
 pub fn write_report(run: &RunFolder, dataset: &Dataset) -> Result<()> {

@@ -318,7 +318,7 @@ fn run_nn(args: &NnArgs) -> Result<()> {
     let report = Report {
         cpu: format!(
             "{} [{}]",
-            crate::machine::cpu_name(),
+            pipeline::machine::cpu_name(),
             nn::isa::current().name()
         ),
         threads: rayon::current_num_threads(),

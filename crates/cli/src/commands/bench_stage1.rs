@@ -11,10 +11,10 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use neus::config::Config;
 use neus::stage1::{TrainOptions, Trainer};
+use pipeline::{DatasetSpec, MaskMode};
 use serde::Serialize;
 
 use crate::choices::PresetChoice;
-use crate::dataset_args::{DatasetSpec, MaskMode};
 
 /// Options of `bench stage1`.
 #[derive(clap::Args)]
@@ -108,7 +108,7 @@ fn run_in_pool(args: &Args) -> Result<()> {
         + stage.sampler.upsample_steps as usize * stage.sampler.samples_per_step;
     let evaluated_per_ray = evaluated / steps;
     let rates = Stage1Rates {
-        cpu: crate::machine::cpu_name(),
+        cpu: pipeline::machine::cpu_name(),
         threads: rayon::current_num_threads(),
         preset: args.preset.name().into(),
         batch_rays: stage.batch_rays,

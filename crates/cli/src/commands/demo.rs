@@ -9,16 +9,14 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use neus::config::Config;
 use neus::stage1::TrainOptions;
-use pipeline::{RunFolder, RunLayout};
+use pipeline::{DatasetSpec, MaskMode, RunFolder, RunLayout, RunMeta, preset_with_overrides};
 use synth::SceneDesc;
 
-use crate::dataset_args::{DatasetArgs, DatasetSpec, MaskMode};
+use crate::dataset_args::DatasetArgs;
 use crate::evaluation::evaluate;
 use crate::mesh_export::MeshArgs;
-use crate::run_meta::{RunMeta, preset_with_overrides};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
-use crate::trained::Trained;
 
 /// Options of `demo`.
 #[derive(clap::Args)]
@@ -151,7 +149,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
     }
 
     println!("demo: evaluating against the ground truth");
-    let trained = Trained::open(run.root(), &DatasetArgs::default())?;
+    let trained = DatasetArgs::default().open_run(run.root())?;
     let metrics = evaluate(&trained, None)?;
     run.write_json(RunLayout::METRICS, &metrics)?;
     summary::write_report(&run, &dataset)?;

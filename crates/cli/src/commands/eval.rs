@@ -9,7 +9,6 @@ use pipeline::RunLayout;
 use crate::dataset_args::DatasetArgs;
 use crate::evaluation::evaluate;
 use crate::summary;
-use crate::trained::Trained;
 
 /// Options of `eval`.
 #[derive(clap::Args)]
@@ -25,7 +24,7 @@ pub struct Args {
 
 /// Runs `eval`.
 pub fn run(args: Args) -> Result<()> {
-    let trained = Trained::open(&args.run, &args.dataset)?;
+    let trained = args.dataset.open_run(&args.run)?;
     let metrics = evaluate(&trained, args.gt_mesh)?;
     trained.run.write_json(RunLayout::METRICS, &metrics)?;
     summary::write_report(&trained.run, &trained.dataset)?;

@@ -4,15 +4,13 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
-use pipeline::{RunFolder, RunLayout};
+use pipeline::{RunFolder, RunLayout, read_config};
 
 use crate::asset_export::{AssetOptions, check_output_folder, export_asset};
 use crate::asset_materials::MaterialSource;
 use crate::choices::ModelFormat;
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::MeshArgs;
-use crate::run_meta::read_config;
-use crate::trained::Trained;
 
 /// The largest map size (textures beyond it are rarely loadable by viewers, and the maps would take gigabytes).
 const MAX_TEXTURE_SIZE: u32 = 8192;
@@ -94,7 +92,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
             RunLayout::MESH_PLY
         );
     }
-    let trained = Trained::open(&args.run, &args.dataset)?;
+    let trained = args.dataset.open_run(&args.run)?;
     let config = read_config(&trained.run, &trained.meta)?;
     let materials = MaterialSource {
         stage1: &trained.model,
@@ -144,7 +142,7 @@ pub fn run(args: Args, quiet: bool) -> Result<()> {
 
 /// `export --mesh-only`: the stage-1 mesh at the mesh options' resolution, in world units.
 fn mesh_only(args: Args) -> Result<()> {
-    let trained = Trained::open(&args.run, &args.dataset)?;
+    let trained = args.dataset.open_run(&args.run)?;
     let out = args.out.unwrap_or_else(|| args.run.clone());
     std::fs::create_dir_all(&out)
         .map_err(|e| anyhow::anyhow!("cannot create {}: {e}", out.display()))?;

@@ -257,15 +257,15 @@ fn summary(d: &Dataset) -> String {
         .iter()
         .map(|&k| {
             let bytes = scene::dataset::pixel_bytes(&sizes, k, masks > 0);
-            format!("{k}: {}", crate::machine::gigabytes(bytes))
+            format!("{k}: {}", pipeline::machine::gigabytes(bytes))
         })
         .collect();
     let _ = writeln!(
         s,
         "memory      images held by training at --downscale {} (available now: {})",
         memory.join(", "),
-        crate::machine::available_memory_bytes()
-            .map_or("unknown".into(), crate::machine::gigabytes)
+        pipeline::machine::available_memory_bytes()
+            .map_or("unknown".into(), pipeline::machine::gigabytes)
     );
     let _ = writeln!(s, "warnings    {}", d.warnings.len());
     for w in &d.warnings {

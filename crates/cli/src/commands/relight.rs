@@ -11,7 +11,6 @@ use crate::dataset_args::DatasetArgs;
 use crate::orbit::{orbit_frames, write_orbit_gif};
 use crate::relight_lights::{RELIGHT_TRANSFORMS, dataset_relight_map, load_lights};
 use crate::stage3_images::{RelitScale, Stage3Renderer, relit_image};
-use crate::trained::Trained;
 
 /// Options of `relight`.
 #[derive(clap::Args)]
@@ -42,7 +41,7 @@ pub struct Args {
 /// Runs `relight`.
 pub fn run(args: Args) -> Result<()> {
     let split = scene::dataset::Split::from(args.split);
-    let mut trained = Trained::open(&args.run, &args.dataset)?;
+    let mut trained = args.dataset.open_run(&args.run)?;
     let orbit = match args.orbit {
         Some(views) => Some(orbit_frames(&mut trained, split, views)?),
         None => None,

@@ -11,7 +11,6 @@ use crate::dataset_args::DatasetArgs;
 use crate::images::{render_view, write_view_set};
 use crate::orbit::{orbit_frames, write_orbit_gif};
 use crate::stage_renderers::StageRenderers;
-use crate::trained::Trained;
 
 /// Options of `render`.
 #[derive(clap::Args)]
@@ -38,7 +37,7 @@ pub struct Args {
 /// Runs `render`.
 pub fn run(args: Args) -> Result<()> {
     let split = Split::from(args.split);
-    let mut trained = Trained::open(&args.run, &args.dataset)?;
+    let mut trained = args.dataset.open_run(&args.run)?;
     let indices = match args.orbit {
         Some(views) => orbit_frames(&mut trained, split, views)?,
         None => trained.dataset.indices(split),

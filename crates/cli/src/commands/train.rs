@@ -5,12 +5,13 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use neus::stage1::TrainOptions;
 
-use pipeline::{RunFolder, RunLayout, Stage, check_resume};
+use pipeline::{
+    RunFolder, RunLayout, RunMeta, Stage, check_resume, preset_with_overrides, read_config,
+};
 
 use crate::choices::PresetChoice;
 use crate::dataset_args::DatasetArgs;
 use crate::mesh_export::MeshArgs;
-use crate::run_meta::{RunMeta, preset_with_overrides, read_config};
 use crate::stage1_run::{self, Stage1Run};
 use crate::summary;
 

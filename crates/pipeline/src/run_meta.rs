@@ -5,10 +5,11 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use neus::config::Config;
-use pipeline::{RunFolder, RunLayout};
 use serde::{Deserialize, Serialize};
 
-use crate::dataset_args::DatasetSpec;
+use crate::dataset_spec::DatasetSpec;
+use crate::layout::RunLayout;
+use crate::run_folder::RunFolder;
 
 /// Contents of `run.json`.
 #[derive(Clone, Debug, Serialize, Deserialize)]

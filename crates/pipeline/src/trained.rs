@@ -5,11 +5,12 @@ use std::path::Path;
 use anyhow::{Context, Result, bail};
 use neus::occupancy::OccupancyGrid;
 use neus::stage1::Stage1Model;
-use pipeline::{RunFolder, RunLayout, Stage};
 use scene::dataset::Dataset;
 use scene::image::ColourSpace;
 
-use crate::dataset_args::DatasetArgs;
+use crate::dataset_spec::DatasetSpec;
+use crate::layout::{RunLayout, Stage};
+use crate::run_folder::RunFolder;
 use crate::run_meta::{RunMeta, read_config};
 
 /// A finished (or checkpointed) stage-1 run, ready to render.
@@ -36,8 +37,12 @@ impl Trained {
             .volume_space(self.dataset.colour_space)
     }
 
-    /// Opens `root`, loading the dataset with `overrides` applied over the recorded options.
-    pub fn open(root: &Path, overrides: &DatasetArgs) -> Result<Self> {
+    /// Opens `root`, loading the dataset that `resolve` makes of the recorded options (the command line's
+    /// overrides over them).
+    pub fn open(
+        root: &Path,
+        resolve: impl FnOnce(&DatasetSpec) -> Result<DatasetSpec>,
+    ) -> Result<Self> {
         let run = RunFolder::open(root)?;
         let meta = RunMeta::read(&run)?;
         let config = read_config(&run, &meta)?;
@@ -51,7 +56,7 @@ impl Trained {
         }
         let (model, _) = Stage1Model::load(&config.stage1, &checkpoint)
             .with_context(|| format!("cannot load the stage-1 model of {}", root.display()))?;
-        let spec = overrides.resolve(Some(&meta.dataset))?;
+        let spec = resolve(&meta.dataset)?;
         let dataset = spec.load()?;
         let grid = model.occupancy_grid();
         Ok(Self {
