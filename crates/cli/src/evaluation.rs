@@ -28,6 +28,7 @@ use eval::image_metrics::{
 };
 use eval::normals::normal_errors;
 use glam::DVec3;
+use neus::stage2::Stage2Transport;
 use pipeline::{RunLayout, Trained};
 use scene::camera::orbit_poses;
 use scene::colour::linear_to_srgb;
@@ -159,8 +160,12 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
                 "offset_fraction_of_gt_radius": offset.in_units_of(radius),
             });
             if let Some((config, fields)) = crate::stage2_run::load_fields(trained)? {
-                metrics["visibility"] =
-                    crate::stage2_eval::visibility_metrics(trained, &config, &fields, &gt)?;
+                metrics["visibility"] = crate::stage2_eval::visibility_metrics(
+                    trained,
+                    &config,
+                    &Stage2Transport::new(fields),
+                    &gt,
+                )?;
             }
         }
     }

@@ -10,11 +10,12 @@
 use anyhow::{Result, bail};
 use glam::{DVec2, Vec3};
 use neus::config::Config;
+use neus::sg::Sg;
 use neus::sg::V3;
-use neus::stage2::decode::{INDIRECT_RAW, indirect_radiance};
 use neus::stage2::sampler::DIRECTIONS_PER_POINT;
 use neus::stage2::targets::start_offset;
-use neus::stage2::{FieldWorkspace, Stage2Fields, TargetPool};
+use neus::stage2::{Stage2Transport, TargetPool};
+use neus::stage3::LightTransport;
 use neus::surface::{ModelProbe, SurfaceHit, surface_points};
 use pipeline::Trained;
 use rand::{RngExt, SeedableRng};
@@ -37,7 +38,7 @@ const EVAL_SEED: u64 = 0xE7A1_0002;
 pub fn visibility_metrics(
     trained: &Trained,
     config: &Config,
-    fields: &Stage2Fields,
+    transport: &Stage2Transport,
     gt_mesh: &TriMesh,
 ) -> Result<serde_json::Value> {
     let dataset = &trained.dataset;
@@ -107,34 +108,23 @@ pub fn visibility_metrics(
             }
         })
         .collect();
-    let repeated: Vec<f32> = pool
+    let repeated: Vec<[f32; 3]> = pool
         .points
         .iter()
-        .flat_map(|p| std::iter::repeat_n(*p, DIRECTIONS_PER_POINT))
-        .flatten()
+        .flat_map(|&p| std::iter::repeat_n(p, DIRECTIONS_PER_POINT))
         .collect();
     let mut learned = vec![0.0; pool.dirs.len()];
-    fields.visibility.forward(
-        &fields.params,
-        &repeated,
-        pool.dirs.as_flattened(),
-        &mut learned,
-        &mut FieldWorkspace::default(),
-    );
-    let mut raw = vec![0.0; pool.len() * INDIRECT_RAW];
-    fields.indirect.forward(
-        &fields.params,
-        pool.points.as_flattened(),
-        &mut raw,
-        &mut FieldWorkspace::default(),
-    );
+    transport.visibility(&repeated, &pool.dirs, &mut learned);
+    let per_point = transport.indirect_lobes_per_point();
+    let mut lobes = vec![Sg::ZERO; pool.len() * per_point];
+    transport.indirect_lobes(&pool.points, &mut lobes);
     let (mut indirect_error, mut indirect_magnitude) = (0.0f64, 0.0f64);
     for (k, (omega, target)) in pool.dirs.iter().zip(&pool.indirect).enumerate() {
         let p = k / DIRECTIONS_PER_POINT;
-        let pred = indirect_radiance(
-            &raw[p * INDIRECT_RAW..(p + 1) * INDIRECT_RAW],
-            V3::from_array(*omega),
-        );
+        let omega = V3::from_array(*omega);
+        let pred = lobes[p * per_point..(p + 1) * per_point]
+            .iter()
+            .fold(V3::ZERO, |acc, lobe| acc + lobe.eval(omega));
         for (c, t) in pred.to_array().iter().zip(target) {
             indirect_error += (c - t).abs() as f64;
             indirect_magnitude += t.abs() as f64;

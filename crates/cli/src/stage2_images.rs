@@ -7,11 +7,12 @@ use std::path::Path;
 use anyhow::Result;
 use glam::DVec2;
 use neus::config::IndirectSpace;
+use neus::sg::Sg;
 use neus::sg::V3;
 use neus::sg::hemisphere::{HorizonCosine, cosine_lobe_integral};
-use neus::stage2::decode::{INDIRECT_RAW, decode_lobes};
+use neus::stage2::Stage2Transport;
 use neus::stage2::sampler::sample_directions;
-use neus::stage2::{FieldWorkspace, Stage2Fields};
+use neus::stage3::LightTransport;
 use neus::surface::surface_points;
 use pipeline::Trained;
 use rand::SeedableRng;
@@ -27,7 +28,8 @@ const AO_SEED: u64 = 0x5EED_A0A0;
 
 /// A run's trained stage-2 fields, ready to render.
 pub struct Stage2Renderer {
-    fields: Stage2Fields,
+    /// The fields, queried through stage 3's seam (visibility and the indirect lobes).
+    transport: Stage2Transport,
     /// Whether the indirect values are linear (and need the sRGB curve for display).
     indirect_linear: bool,
 }
@@ -41,7 +43,7 @@ impl Stage2Renderer {
         let indirect_linear = config.stage2.indirect_space == IndirectSpace::Linear
             || trained.volume_space() == ColourSpace::Linear;
         Ok(Some(Self {
-            fields,
+            transport: Stage2Transport::new(fields),
             indirect_linear,
         }))
     }
@@ -64,9 +66,9 @@ impl Stage2Renderer {
         }
         let hits = surface_points(&trained.model, trained.grid.as_ref(), &origins, &dirs);
         let pixels: Vec<usize> = (0..hits.len()).filter(|&i| hits[i].is_some()).collect();
-        let points: Vec<f32> = pixels
+        let points: Vec<[f32; 3]> = pixels
             .iter()
-            .flat_map(|&i| hits[i].map_or([0.0; 3], |h| h.point))
+            .map(|&i| hits[i].map_or([0.0; 3], |h| h.point))
             .collect();
         let normals: Vec<[f32; 3]> = pixels
             .iter()
@@ -94,42 +96,32 @@ impl Stage2Renderer {
     }
 
     /// Mean V over [`AO_DIRECTIONS`] sampled directions, and E/π clipped to [0, 1], at each point.
-    fn shade(&self, points: &[f32], normals: &[[f32; 3]]) -> (Vec<f32>, Vec<[f32; 3]>) {
-        let fields = &self.fields;
+    fn shade(&self, points: &[[f32; 3]], normals: &[[f32; 3]]) -> (Vec<f32>, Vec<[f32; 3]>) {
         let n = normals.len();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(AO_SEED);
         let mut omega = Vec::with_capacity(n * AO_DIRECTIONS);
         for normal in normals {
             sample_directions(*normal, AO_DIRECTIONS, &mut rng, &mut omega);
         }
-        let repeated: Vec<f32> = points
-            .chunks_exact(3)
-            .flat_map(|p| std::iter::repeat_n([p[0], p[1], p[2]], AO_DIRECTIONS))
-            .flatten()
+        let repeated: Vec<[f32; 3]> = points
+            .iter()
+            .flat_map(|&p| std::iter::repeat_n(p, AO_DIRECTIONS))
             .collect();
-        let mut ws = FieldWorkspace::default();
         let mut v = vec![0.0; n * AO_DIRECTIONS];
-        fields.visibility.forward(
-            &fields.params,
-            &repeated,
-            omega.as_flattened(),
-            &mut v,
-            &mut ws,
-        );
+        self.transport.visibility(&repeated, &omega, &mut v);
         let occlusion = v
             .chunks_exact(AO_DIRECTIONS)
             .map(|c| c.iter().sum::<f32>() / AO_DIRECTIONS as f32)
             .collect();
-        let mut raw = vec![0.0; n * INDIRECT_RAW];
-        fields
-            .indirect
-            .forward(&fields.params, points, &mut raw, &mut ws);
-        let irradiance = raw
-            .chunks_exact(INDIRECT_RAW)
+        let per_point = self.transport.indirect_lobes_per_point();
+        let mut lobes = vec![Sg::ZERO; n * per_point];
+        self.transport.indirect_lobes(points, &mut lobes);
+        let irradiance = lobes
+            .chunks_exact(per_point)
             .zip(normals)
-            .map(|(r, normal)| {
+            .map(|(lobes, normal)| {
                 let normal = V3::from_array(*normal);
-                let e = decode_lobes(r).iter().fold(V3::ZERO, |acc, lobe| {
+                let e = lobes.iter().fold(V3::ZERO, |acc, lobe| {
                     acc + cosine_lobe_integral(normal, lobe, HorizonCosine::Clamped)
                 });
                 e.to_array()
