@@ -92,14 +92,126 @@ pub struct Stage1Config {
     pub background: BackgroundConfig,
 }
 
-/// Which encoding feeds the SDF MLP.
+/// Which encoding of the position feeds a field's MLP (the SDF, the stage-2 fields, the material network).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum SdfEncodingKind {
-    /// Multiresolution hash grid with progressive levels (the `fast` preset).
+pub enum EncodingKind {
+    /// [x, multiresolution hash-grid features of x] (the `fast` preset; the SDF's levels switch on progressively).
     Hash,
     /// NeRF positional encoding γ_L(x) (the paper).
     Frequency,
+}
+
+/// A multiresolution hash grid over the unit sphere's bounding cube, the `hash` table of every field that has one
+/// (METHOD.md §1.1): `levels` levels of `features` features, growing geometrically from `base_resolution` to
+/// `finest_resolution` cells per edge, each level's table at most 2^`log2_table` rows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HashGridSpec {
+    /// Number of levels (0 only where a field may go without a grid).
+    pub levels: usize,
+    /// Features per level.
+    pub features: usize,
+    /// log2 of the largest table size per level.
+    pub log2_table: u32,
+    /// Resolution of the coarsest level.
+    pub base_resolution: u32,
+    /// Resolution of the finest level (sets the growth factor).
+    pub finest_resolution: u32,
+}
+
+impl HashGridSpec {
+    /// Half-width of the cube the grid covers: every field lives in the unit sphere of the normalised scene (the
+    /// background field in its inverted coordinates, also inside it).
+    pub const BOUND: f32 = 1.0;
+
+    /// The grid's configuration for `nn::HashGrid`.
+    pub fn grid_config(&self) -> nn::HashGridConfig {
+        nn::HashGridConfig::from_resolutions(
+            self.levels,
+            self.features,
+            self.log2_table,
+            self.base_resolution,
+            self.finest_resolution,
+            Self::BOUND,
+        )
+    }
+
+    /// The grid itself.
+    pub fn build(&self) -> nn::Result<nn::HashGrid> {
+        nn::HashGrid::new(self.grid_config())
+    }
+
+    /// Checks the spec found at `key` (such as `stage1.sdf.hash`); `levels = 0` passes only when `optional`.
+    fn validate(&self, key: &str, optional: bool) -> std::result::Result<(), String> {
+        if self.levels == 0 {
+            return if optional {
+                Ok(())
+            } else {
+                Err(format!("{key}.levels must be positive"))
+            };
+        }
+        if self.features == 0 {
+            return Err(format!("{key}.features must be positive"));
+        }
+        if !(1..=28).contains(&self.log2_table) {
+            return Err(format!(
+                "{key}.log2_table must be in 1..=28, got {}",
+                self.log2_table
+            ));
+        }
+        if self.base_resolution == 0 {
+            return Err(format!("{key}.base_resolution must be positive"));
+        }
+        if self.finest_resolution < self.base_resolution {
+            return Err(format!(
+                "{key}.finest_resolution {} is below base_resolution {}",
+                self.finest_resolution, self.base_resolution
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The sections whose hash grid run folders made before [`HashGridSpec`] spell as five flat `hash_*` keys.
+const FLAT_HASH_SECTIONS: [(&str, &str); 6] = [
+    ("stage1", "sdf"),
+    ("stage1", "colour"),
+    ("stage1", "background"),
+    ("stage2", "visibility"),
+    ("stage2", "indirect"),
+    ("stage3", "material"),
+];
+
+/// Moves the flat keys `hash_levels`, `hash_features`, `hash_log2_table`, `hash_base_resolution` and
+/// `hash_finest_resolution` of the sections that have a grid into their `hash` table, so that the config files
+/// of earlier run folders and users still read.
+fn upgrade_flat_hash_keys(document: &mut toml::Table) {
+    for (stage, section) in FLAT_HASH_SECTIONS {
+        let Some(toml::Value::Table(table)) = document
+            .get_mut(stage)
+            .and_then(|v| v.as_table_mut())
+            .and_then(|t| t.get_mut(section))
+        else {
+            continue;
+        };
+        for key in [
+            "levels",
+            "features",
+            "log2_table",
+            "base_resolution",
+            "finest_resolution",
+        ] {
+            if let Some(value) = table.remove(&format!("hash_{key}")) {
+                let hash = table
+                    .entry("hash")
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                if let Some(hash) = hash.as_table_mut() {
+                    hash.insert(key.to_owned(), value);
+                }
+            }
+        }
+    }
 }
 
 /// The SDF network (METHOD.md §1.1).
@@ -107,19 +219,11 @@ pub enum SdfEncodingKind {
 #[serde(deny_unknown_fields)]
 pub struct SdfConfig {
     /// Encoding of the position.
-    pub encoding: SdfEncodingKind,
+    pub encoding: EncodingKind,
     /// Frequencies L of γ_L(x) (frequency encoding).
     pub frequency_levels: usize,
-    /// Hash-grid levels.
-    pub hash_levels: usize,
-    /// Features per hash-grid level.
-    pub hash_features: usize,
-    /// log2 of the hash table size per level.
-    pub hash_log2_table: u32,
-    /// Resolution of the coarsest level.
-    pub hash_base_resolution: u32,
-    /// Resolution of the finest level (sets the growth factor).
-    pub hash_finest_resolution: u32,
+    /// The hash grid of x (hash encoding).
+    pub hash: HashGridSpec,
     /// Levels active at step 0.
     pub hash_start_levels: usize,
     /// Steps between activating one more level (0: all active from the start).
@@ -159,17 +263,9 @@ pub struct ColourConfig {
     /// ray is partly opaque: at a silhouette half covered, compositing sRGB values needs ~0.73 opacity for the
     /// recorded colour, so the fitted surface grows outward.
     pub linear_volume: bool,
-    /// Levels of the colour heads' own hash grid of x, whose features join z in every head's input (0: none, the
-    /// paper and NeuS: the colour sees the position only through x and the SDF's features).
-    pub hash_levels: usize,
-    /// Features per level of that grid.
-    pub hash_features: usize,
-    /// log2 of its largest table size per level.
-    pub hash_log2_table: u32,
-    /// Its coarsest resolution.
-    pub hash_base_resolution: u32,
-    /// Its finest resolution.
-    pub hash_finest_resolution: u32,
+    /// The colour heads' own hash grid of x, whose features join z in every head's input (`levels = 0`: none,
+    /// the paper and NeuS: the colour sees the position only through x and the SDF's features).
+    pub hash: HashGridSpec,
 }
 
 impl ColourConfig {
@@ -222,16 +318,8 @@ impl VolumeDirection {
 pub struct BackgroundConfig {
     /// Samples per ray beyond the unit sphere (uniform in inverse distance).
     pub samples: usize,
-    /// Hash-grid levels over the inverted points.
-    pub hash_levels: usize,
-    /// Features per level.
-    pub hash_features: usize,
-    /// log2 of the table size per level.
-    pub hash_log2_table: u32,
-    /// Resolution of the coarsest level.
-    pub hash_base_resolution: u32,
-    /// Resolution of the finest level.
-    pub hash_finest_resolution: u32,
+    /// The hash grid over the inverted points.
+    pub hash: HashGridSpec,
     /// Width of the hidden layers.
     pub hidden_width: usize,
     /// Number of hidden layers.
@@ -292,16 +380,6 @@ pub enum IndirectSpace {
     Stage1Output,
     /// Converted to linear RGB with γ⁻¹ when stage 1 fitted sRGB values, so stage 3 adds linear light to linear light.
     Linear,
-}
-
-/// Which encoding feeds the stage-2 fields.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum FieldEncodingKind {
-    /// [x, hash-grid features] (the `fast` preset).
-    Hash,
-    /// γ_L(x) (the paper: L = 10).
-    Frequency,
 }
 
 /// Stage 2 (METHOD.md §2): the secondary-ray targets, the two fields and their optimisation.
@@ -365,19 +443,11 @@ pub struct Stage2MarchConfig {
 #[serde(deny_unknown_fields)]
 pub struct Stage2FieldConfig {
     /// Encoding of the position.
-    pub encoding: FieldEncodingKind,
+    pub encoding: EncodingKind,
     /// Frequencies L of γ_L(x) (frequency encoding).
     pub frequency_levels: usize,
-    /// Hash-grid levels.
-    pub hash_levels: usize,
-    /// Features per hash-grid level.
-    pub hash_features: usize,
-    /// log2 of the hash table size per level.
-    pub hash_log2_table: u32,
-    /// Resolution of the coarsest level.
-    pub hash_base_resolution: u32,
-    /// Resolution of the finest level.
-    pub hash_finest_resolution: u32,
+    /// The hash grid of x (hash encoding).
+    pub hash: HashGridSpec,
     /// Frequencies of γ(ω) (visibility only; ignored by the indirect field).
     pub direction_levels: usize,
     /// Width of the hidden layers.
@@ -408,8 +478,9 @@ impl Config {
         let mut base: toml::Table = toml::from_str(base_text)
             .map_err(|e| NeusError::Config(format!("built-in preset {preset}: {e}")))?;
         if let Some((source, text)) = overrides {
-            let user: toml::Table =
+            let mut user: toml::Table =
                 toml::from_str(text).map_err(|e| NeusError::Config(format!("{source}: {e}")))?;
+            upgrade_flat_hash_keys(&mut user);
             merge(&mut base, user);
         }
         let source = overrides.map_or_else(|| format!("preset {preset}"), |(s, _)| s.to_owned());
@@ -457,14 +528,16 @@ impl Config {
                 s.sdf.skip_layer, s.sdf.hidden_layers
             ));
         }
-        if s.sdf.encoding == SdfEncodingKind::Hash
-            && (s.sdf.hash_levels == 0 || s.sdf.hash_start_levels == 0)
-        {
-            return Err("stage1.sdf.hash_levels and hash_start_levels must be positive".into());
+        if s.sdf.encoding == EncodingKind::Hash {
+            s.sdf.hash.validate("stage1.sdf.hash", false)?;
+            if s.sdf.hash_start_levels == 0 {
+                return Err("stage1.sdf.hash_start_levels must be positive".into());
+            }
         }
-        if s.sdf.hash_finest_resolution < s.sdf.hash_base_resolution {
-            return Err("stage1.sdf.hash_finest_resolution is below hash_base_resolution".into());
-        }
+        s.colour.hash.validate("stage1.colour.hash", true)?;
+        s.background
+            .hash
+            .validate("stage1.background.hash", false)?;
         if s.sampler.occupancy_resolution > 0
             && (s.sampler.occupancy_update_every == 0
                 || !s
@@ -589,19 +662,11 @@ pub struct MaterialConfig {
     #[serde(default = "default_dielectric_f0_max")]
     pub dielectric_f0_max: f32,
     /// Encoding of the position.
-    pub encoding: SdfEncodingKind,
+    pub encoding: EncodingKind,
     /// Frequencies L of γ_L(x) (frequency encoding).
     pub frequency_levels: usize,
-    /// Hash-grid levels.
-    pub hash_levels: usize,
-    /// Features per hash-grid level.
-    pub hash_features: usize,
-    /// log2 of the hash table size per level.
-    pub hash_log2_table: u32,
-    /// Resolution of the coarsest level.
-    pub hash_base_resolution: u32,
-    /// Resolution of the finest level.
-    pub hash_finest_resolution: u32,
+    /// The hash grid of x (hash encoding).
+    pub hash: HashGridSpec,
     /// Width of the hidden layers of the BRDF network (the encoder when `latent_dim` > 0).
     pub brdf_hidden_width: usize,
     /// Number of its hidden layers.
@@ -705,12 +770,8 @@ impl Stage3Config {
                 "stage3.material.decoder_hidden_width must be positive with a latent".into(),
             );
         }
-        if m.encoding == SdfEncodingKind::Hash
-            && (m.hash_levels == 0 || m.hash_finest_resolution < m.hash_base_resolution)
-        {
-            return Err(
-                "stage3.material needs hash_levels > 0 and hash_finest_resolution ≥ hash_base_resolution".into(),
-            );
+        if m.encoding == EncodingKind::Hash {
+            m.hash.validate("stage3.material.hash", false)?;
         }
         if m.leaky_slope.is_nan() || m.leaky_slope < 0.0 {
             return Err("stage3.material.leaky_slope must be non-negative".into());
@@ -798,12 +859,8 @@ impl Config {
             return Err("stage2.march.start_offset_widths must be >= 0".into());
         }
         for (name, f) in [("visibility", &s.visibility), ("indirect", &s.indirect)] {
-            if f.encoding == FieldEncodingKind::Hash
-                && (f.hash_levels == 0 || f.hash_finest_resolution < f.hash_base_resolution)
-            {
-                return Err(format!(
-                    "stage2.{name}: hash_levels must be positive and hash_finest_resolution >= hash_base_resolution"
-                ));
+            if f.encoding == EncodingKind::Hash {
+                f.hash.validate(&format!("stage2.{name}.hash"), false)?;
             }
         }
         Ok(())
@@ -830,8 +887,8 @@ mod tests {
     fn presets_parse_and_differ_where_the_paper_does() {
         let fast = Config::preset("fast").unwrap();
         let paper = Config::preset("paper").unwrap();
-        assert_eq!(fast.stage1.sdf.encoding, SdfEncodingKind::Hash);
-        assert_eq!(paper.stage1.sdf.encoding, SdfEncodingKind::Frequency);
+        assert_eq!(fast.stage1.sdf.encoding, EncodingKind::Hash);
+        assert_eq!(paper.stage1.sdf.encoding, EncodingKind::Frequency);
         assert_eq!(
             (
                 paper.stage1.sdf.hidden_layers,
@@ -844,6 +901,52 @@ mod tests {
             paper.stage1.sampler.upsample_steps * paper.stage1.sampler.samples_per_step as u32,
             64
         );
+    }
+
+    #[test]
+    fn a_hash_grid_is_one_table_and_the_flat_keys_of_older_files_still_read() {
+        let new = "[stage1.sdf]\nhash.levels = 12\nhash.finest_resolution = 1024\n\n[stage3.material]\nhash = { levels = 4, features = 4, log2_table = 15, base_resolution = 8, finest_resolution = 64 }\n";
+        let old = "[stage1.sdf]\nhash_levels = 12\nhash_finest_resolution = 1024\n\n[stage3.material]\nhash_levels = 4\nhash_features = 4\nhash_log2_table = 15\nhash_base_resolution = 8\nhash_finest_resolution = 64\n";
+        let a = Config::from_toml("fast", Some(("new.toml", new))).unwrap();
+        let b = Config::from_toml("fast", Some(("old.toml", old))).unwrap();
+        assert_eq!(a, b);
+        let fast = Config::preset("fast").unwrap();
+        assert_eq!(
+            a.stage1.sdf.hash,
+            HashGridSpec {
+                levels: 12,
+                finest_resolution: 1024,
+                ..fast.stage1.sdf.hash
+            }
+        );
+        assert_eq!(a.stage3.material.hash.features, 4);
+        // What a run folder holds reads back to the same configuration.
+        let again = Config::from_toml("fast", Some(("config.toml", &a.to_toml()))).unwrap();
+        assert_eq!(again, a);
+        let grid = a.stage1.sdf.hash.build().unwrap();
+        assert_eq!((grid.config().levels, grid.config().bound), (12, HashGridSpec::BOUND));
+        for (text, message) in [
+            (
+                "[stage2.visibility]\nhash.finest_resolution = 4\n",
+                "stage2.visibility.hash.finest_resolution 4 is below base_resolution 16",
+            ),
+            (
+                "[stage1.sdf]\nhash.levels = 0\n",
+                "stage1.sdf.hash.levels must be positive",
+            ),
+            (
+                "[stage3.material]\nhash.log2_table = 40\n",
+                "stage3.material.hash.log2_table must be in 1..=28, got 40",
+            ),
+            ("[stage1.sdf]\nhash.level = 3\n", "unknown field `level`"),
+        ] {
+            let err = Config::from_toml("fast", Some(("my.toml", text)))
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains("my.toml") && err.contains(message), "{err}");
+        }
+        // The colour heads may go without a grid of their own.
+        assert_eq!(fast.stage1.colour.hash.levels, 0);
     }
 
     #[test]

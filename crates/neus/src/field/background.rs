@@ -14,8 +14,8 @@
 //! (∂C/∂opacity_in = −C_bg, ∂C/∂C_bg = T_in), which keeps the object's tracer unchanged.
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter, Real,
+    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
+    MlpWorkspace, Parameter, Real,
 };
 use rand::Rng;
 
@@ -26,8 +26,6 @@ use crate::render::composite::{composite_backward, composite_forward};
 use crate::render::math::sigmoid;
 use crate::render::sphere::{near_far_unit_sphere, outside_samples};
 
-/// The inverted points fill the unit ball, so the grid spans [−1, 1]³.
-const GRID_BOUND: f32 = 1.0;
 /// Width of the raw MLP output: σ and RGB.
 const RAW_WIDTH: usize = 4;
 /// The reference's N_s, which sets the 1/N_s offset of the outside samples (METHOD.md §1.6 step 4).
@@ -90,15 +88,7 @@ impl BackgroundField {
                 config.samples
             )));
         }
-        let grid = HashGrid::new(HashGridConfig::from_resolutions(
-            config.hash_levels,
-            config.hash_features,
-            config.hash_log2_table,
-            config.hash_base_resolution,
-            config.hash_finest_resolution,
-            GRID_BOUND,
-        ))
-        .map_err(nn_err)?;
+        let grid = config.hash.build().map_err(nn_err)?;
         let direction = FrequencyEncoding::new(3, config.direction_levels).map_err(nn_err)?;
         let mut widths = vec![config.hidden_width; config.hidden_layers];
         widths.push(RAW_WIDTH);
@@ -116,7 +106,7 @@ impl BackgroundField {
             grid.init_table(rng),
             grid.tensor_views(),
             grid_lr,
-            config.hash_features,
+            config.hash.features,
         ));
         let grid_param = params.len() - 1;
         params.push(Parameter::dense(

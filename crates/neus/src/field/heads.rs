@@ -14,8 +14,8 @@
 //! is evaluated on four stencil points), so it adds little to a step.
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter, RowLayout,
+    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
+    MlpWorkspace, Parameter, RowLayout,
 };
 use rand::Rng;
 
@@ -45,9 +45,6 @@ struct ColourGrid {
     grid: HashGrid,
     param: usize,
 }
-
-/// The colour grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube (as the SDF's does).
-const GRID_BOUND: f32 = 1.0;
 
 /// Outputs for a batch of points (row-major).
 #[derive(Debug, Default)]
@@ -101,17 +98,8 @@ impl ColourHeads {
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.colour: {e}"));
         let encoding = FrequencyEncoding::new(3, config.direction_levels).map_err(nn_err)?;
-        let grid = (config.hash_levels > 0)
-            .then(|| {
-                HashGrid::new(HashGridConfig::from_resolutions(
-                    config.hash_levels,
-                    config.hash_features,
-                    config.hash_log2_table,
-                    config.hash_base_resolution,
-                    config.hash_finest_resolution,
-                    GRID_BOUND,
-                ))
-            })
+        let grid = (config.hash.levels > 0)
+            .then(|| config.hash.build())
             .transpose()
             .map_err(nn_err)?;
         let feature_dim = sdf_feature_dim + grid.as_ref().map_or(0, HashGrid::output_dim);
@@ -155,7 +143,7 @@ impl ColourHeads {
                 grid.init_table(rng),
                 grid.tensor_views(),
                 grid_lr,
-                config.hash_features,
+                config.hash.features,
             ));
             ColourGrid {
                 grid,
@@ -532,8 +520,8 @@ mod tests {
         let mut config = Config::preset("fast").unwrap().stage1.colour;
         config.volume_direction = volume_direction;
         // A small grid with hashed levels: 2^6 rows per level < 17³ vertices.
-        (config.hash_levels, config.hash_log2_table) = (grid_levels, 6);
-        (config.hash_base_resolution, config.hash_finest_resolution) = (4, 16);
+        (config.hash.levels, config.hash.log2_table) = (grid_levels, 6);
+        (config.hash.base_resolution, config.hash.finest_resolution) = (4, 16);
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(3);
         let heads = ColourHeads::new(&config, 4, false, 1e-3, 1e-2, &mut params, &mut rng).unwrap();

@@ -5,18 +5,16 @@
 //! starts as the SDF of a sphere of `init_radius`.
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter, RowLayout,
+    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
+    MlpWorkspace, Parameter, RowLayout,
 };
 use rand::Rng;
 
-use crate::config::{SdfConfig, SdfEncodingKind};
+use crate::config::{EncodingKind, SdfConfig};
 use crate::error::{NeusError, Result};
 
 /// Softplus sharpness of the SDF MLP's hidden layers (NeuS: β = 100).
 const SOFTPLUS_BETA: f32 = 100.0;
-/// The hash grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
-const GRID_BOUND: f32 = 1.0;
 /// Raw position channels at the start of the MLP input.
 const RAW_DIMS: usize = 3;
 
@@ -57,21 +55,13 @@ impl SdfField {
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.sdf: {e}"));
         let (encoding, input_dim) = match config.encoding {
-            SdfEncodingKind::Hash => {
-                let mut grid = HashGrid::new(HashGridConfig::from_resolutions(
-                    config.hash_levels,
-                    config.hash_features,
-                    config.hash_log2_table,
-                    config.hash_base_resolution,
-                    config.hash_finest_resolution,
-                    GRID_BOUND,
-                ))
-                .map_err(nn_err)?;
-                grid.set_active_levels(config.hash_start_levels.min(config.hash_levels));
+            EncodingKind::Hash => {
+                let mut grid = config.hash.build().map_err(nn_err)?;
+                grid.set_active_levels(config.hash_start_levels.min(config.hash.levels));
                 let dim = RAW_DIMS + grid.output_dim();
                 (Encoding::Hash(grid), dim)
             }
-            SdfEncodingKind::Frequency => {
+            EncodingKind::Frequency => {
                 let enc = FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?;
                 let dim = enc.output_dim();
                 (Encoding::Frequency(enc), dim)
@@ -98,7 +88,7 @@ impl SdfField {
                     table,
                     grid.tensor_views(),
                     grid_lr,
-                    config.hash_features,
+                    config.hash.features,
                 ));
                 Some(params.len() - 1)
             }

@@ -236,7 +236,7 @@ impl Stage1Model {
         let sdf = &self.config.sdf;
         let levels = match step.checked_div(sdf.hash_level_every) {
             Some(added) => sdf.hash_start_levels + added as usize,
-            None => sdf.hash_levels,
+            None => sdf.hash.levels,
         };
         self.sdf.set_active_levels(levels);
     }
@@ -290,7 +290,7 @@ mod tests {
     #[test]
     fn the_variance_cap_follows_the_finest_active_level() {
         let mut config = Config::preset("fast").unwrap().stage1;
-        config.sdf.hash_log2_table = 12;
+        config.sdf.hash.log2_table = 12;
         config.variance_cap_cells = 4.0;
         let mut model = Stage1Model::new(&config, 0).unwrap();
         let variance = model.variance;
@@ -321,7 +321,7 @@ mod tests {
     #[test]
     fn runs_with_a_background_scale_every_network_rate_but_the_variance() {
         let mut config = Config::preset("fast").unwrap().stage1;
-        config.sdf.hash_log2_table = 12;
+        config.sdf.hash.log2_table = 12;
         config.background.learning_rate_scale = 0.25;
         let plain = Stage1Model::new(&config, 0).unwrap();
         let with_background = Stage1Model::with_background(&config, 0).unwrap();

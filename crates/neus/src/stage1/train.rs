@@ -488,7 +488,7 @@ mod tests {
     #[test]
     fn the_learned_backdrop_gradient_matches_finite_differences() {
         let mut config = crate::config::Config::preset("fast").unwrap().stage1;
-        (config.sdf.hash_log2_table, config.learned_backdrop) = (10, true);
+        (config.sdf.hash.log2_table, config.learned_backdrop) = (10, true);
         let mut model = Stage1Model::new(&config, 0).unwrap();
         let index = model
             .params

@@ -7,17 +7,15 @@
 //! parameters live in one list (one Adam, one checkpoint); each field remembers the indices of its parameters.
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter,
+    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
+    MlpWorkspace, Parameter,
 };
 use rand::{Rng, SeedableRng};
 
 use super::decode::{INDIRECT_RAW, initial_output_bias};
-use crate::config::{FieldEncodingKind, Stage2Config, Stage2FieldConfig};
+use crate::config::{EncodingKind, Stage2Config, Stage2FieldConfig};
 use crate::error::{NeusError, Result};
 
-/// The hash grids cover [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
-const GRID_BOUND: f32 = 1.0;
 /// Raw position channels ahead of the hash-grid features.
 const RAW_DIMS: usize = 3;
 
@@ -50,25 +48,17 @@ impl PositionEncoding {
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage2.{name}: {e}"));
         Ok(match config.encoding {
-            FieldEncodingKind::Frequency => PositionEncoding::Frequency(
+            EncodingKind::Frequency => PositionEncoding::Frequency(
                 FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?,
             ),
-            FieldEncodingKind::Hash => {
-                let grid = HashGrid::new(HashGridConfig::from_resolutions(
-                    config.hash_levels,
-                    config.hash_features,
-                    config.hash_log2_table,
-                    config.hash_base_resolution,
-                    config.hash_finest_resolution,
-                    GRID_BOUND,
-                ))
-                .map_err(nn_err)?;
+            EncodingKind::Hash => {
+                let grid = config.hash.build().map_err(nn_err)?;
                 params.push(Parameter::sparse_rows(
                     format!("{name}.grid"),
                     grid.init_table(rng),
                     grid.tensor_views(),
                     grid_lr,
-                    config.hash_features,
+                    config.hash.features,
                 ));
                 PositionEncoding::Hash {
                     grid,
@@ -510,7 +500,7 @@ mod tests {
     fn a_fan_query_gives_the_values_of_the_gathered_pairs() {
         for preset in ["fast", "paper"] {
             let mut config = Config::preset(preset).unwrap().stage2;
-            config.visibility.hash_log2_table = 10;
+            config.visibility.hash.log2_table = 10;
             let fields = Stage2Fields::new(&config, 3).unwrap();
             let (n, m) = (4, 7);
             let (x, _) = inputs(n);
@@ -554,7 +544,7 @@ mod tests {
             for f in [&mut config.visibility, &mut config.indirect] {
                 f.hidden_width = 16;
                 f.hidden_layers = 2;
-                f.hash_log2_table = 10;
+                f.hash.log2_table = 10;
             }
             let fields = Stage2Fields::new(&config, 4).unwrap();
             let n = 5;

@@ -272,7 +272,7 @@ mod tests {
         // Fast enough for the 60 steps of the tests to show both losses falling.
         c.indirect_learning_rate = c.learning_rate;
         for f in [&mut c.visibility, &mut c.indirect] {
-            f.hash_log2_table = 12;
+            f.hash.log2_table = 12;
             f.hidden_width = 32;
         }
         c

@@ -116,7 +116,7 @@ mod tests {
         let mut config = Config::preset("fast").unwrap().stage2;
         for f in [&mut config.visibility, &mut config.indirect] {
             f.hidden_width = 16;
-            f.hash_log2_table = 10;
+            f.hash.log2_table = 10;
         }
         let transport = Stage2Transport::new(Stage2Fields::new(&config, 3).unwrap());
         let points = [[0.1f32, -0.2, 0.3], [0.4, 0.0, -0.5], [-0.3, 0.2, 0.1]];

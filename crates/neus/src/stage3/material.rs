@@ -21,12 +21,12 @@
 //! directions receive no gradient (the surface is frozen).
 
 use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridConfig, HashGridWorkspace, Mlp, MlpConfig,
-    MlpInit, MlpWorkspace, Parameter, Real,
+    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
+    MlpWorkspace, Parameter, Real,
 };
 use rand::Rng;
 
-use crate::config::{MaterialConfig, MaterialParameterisation, SdfEncodingKind};
+use crate::config::{EncodingKind, MaterialConfig, MaterialParameterisation};
 use crate::error::{NeusError, Result};
 use crate::sg::shade::MaterialGrad;
 
@@ -47,8 +47,6 @@ const INITIAL_METALLIC: f32 = 0.1;
 const ROUGHNESS_OUTPUT: usize = 3;
 /// Index of the metallic sigmoid among the BRDF outputs of metallic–roughness.
 const METALLIC_OUTPUT: usize = 4;
-/// The hash grid covers [−GRID_BOUND, GRID_BOUND]³, the unit sphere's bounding cube.
-const GRID_BOUND: f32 = 1.0;
 /// Raw position channels in front of the hash features.
 const RAW_DIMS: usize = 3;
 /// ρ̂ is kept inside [KL_RATE_GUARD, 1 − KL_RATE_GUARD] so a saturated f32 latent cannot give log(0).
@@ -227,20 +225,12 @@ impl MaterialField {
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage3.material: {e}"));
         let (position, position_dim) = match config.encoding {
-            SdfEncodingKind::Hash => {
-                let grid = HashGrid::new(HashGridConfig::from_resolutions(
-                    config.hash_levels,
-                    config.hash_features,
-                    config.hash_log2_table,
-                    config.hash_base_resolution,
-                    config.hash_finest_resolution,
-                    GRID_BOUND,
-                ))
-                .map_err(nn_err)?;
+            EncodingKind::Hash => {
+                let grid = config.hash.build().map_err(nn_err)?;
                 let dim = RAW_DIMS + grid.output_dim();
                 (PositionEncoding::Hash(grid), dim)
             }
-            SdfEncodingKind::Frequency => {
+            EncodingKind::Frequency => {
                 let enc = FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?;
                 let dim = enc.output_dim();
                 (PositionEncoding::Frequency(enc), dim)
@@ -301,7 +291,7 @@ impl MaterialField {
                     grid.init_table(rng),
                     grid.tensor_views(),
                     grid_lr,
-                    config.hash_features,
+                    config.hash.features,
                 ));
                 Some(params.len() - 1)
             }
@@ -789,7 +779,7 @@ mod tests {
         material.specular_hidden_width = 8;
         material.decoder_hidden_width = material.decoder_hidden_width.min(8);
         material.latent_dim = material.latent_dim.min(6);
-        material.hash_log2_table = material.hash_log2_table.min(10);
+        material.hash.log2_table = material.hash.log2_table.min(10);
         let mut params = Vec::new();
         let mut rng = rand_pcg::Pcg64::seed_from_u64(5);
         let field = MaterialField::new(
