@@ -1,6 +1,7 @@
 //! Stage 1 of Factored-NeuS: the SDF with joint volume and surface rendering and a diffuse/specular split
 //! (METHOD.md §1).
 
+pub mod config;
 pub mod image;
 pub mod model;
 pub mod rays;

@@ -1,6 +1,7 @@
 //! Stage 2 of Factored-NeuS: light visibility and indirect illumination distilled from the frozen stage-1 model
 //! (METHOD.md §2).
 
+pub mod config;
 pub mod decode;
 pub mod fields;
 pub mod march;

@@ -8,6 +8,7 @@
 //! (env map, lobes and the glTF material) and [`relight`].
 
 pub mod cone;
+pub mod config;
 pub mod export;
 pub mod gltf_material;
 pub mod material;
