@@ -31,10 +31,7 @@ pub fn render_view(
     let options = TraceOptions {
         anneal: 1.0,
         surface,
-        curve: match dataset.colour_space {
-            ColourSpace::Srgb => SurfaceCurve::Srgb,
-            ColourSpace::Linear => SurfaceCurve::Linear,
-        },
+        curve: SurfaceCurve::from(dataset.colour_space),
     };
     render_image(model, grid, &camera, options)
 }

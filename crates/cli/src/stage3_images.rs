@@ -34,14 +34,6 @@ pub struct Stage3Renderer {
     pub rays: PixelRays,
 }
 
-/// The output curve of a dataset's colour space.
-pub fn curve_of(space: ColourSpace) -> SurfaceCurve {
-    match space {
-        ColourSpace::Srgb => SurfaceCurve::Srgb,
-        ColourSpace::Linear => SurfaceCurve::Linear,
-    }
-}
-
 /// A linear image from per-pixel values (clipped to [0, 1]); [`write_png`] sRGB-encodes it.
 pub fn linear_image(width: u32, height: u32, values: &[[f32; 3]]) -> RgbImage {
     RgbImage {
@@ -88,7 +80,7 @@ impl Stage3Renderer {
         let space = trained.dataset.colour_space;
         let settings = self
             .model
-            .render_settings(curve_of(space), true, RENDER_SEED);
+            .render_settings(SurfaceCurve::from(space), true, RENDER_SEED);
         let out = self.model.render(
             &view.pixels,
             &self.model.lights(),

@@ -12,6 +12,17 @@ pub enum SurfaceCurve {
     Linear,
 }
 
+impl From<scene::image::ColourSpace> for SurfaceCurve {
+    /// The curve of images in `space`: the one conversion between an image's colour space and the space its
+    /// losses are taken in.
+    fn from(space: scene::image::ColourSpace) -> Self {
+        match space {
+            scene::image::ColourSpace::Srgb => Self::Srgb,
+            scene::image::ColourSpace::Linear => Self::Linear,
+        }
+    }
+}
+
 impl SurfaceCurve {
     /// The clipped curve and its derivative at a linear value (0 where the clip is active; the clip passes its
     /// boundaries, as the reference's clamp does). Stage 3 applies it to its rendered radiance (METHOD.md §3.5).

@@ -8,7 +8,6 @@
 use nn::{Adam, AdamConfig, LrSchedule, Parameter};
 use rand::{RngExt, SeedableRng};
 use scene::dataset::Dataset;
-use scene::image::ColourSpace;
 use serde::Serialize;
 
 use super::model::Stage1Model;
@@ -172,10 +171,7 @@ impl Trainer {
         let options = TraceOptions {
             anneal: cos_anneal_ratio(step, config.anneal_end),
             surface: self.options.surface_branch,
-            curve: match self.rays.colour_space {
-                ColourSpace::Srgb => SurfaceCurve::Srgb,
-                ColourSpace::Linear => SurfaceCurve::Linear,
-            },
+            curve: SurfaceCurve::from(self.rays.colour_space),
         };
         let batch = &self.batch;
         self.tracer.forward(

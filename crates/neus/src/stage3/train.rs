@@ -152,10 +152,7 @@ impl Trainer {
 
     /// The output curve of the training colour space.
     pub fn curve(&self) -> SurfaceCurve {
-        match self.options.colour_space {
-            ColourSpace::Srgb => SurfaceCurve::Srgb,
-            ColourSpace::Linear => SurfaceCurve::Linear,
-        }
+        SurfaceCurve::from(self.options.colour_space)
     }
 
     /// Runs one optimisation step on a fresh batch under `transport`; fails (naming the step) if the loss or a
