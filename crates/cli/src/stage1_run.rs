@@ -44,10 +44,8 @@ pub fn train(
     let stage = &config.stage1;
     let mut trainer = Trainer::new(stage, dataset, options.train.clone())?;
     let schedule = Schedule {
-        iterations: stage.iterations,
-        log_every: stage.log_every,
-        checkpoint_every: stage.checkpoint_every,
         time_budget: options.time_budget,
+        ..Schedule::new(stage.iterations, stage.log_every, stage.checkpoint_every)
     };
     let bar = progress_bar(
         "stage 1",
@@ -109,6 +107,33 @@ pub fn train(
         seconds: outcome.seconds,
         steps: outcome.steps,
     })
+}
+
+/// Trains `trainer` as `stage` with a progress bar that shows its summary line: the loop of stages 2 and 3, which
+/// have no per-step work of their own.
+pub(crate) fn train_with_progress<T: StageTrainer>(
+    trainer: &mut T,
+    run: &RunFolder,
+    stage: Stage,
+    schedule: &Schedule,
+    resume: bool,
+    quiet: bool,
+) -> Result<pipeline::Outcome> {
+    let bar = progress_bar(&stage.to_string(), schedule.iterations, 0, quiet);
+    let outcome = pipeline::train(
+        trainer,
+        run,
+        stage,
+        schedule,
+        resume,
+        |_, record, progress| {
+            bar.set_position(progress.step);
+            bar.set_message(T::summary(record));
+            Ok(())
+        },
+    )?;
+    bar.finish_and_clear();
+    Ok(outcome)
 }
 
 /// A progress bar for `what` over `total` steps starting at `position` (hidden when `quiet`).

@@ -9,11 +9,10 @@ use neus::config::Config;
 use neus::stage1::rays::TrainingRays;
 use neus::stage2::{Stage2Fields, Stage2Trainer, build_pool};
 use neus::surface::ModelProbe;
-use neus::trainer::StageTrainer;
 use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, read_config};
 
 use crate::dataset_args::DatasetArgs;
-use crate::stage1_run::progress_bar;
+use crate::stage1_run::{progress_bar, train_with_progress};
 
 /// How to run stage 2.
 pub struct Stage2Run<'a> {
@@ -114,25 +113,14 @@ pub fn train(options: &Stage2Run) -> Result<(u64, f64, f64)> {
         stage.pool_rays
     );
     let mut trainer = Stage2Trainer::new(stage, pool, trained.meta.seed)?;
-    let schedule = Schedule {
-        iterations: stage.iterations,
-        log_every: stage.log_every,
-        checkpoint_every: stage.checkpoint_every,
-        time_budget: None,
-    };
-    let bar = progress_bar("stage 2", stage.iterations, 0, options.quiet);
-    let outcome = pipeline::train(
+    let schedule = Schedule::new(stage.iterations, stage.log_every, stage.checkpoint_every);
+    let outcome = train_with_progress(
         &mut trainer,
         &trained.run,
         Stage::Two,
         &schedule,
         options.resume,
-        |_, record, progress| {
-            bar.set_position(progress.step);
-            bar.set_message(Stage2Trainer::summary(record));
-            Ok(())
-        },
+        options.quiet,
     )?;
-    bar.finish_and_clear();
     Ok((outcome.steps, outcome.seconds, targets_seconds))
 }

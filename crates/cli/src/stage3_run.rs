@@ -11,13 +11,11 @@ use neus::stage3::export::{
     DEFAULT_ENV_HEIGHT, DEFAULT_ENV_WIDTH, write_gltf_material, write_light_exr, write_lobes_json,
 };
 use neus::stage3::gltf_material::object_material;
-use neus::stage3::train::TrainerUnder;
 use neus::stage3::{Stage3Model, TrainOptions, Trainer};
-use neus::trainer::StageTrainer;
 use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, stage3_pixels::training_pixels};
 
 use crate::dataset_args::DatasetArgs;
-use crate::stage1_run::progress_bar;
+use crate::stage1_run::train_with_progress;
 use crate::stage2_run::{load_fields, open_stage1};
 
 /// How to run stage 3.
@@ -96,26 +94,15 @@ pub fn train(options: &Stage3Run) -> Result<(u64, f64, usize)> {
     };
     let mut trainer = Trainer::new(stage, pixels, train_options)
         .with_context(|| format!("cannot start stage 3 in {}", options.root.display()))?;
-    let schedule = Schedule {
-        iterations: stage.iterations,
-        log_every: stage.log_every,
-        checkpoint_every: stage.checkpoint_every,
-        time_budget: None,
-    };
-    let bar = progress_bar("stage 3", stage.iterations, 0, options.quiet);
-    let outcome = pipeline::train(
+    let schedule = Schedule::new(stage.iterations, stage.log_every, stage.checkpoint_every);
+    let outcome = train_with_progress(
         &mut trainer.under(&transport),
         &trained.run,
         Stage::Three,
         &schedule,
         options.resume,
-        |_, record, progress| {
-            bar.set_position(progress.step);
-            bar.set_message(TrainerUnder::summary(record));
-            Ok(())
-        },
+        options.quiet,
     )?;
-    bar.finish_and_clear();
     let lights = trainer.model.lights();
     write_light_exr(
         &trained.run.path(RunLayout::ENVMAP),

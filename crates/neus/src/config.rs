@@ -117,6 +117,14 @@ impl HashGridSpec {
     }
 }
 
+/// Fails naming the first of `values` (key, value) that is not a positive number.
+pub(crate) fn require_positive(values: &[(&str, f64)]) -> std::result::Result<(), String> {
+    match values.iter().find(|(_, v)| v.is_nan() || *v <= 0.0) {
+        Some((key, _)) => Err(format!("{key} must be positive")),
+        None => Ok(()),
+    }
+}
+
 /// The sections whose hash grid run folders made before [`HashGridSpec`] spell as five flat `hash_*` keys.
 const FLAT_HASH_SECTIONS: [(&str, &str); 6] = [
     ("stage1", "sdf"),

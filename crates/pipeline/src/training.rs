@@ -31,6 +31,19 @@ pub struct Schedule {
     pub time_budget: Option<f64>,
 }
 
+impl Schedule {
+    /// `iterations` steps, logging every `log_every` and checkpointing every `checkpoint_every`, with no time
+    /// budget.
+    pub fn new(iterations: u64, log_every: u64, checkpoint_every: u64) -> Self {
+        Self {
+            iterations,
+            log_every,
+            checkpoint_every,
+            time_budget: None,
+        }
+    }
+}
+
 /// Where the loop stands after a step, for the caller's progress display.
 #[derive(Clone, Copy, Debug)]
 pub struct Progress {

@@ -4,7 +4,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{EncodingKind, HashGridSpec};
+use crate::config::{EncodingKind, HashGridSpec, require_positive};
 
 /// Stage 1 (METHOD.md §1): optimisation and loss weights.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -238,11 +238,7 @@ impl Stage1Config {
                 s.sampler.coarse_samples as f64,
             ),
         ];
-        for (key, value) in positive {
-            if value <= 0.0 {
-                return Err(format!("{key} must be positive"));
-            }
-        }
+        require_positive(&positive)?;
         if s.sampler.coarse_samples < 2 {
             return Err("stage1.sampler.coarse_samples must be at least 2".into());
         }

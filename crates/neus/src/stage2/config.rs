@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{EncodingKind, HashGridSpec};
+use crate::config::{EncodingKind, HashGridSpec, require_positive};
 
 /// How stage 2 marches secondary rays through the frozen SDF (METHOD.md §2.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -133,11 +133,7 @@ impl Stage2Config {
                 s.indirect.hidden_width as f64,
             ),
         ];
-        for (key, value) in positive {
-            if value.is_nan() || value <= 0.0 {
-                return Err(format!("{key} must be positive"));
-            }
-        }
+        require_positive(&positive)?;
         if m.coarse_samples < 2 {
             return Err("stage2.march.coarse_samples must be at least 2".into());
         }

@@ -3,7 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::config::{EncodingKind, HashGridSpec};
+use crate::config::{EncodingKind, HashGridSpec, require_positive};
 use crate::sg::light::LightEncoding;
 
 /// Stage 3 (METHOD.md §3): SG environment light and material networks, their optimisation and the §5 switches.
@@ -167,11 +167,7 @@ impl Stage3Config {
                 m.specular_hidden_width as f64,
             ),
         ];
-        for (key, value) in positive {
-            if value.is_nan() || value <= 0.0 {
-                return Err(format!("{key} must be positive"));
-            }
-        }
+        require_positive(&positive)?;
         if self.light_lobes < 4 || self.light_lobes % 2 == 1 {
             return Err(format!(
                 "stage3.light_lobes must be even and at least 4, got {}",
