@@ -52,6 +52,11 @@ pub struct Stage3Config {
     pub kl_weight: f64,
     /// Target activation ρ of the KL sparsity loss.
     pub kl_target: f64,
+    /// Weight of the prior that keeps the light's total energy grey across the channels
+    /// (`stage3::light_prior`; 0 turns it off, as in the paper). Absent from run folders made before the key
+    /// existed, which trained without it.
+    #[serde(default)]
+    pub light_neutral_weight: f64,
     /// Weight of the material smoothness loss (`stage3::smoothness`; 0 turns it off, as in the paper).
     pub smoothness_weight: f64,
     /// Standard deviation σ of the jitter of that loss, in normalised units (the ROI radius is 1).
@@ -189,6 +194,9 @@ impl Stage3Config {
                 "stage3.fresnel_f0 must lie in (0, 1], got {}",
                 self.fresnel_f0
             ));
+        }
+        if !(self.light_neutral_weight.is_finite() && self.light_neutral_weight >= 0.0) {
+            return Err("stage3.light_neutral_weight must be a non-negative number".into());
         }
         if self.smoothness_weight.is_nan() || self.smoothness_weight < 0.0 {
             return Err("stage3.smoothness_weight must be non-negative".into());

@@ -11,6 +11,7 @@ pub mod cone;
 pub mod config;
 pub mod export;
 pub mod gltf_material;
+pub mod light_prior;
 pub mod material;
 pub mod model;
 pub mod pixels;

@@ -12,6 +12,7 @@ use scene::image::ColourSpace;
 use serde::Serialize;
 
 use super::cone::ConeSamples;
+use super::light_prior::neutral_light_loss;
 use super::material::{MaterialSamples, MaterialWorkspace, OutputGrads};
 use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
 use super::pixels::SurfacePixel;
@@ -43,6 +44,8 @@ pub struct StepRecord {
     pub loss_kl: f64,
     /// Material smoothness loss (0 when it is off), before its weight.
     pub loss_smooth: f64,
+    /// The light-colour prior (0 when it is off), before its weight.
+    pub loss_light_colour: f64,
     /// Learning-rate factor of this step.
     pub lr_factor: f64,
     /// Mean per-lobe visibility over the batch.
@@ -166,6 +169,7 @@ impl Trainer {
             self.model.shading_model(),
         );
         let (kl_weight, rho) = (config.kl_weight, config.kl_target);
+        let light_neutral_weight = config.light_neutral_weight;
         let mut rng = rand_pcg::Pcg64::seed_from_u64(
             self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX),
         );
@@ -229,11 +233,22 @@ impl Trainer {
         } else {
             0.0
         };
-        let loss = loss_rgb + kl_weight * loss_kl + smooth_weight * loss_smooth;
+        self.light_grads.clear();
+        self.light_grads.resize(lights.len(), Sg::ZERO);
+        let loss_light_colour = if light_neutral_weight > 0.0 {
+            neutral_light_loss(&lights, light_neutral_weight as f32, &mut self.light_grads)
+        } else {
+            0.0
+        };
+        let loss = loss_rgb
+            + kl_weight * loss_kl
+            + smooth_weight * loss_smooth
+            + light_neutral_weight * loss_light_colour;
         for (what, value) in [
             ("the colour loss", loss_rgb),
             ("the KL loss", loss_kl),
             ("the smoothness loss", loss_smooth),
+            ("the light-colour prior", loss_light_colour),
         ] {
             if !value.is_finite() {
                 return Err(NeusError::NonFinite {
@@ -262,8 +277,6 @@ impl Trainer {
         );
         self.material_grads.clear();
         self.material_grads.resize(n, MaterialGrad::default());
-        self.light_grads.clear();
-        self.light_grads.resize(lights.len(), Sg::ZERO);
         batch_of(&self.ws, &lights, shading).backward(
             &self.ws.renders,
             &self.d_linear,
@@ -318,6 +331,7 @@ impl Trainer {
             loss_rgb,
             loss_kl,
             loss_smooth,
+            loss_light_colour,
             lr_factor,
             mean_visibility,
         })
