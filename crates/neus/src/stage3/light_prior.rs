@@ -4,7 +4,8 @@
 //! can move between the two without changing a pixel. The highlights of a dielectric, whose F₀ is grey, pin the
 //! light's colour where the object has them; on a rough object they are too weak to, and the fit is free to paint
 //! the albedo's colour into the light (docs/RESULTS.md, the rough blob). The prior breaks that tie toward a neutral
-//! light, the grey-world assumption of colour constancy, and is kept weak so that highlights outweigh it.
+//! light, the grey-world assumption of colour constancy. Both presets keep it off: under Adam even a weight of 0.01
+//! greys the blue skies that a glossy object's highlights had found (docs/RESULTS.md, the Mitsuba set).
 //!
 //! With E_c = Σ_k ∫ G_k,c dω (the lobes' sphere integrals, `sg::integral::sphere_integral`) and
 //! Ē = (E_r + E_g + E_b)/3, the loss is L = Σ_c (E_c/Ē − 1)². It does not change with the light's brightness,
