@@ -126,7 +126,7 @@ mod tests {
     #[test]
     fn a_descent_step_turns_the_light_toward_grey() {
         let mut lights = lobes();
-        let before = neutral_light_loss(&lights, 1.0, &mut vec![Sg::ZERO; 3]);
+        let before = neutral_light_loss(&lights, 1.0, &mut [Sg::ZERO; 3]);
         for _ in 0..50 {
             let mut grads = vec![Sg::ZERO; lights.len()];
             neutral_light_loss(&lights, 1.0, &mut grads);
@@ -134,7 +134,7 @@ mod tests {
                 g.amplitude += d.amplitude * -0.5;
             }
         }
-        let after = neutral_light_loss(&lights, 1.0, &mut vec![Sg::ZERO; 3]);
+        let after = neutral_light_loss(&lights, 1.0, &mut [Sg::ZERO; 3]);
         assert!(after < 0.1 * before, "{before} → {after}");
     }
 }
