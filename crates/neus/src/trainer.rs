@@ -73,3 +73,57 @@ pub(crate) fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
         message: e.to_string(),
     }
 }
+
+/// One term of a stage's loss: its name in errors, its weight in the total and its value before the weight.
+#[derive(Clone, Copy, Debug)]
+pub struct LossTerm {
+    /// What an error calls it ("the eikonal loss").
+    pub name: &'static str,
+    /// Its weight in the total.
+    pub weight: f64,
+    /// Its value, before the weight.
+    pub value: f64,
+}
+
+impl LossTerm {
+    /// A term named `name` with `weight` and `value`.
+    pub fn new(name: &'static str, weight: f64, value: f64) -> Self {
+        Self {
+            name,
+            weight,
+            value,
+        }
+    }
+}
+
+/// Σ weight·value of `terms`, summed in their order; fails at `step`, naming the first term whose value is not
+/// finite (whatever its weight: a NaN anywhere means the step's inputs are broken).
+pub fn weighted_total(terms: &[LossTerm], step: u64) -> Result<f64> {
+    if let Some(bad) = terms.iter().find(|t| !t.value.is_finite()) {
+        return Err(NeusError::NonFinite {
+            step,
+            what: bad.name.into(),
+        });
+    }
+    Ok(terms.iter().map(|t| t.weight * t.value).sum())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_total_weighs_every_term_and_a_nan_names_its_term_and_step() {
+        let terms = [
+            LossTerm::new("the colour loss", 1.0, 0.5),
+            LossTerm::new("the eikonal loss", 0.1, 2.0),
+            LossTerm::new("the mask loss", 0.0, 7.0),
+        ];
+        assert_eq!(weighted_total(&terms, 3).unwrap(), 0.5 + 0.1 * 2.0);
+        let broken = [terms[0], LossTerm::new("the mask loss", 0.0, f64::NAN)];
+        assert_eq!(
+            weighted_total(&broken, 41).unwrap_err().to_string(),
+            "training diverged at step 41: the mask loss is not finite"
+        );
+    }
+}

@@ -23,7 +23,7 @@ use crate::render::loss::{
     surface_l1_loss,
 };
 use crate::render::srgb::{SurfaceCurve, pixel_curve_backward, pixel_curve_forward};
-use crate::trainer::{Optimised, StageTrainer};
+use crate::trainer::{LossTerm, Optimised, StageTrainer, weighted_total};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -128,6 +128,133 @@ impl Trainer {
         self.grid = self.model.occupancy_grid();
     }
 
+    /// Composites the background field behind the object into the batch's colours (scenes without masks), with
+    /// its own stratified samples from `rng`; whether there was a background.
+    fn composite_behind(&mut self, rng: &mut rand_pcg::Pcg64) -> bool {
+        let rays = self.batch.origins.len();
+        let jitter: Vec<f32> = self
+            .model
+            .background
+            .as_ref()
+            .map_or_else(Vec::new, |background| {
+                (0..rays * background.samples())
+                    .map(|_| rng.random::<f32>())
+                    .collect()
+            });
+        let behind = self.model.behind_object(
+            &self.batch.origins,
+            &self.batch.dirs,
+            Some(&jitter),
+            &mut self.background_colour,
+            &mut self.background_ws,
+        );
+        if behind {
+            composite_background(
+                &mut self.colour,
+                &self.tracer.out.opacity,
+                &self.background_colour,
+            );
+        }
+        behind
+    }
+
+    /// The six terms of the stage-1 loss of the traced batch (METHOD.md §1.6), in the order they are summed:
+    /// volume colour, surface colour, eikonal, mask, boundary, normal consistency.
+    fn loss_terms(
+        &self,
+        config: &Stage1Config,
+        mask_weight: f64,
+        boundary_weight: f64,
+    ) -> [LossTerm; 6] {
+        let (batch, out) = (&self.batch, &self.tracer.out);
+        let loss_surface = if self.options.surface_branch {
+            surface_l1_loss(
+                &out.surface,
+                &batch.targets,
+                &batch.mask,
+                self.tracer.brackets(),
+            )
+        } else {
+            0.0
+        };
+        let loss_mask = if mask_weight > 0.0 {
+            mask_bce_loss(&out.opacity, &batch.mask)
+        } else {
+            0.0
+        };
+        let boundary_values = &self.tracer.extra_values()[config.eikonal_random_points..];
+        [
+            LossTerm::new(
+                "the volume colour loss",
+                1.0,
+                colour_l1_loss(&self.colour, &batch.targets, &batch.mask),
+            ),
+            LossTerm::new(
+                "the surface colour loss",
+                config.surface_weight,
+                loss_surface,
+            ),
+            LossTerm::new(
+                "the eikonal loss",
+                config.eikonal_weight,
+                self.tracer.eikonal_loss(),
+            ),
+            LossTerm::new("the mask loss", mask_weight, loss_mask),
+            LossTerm::new(
+                "the boundary loss",
+                boundary_weight,
+                boundary_loss(boundary_values),
+            ),
+            LossTerm::new(
+                "the normal-consistency loss",
+                config.normal_consistency_weight,
+                self.tracer.normal_consistency_loss(),
+            ),
+        ]
+    }
+
+    /// ∂L/∂(volume colour, surface colour, opacity, extra points' SDF values) of the traced batch, the adjoints
+    /// the tracer's backward takes (the background's share of ∂L/∂opacity is added after).
+    fn loss_adjoints(
+        &self,
+        config: &Stage1Config,
+        mask_weight: f64,
+        boundary_weight: f64,
+        encodes_pixels: bool,
+    ) -> LossAdjoints {
+        let (batch, out) = (&self.batch, &self.tracer.out);
+        let rays = batch.origins.len();
+        let mut colour = vec![[0.0f32; 3]; rays];
+        colour_l1_backward(&self.colour, &batch.targets, &batch.mask, 1.0, &mut colour);
+        if encodes_pixels {
+            pixel_curve_backward(&self.pixel_slope, &mut colour);
+        }
+        let mut surface = vec![[0.0f32; 3]; rays];
+        if self.options.surface_branch {
+            surface_l1_backward(
+                &out.surface,
+                &batch.targets,
+                &batch.mask,
+                self.tracer.brackets(),
+                config.surface_weight,
+                &mut surface,
+            );
+        }
+        let mut opacity = vec![0.0f32; rays];
+        if mask_weight > 0.0 {
+            mask_bce_backward(&out.opacity, &batch.mask, mask_weight, &mut opacity);
+        }
+        let boundary_values = &self.tracer.extra_values()[config.eikonal_random_points..];
+        let mut extra = vec![0.0f32; config.eikonal_random_points];
+        extra.extend(boundary_loss_backward(boundary_values, boundary_weight));
+        LossAdjoints {
+            colour,
+            surface,
+            opacity,
+            extra,
+        }
+    }
+
     /// Runs one optimisation step on a fresh batch; fails (naming the step) if a loss is not finite.
     pub fn step(&mut self) -> Result<StepRecord> {
         let step = self.adam.step;
@@ -146,28 +273,12 @@ impl Trainer {
         );
         self.rays
             .sample(config.batch_rays, &mut rng, &mut self.batch);
-        let jitter: Vec<f32> = (0..config.batch_rays)
-            .map(|_| rng.random::<f32>())
-            .collect();
-        let mut extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
-            .map(|_| uniform_in_ball(&mut rng))
-            .collect();
-        // Without masks the scene legitimately crosses the region of interest's sphere.
-        let boundary_weight = if config.boundary_points > 0 && self.options.use_masks {
-            config.boundary_weight
-        } else {
-            0.0
-        };
-        if boundary_weight > 0.0 {
-            extra.extend((0..config.boundary_points).map(|_| uniform_on_sphere(&mut rng)));
-        }
-        let consistency_offsets: Vec<[f32; 3]> = if config.normal_consistency_weight > 0.0 {
-            (0..config.batch_rays)
-                .map(|_| uniform_on_sphere(&mut rng).map(|c| c * config.normal_consistency_offset))
-                .collect()
-        } else {
-            Vec::new()
-        };
+        let StepDraws {
+            jitter,
+            extra,
+            consistency_offsets,
+            boundary_weight,
+        } = StepDraws::new(&config, self.options.use_masks, &mut rng);
         let options = TraceOptions {
             anneal: cos_anneal_ratio(step, config.anneal_end),
             surface: self.options.surface_branch,
@@ -186,98 +297,36 @@ impl Trainer {
             },
             options,
         );
-        let out = &self.tracer.out;
         let rays = batch.origins.len();
         self.colour.clear();
-        self.colour.extend_from_slice(&out.colour);
-        let jitter: Vec<f32> = self
-            .model
-            .background
-            .as_ref()
-            .map_or_else(Vec::new, |background| {
-                (0..rays * background.samples())
-                    .map(|_| rng.random::<f32>())
-                    .collect()
-            });
-        let behind = self.model.behind_object(
-            &batch.origins,
-            &batch.dirs,
-            Some(&jitter),
-            &mut self.background_colour,
-            &mut self.background_ws,
-        );
-        if behind {
-            composite_background(&mut self.colour, &out.opacity, &self.background_colour);
-        }
+        self.colour.extend_from_slice(&self.tracer.out.colour);
+        let behind = self.composite_behind(&mut rng);
         let encodes_pixels = self.model.encodes_pixels(options.curve);
         if encodes_pixels {
             pixel_curve_forward(options.curve, &mut self.colour, &mut self.pixel_slope);
         }
-        let colour = &self.colour;
-        let brackets = self.tracer.brackets();
-        let loss_volume = colour_l1_loss(colour, &batch.targets, &batch.mask);
-        let loss_surface = if self.options.surface_branch {
-            surface_l1_loss(&out.surface, &batch.targets, &batch.mask, brackets)
-        } else {
-            0.0
-        };
-        let loss_eikonal = self.tracer.eikonal_loss();
-        let loss_normal_consistency = self.tracer.normal_consistency_loss();
-        let boundary_values = &self.tracer.extra_values()[config.eikonal_random_points..];
-        let loss_boundary = boundary_loss(boundary_values);
         let mask_weight = if self.options.use_masks {
             config.mask_weight
         } else {
             0.0
         };
-        let loss_mask = if mask_weight > 0.0 {
-            mask_bce_loss(&out.opacity, &batch.mask)
-        } else {
-            0.0
-        };
-        let loss = loss_volume
-            + config.surface_weight * loss_surface
-            + config.eikonal_weight * loss_eikonal
-            + mask_weight * loss_mask
-            + boundary_weight * loss_boundary
-            + config.normal_consistency_weight * loss_normal_consistency;
-        for (what, value) in [
-            ("the volume colour loss", loss_volume),
-            ("the surface colour loss", loss_surface),
-            ("the eikonal loss", loss_eikonal),
-            ("the mask loss", loss_mask),
-            ("the boundary loss", loss_boundary),
-            ("the normal-consistency loss", loss_normal_consistency),
-        ] {
-            if !value.is_finite() {
-                return Err(NeusError::NonFinite {
-                    step,
-                    what: what.into(),
-                });
-            }
-        }
-        let mut d_colour = vec![[0.0f32; 3]; rays];
-        colour_l1_backward(colour, &batch.targets, &batch.mask, 1.0, &mut d_colour);
-        if encodes_pixels {
-            pixel_curve_backward(&self.pixel_slope, &mut d_colour);
-        }
-        let mut d_surface = vec![[0.0f32; 3]; rays];
-        if self.options.surface_branch {
-            surface_l1_backward(
-                &out.surface,
-                &batch.targets,
-                &batch.mask,
-                brackets,
-                config.surface_weight,
-                &mut d_surface,
-            );
-        }
-        let mut d_opacity = vec![0.0f32; rays];
-        if mask_weight > 0.0 {
-            mask_bce_backward(&out.opacity, &batch.mask, mask_weight, &mut d_opacity);
-        }
-        let mut d_extra_value = vec![0.0f32; config.eikonal_random_points];
-        d_extra_value.extend(boundary_loss_backward(boundary_values, boundary_weight));
+        let terms = self.loss_terms(&config, mask_weight, boundary_weight);
+        let loss = weighted_total(&terms, step)?;
+        let [
+            loss_volume,
+            loss_surface,
+            loss_eikonal,
+            loss_mask,
+            loss_boundary,
+            loss_normal_consistency,
+        ] = terms.map(|t| t.value);
+        let LossAdjoints {
+            colour: d_colour,
+            surface: d_surface,
+            opacity: mut d_opacity,
+            extra: d_extra_value,
+        } = self.loss_adjoints(&config, mask_weight, boundary_weight, encodes_pixels);
+        let (batch, out, colour) = (&self.batch, &self.tracer.out, &self.colour);
         let psnr = batch_psnr(colour, &batch.targets, &batch.mask);
         let d_background = behind.then(|| {
             composite_background_backward(
@@ -323,6 +372,58 @@ impl Trainer {
             active_per_ray,
             occupied: self.grid.as_ref().map_or(1.0, |g| g.occupied_fraction()),
         })
+    }
+}
+
+/// The adjoints of the stage-1 loss with respect to what the tracer computed, per ray or per extra point.
+struct LossAdjoints {
+    colour: Vec<[f32; 3]>,
+    surface: Vec<[f32; 3]>,
+    opacity: Vec<f32>,
+    extra: Vec<f32>,
+}
+
+/// The random draws of a step besides the ray batch, in the order the generator gives them.
+struct StepDraws {
+    /// Per-ray offsets of the stratified samples.
+    jitter: Vec<f32>,
+    /// Eikonal points in the unit ball, then (with the boundary loss) points on its sphere.
+    extra: Vec<[f32; 3]>,
+    /// Offsets of the normal-consistency partners (empty when that loss is off).
+    consistency_offsets: Vec<[f32; 3]>,
+    /// The boundary loss's weight this run: 0 without masks, where the scene legitimately crosses the sphere.
+    boundary_weight: f64,
+}
+
+impl StepDraws {
+    fn new(config: &Stage1Config, use_masks: bool, rng: &mut rand_pcg::Pcg64) -> Self {
+        let jitter: Vec<f32> = (0..config.batch_rays)
+            .map(|_| rng.random::<f32>())
+            .collect();
+        let mut extra: Vec<[f32; 3]> = (0..config.eikonal_random_points)
+            .map(|_| uniform_in_ball(rng))
+            .collect();
+        let boundary_weight = if config.boundary_points > 0 && use_masks {
+            config.boundary_weight
+        } else {
+            0.0
+        };
+        if boundary_weight > 0.0 {
+            extra.extend((0..config.boundary_points).map(|_| uniform_on_sphere(rng)));
+        }
+        let consistency_offsets = if config.normal_consistency_weight > 0.0 {
+            (0..config.batch_rays)
+                .map(|_| uniform_on_sphere(rng).map(|c| c * config.normal_consistency_offset))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        Self {
+            jitter,
+            extra,
+            consistency_offsets,
+            boundary_weight,
+        }
     }
 }
 

@@ -17,7 +17,7 @@ use super::targets::TargetPool;
 use crate::config::Stage2Config;
 use crate::error::{NeusError, Result};
 use crate::sg::V3;
-use crate::trainer::{Optimised, StageTrainer};
+use crate::trainer::{LossTerm, Optimised, StageTrainer, weighted_total};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -167,25 +167,21 @@ impl Stage2Trainer {
         self.fields
             .indirect
             .backward(&mut self.fields.params, &b.points, &b.d_raw, &mut b.ws);
-        for (what, value) in [
-            ("the visibility loss", loss_visibility),
-            ("the indirect loss", loss_indirect),
-        ] {
-            if !value.is_finite() {
-                self.clear_gradients();
-                return Err(NeusError::NonFinite {
-                    step,
-                    what: what.into(),
-                });
-            }
-        }
+        let loss = weighted_total(
+            &[
+                LossTerm::new("the visibility loss", 1.0, loss_visibility),
+                LossTerm::new("the indirect loss", 1.0, loss_indirect),
+            ],
+            step,
+        )
+        .inspect_err(|_| self.clear_gradients())?;
         let lr_factor = self.adam.lr_factor();
         self.adam
             .step(&mut self.fields.params)
             .map_err(|e| NeusError::from_optimiser_step(step, e))?;
         Ok(Stage2StepRecord {
             step: self.adam.step,
-            loss: loss_visibility + loss_indirect,
+            loss,
             loss_visibility,
             loss_indirect,
             lr_factor,

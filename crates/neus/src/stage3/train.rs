@@ -16,7 +16,7 @@ use super::light_prior::neutral_light_loss;
 use super::material::{MaterialSamples, MaterialWorkspace, OutputGrads};
 use super::model::{BatchWorkspace, LIGHT_PARAM, Stage3Model, batch_of};
 use super::pixels::SurfacePixel;
-use super::shading::output_colour;
+use super::shading::{ShadingModel, output_colour};
 use super::smoothness::{SmoothnessGrad, smoothness_loss};
 use super::transport::LightTransport;
 use crate::config::Stage3Config;
@@ -26,7 +26,7 @@ use crate::render::srgb::SurfaceCurve;
 use crate::sg::light::{decode_lobes, decode_lobes_backward};
 use crate::sg::shade::MaterialGrad;
 use crate::sg::{Sg, V3};
-use crate::trainer::{Optimised, StageTrainer};
+use crate::trainer::{LossTerm, Optimised, StageTrainer, weighted_total};
 
 /// Mixes the step into the seed so each step has its own independent stream.
 const STEP_SEED_MIX: u64 = 0x9E37_79B9_7F4A_7C15;
@@ -169,6 +169,7 @@ impl Trainer {
             self.model.shading_model(),
         );
         let (kl_weight, rho) = (config.kl_weight, config.kl_target);
+        let (smooth_weight, smooth_offset) = (config.smoothness_weight, config.smoothness_offset);
         let light_neutral_weight = config.light_neutral_weight;
         let mut rng = rand_pcg::Pcg64::seed_from_u64(
             self.options.seed ^ (step + 1).wrapping_mul(STEP_SEED_MIX),
@@ -192,6 +193,69 @@ impl Trainer {
             &mut self.ws,
         );
 
+        // The loss terms (METHOD.md §3.6), in the order their gradients are summed.
+        let loss_rgb = self.colour_loss();
+        let loss_kl = self.model.material.kl_loss(rho, &self.ws.material_ws);
+        let loss_smooth = if smooth_weight > 0.0 {
+            self.smoothness_loss(smooth_weight, smooth_offset, &mut rng)
+        } else {
+            0.0
+        };
+        self.light_grads.clear();
+        self.light_grads.resize(lights.len(), Sg::ZERO);
+        let loss_light_colour = if light_neutral_weight > 0.0 {
+            neutral_light_loss(&lights, light_neutral_weight as f32, &mut self.light_grads)
+        } else {
+            0.0
+        };
+        let loss = weighted_total(
+            &[
+                LossTerm::new("the colour loss", 1.0, loss_rgb),
+                LossTerm::new("the KL loss", kl_weight, loss_kl),
+                LossTerm::new("the smoothness loss", smooth_weight, loss_smooth),
+                LossTerm::new(
+                    "the light-colour prior",
+                    light_neutral_weight,
+                    loss_light_colour,
+                ),
+            ],
+            step,
+        )?;
+
+        self.colour_backward(&lights, shading);
+        decode_lobes_backward(
+            &raw,
+            encoding,
+            &self.light_grads,
+            &mut self.model.params[LIGHT_PARAM].grad,
+        );
+        self.material_backward(kl_weight, rho, smooth_weight);
+        let mean_visibility = self
+            .ws
+            .visibility
+            .iter()
+            .map(|&v| f64::from(v))
+            .sum::<f64>()
+            / self.ws.visibility.len().max(1) as f64;
+        let lr_factor = self.adam.lr_factor();
+        self.adam
+            .step(&mut self.model.params)
+            .map_err(|e| NeusError::from_optimiser_step(step, e))?;
+        Ok(StepRecord {
+            step: self.adam.step,
+            loss,
+            loss_rgb,
+            loss_kl,
+            loss_smooth,
+            loss_light_colour,
+            lr_factor,
+            mean_visibility,
+        })
+    }
+
+    /// L_rgb of the rendered batch: its colours through the output curve against the photo colours, masked L1.
+    /// Keeps the colours and the curve's slopes for [`Self::colour_backward`].
+    fn colour_loss(&mut self) -> f64 {
         let curve = self.curve();
         self.colours.clear();
         self.slopes.clear();
@@ -204,60 +268,32 @@ impl Trainer {
         self.targets.extend(self.batch.iter().map(|p| p.target_rgb));
         self.weights.clear();
         self.weights.extend(self.batch.iter().map(|p| p.weight));
-        let loss_rgb = colour_l1_loss(&self.colours, &self.targets, &self.weights);
-        let loss_kl = self.model.material.kl_loss(rho, &self.ws.material_ws);
-        let (smooth_weight, smooth_offset) = (config.smoothness_weight, config.smoothness_offset);
-        let loss_smooth = if smooth_weight > 0.0 {
-            let j = &mut self.jitter;
-            j.points.clear();
-            for p in &self.batch {
-                j.points.push(
-                    p.point
-                        .map(|c| c + nn::normal(&mut rng, 0.0, smooth_offset) as f32),
-                );
-            }
-            // the jittered points keep their pixel's reflection direction
-            self.model.material.forward(
-                &self.model.params,
-                &j.points,
-                &self.ws.reflect,
-                &mut j.materials,
-                &mut j.ws,
-            );
-            smoothness_loss(
-                &self.ws.materials,
-                &j.materials,
-                smooth_weight as f32,
-                &mut j.grad,
-            )
-        } else {
-            0.0
-        };
-        self.light_grads.clear();
-        self.light_grads.resize(lights.len(), Sg::ZERO);
-        let loss_light_colour = if light_neutral_weight > 0.0 {
-            neutral_light_loss(&lights, light_neutral_weight as f32, &mut self.light_grads)
-        } else {
-            0.0
-        };
-        let loss = loss_rgb
-            + kl_weight * loss_kl
-            + smooth_weight * loss_smooth
-            + light_neutral_weight * loss_light_colour;
-        for (what, value) in [
-            ("the colour loss", loss_rgb),
-            ("the KL loss", loss_kl),
-            ("the smoothness loss", loss_smooth),
-            ("the light-colour prior", loss_light_colour),
-        ] {
-            if !value.is_finite() {
-                return Err(NeusError::NonFinite {
-                    step,
-                    what: what.into(),
-                });
-            }
-        }
+        colour_l1_loss(&self.colours, &self.targets, &self.weights)
+    }
 
+    /// L_smooth: the batch's materials against those of its points jittered by N(0, `offset`²); keeps the second
+    /// pass and the loss's gradient for [`Self::material_backward`].
+    fn smoothness_loss(&mut self, weight: f64, offset: f64, rng: &mut rand_pcg::Pcg64) -> f64 {
+        let j = &mut self.jitter;
+        j.points.clear();
+        for p in &self.batch {
+            j.points
+                .push(p.point.map(|c| c + nn::normal(rng, 0.0, offset) as f32));
+        }
+        // the jittered points keep their pixel's reflection direction
+        self.model.material.forward(
+            &self.model.params,
+            &j.points,
+            &self.ws.reflect,
+            &mut j.materials,
+            &mut j.ws,
+        );
+        smoothness_loss(&self.ws.materials, &j.materials, weight as f32, &mut j.grad)
+    }
+
+    /// ∂L_rgb/∂(materials, lights): through the output curve and the shading, into the per-pixel material
+    /// adjoints and (added to what the light prior left there) the decoded lobes' adjoints.
+    fn colour_backward(&mut self, lights: &[Sg<f32>], shading: ShadingModel) {
         let n = self.batch.len();
         self.d_colour.clear();
         self.d_colour.resize(n, [0.0; 3]);
@@ -277,18 +313,17 @@ impl Trainer {
         );
         self.material_grads.clear();
         self.material_grads.resize(n, MaterialGrad::default());
-        batch_of(&self.ws, &lights, shading).backward(
+        batch_of(&self.ws, lights, shading).backward(
             &self.ws.renders,
             &self.d_linear,
             &mut self.material_grads,
             &mut self.light_grads,
         );
-        decode_lobes_backward(
-            &raw,
-            encoding,
-            &self.light_grads,
-            &mut self.model.params[LIGHT_PARAM].grad,
-        );
+    }
+
+    /// The material networks' gradients: the shading adjoints and the smoothness loss's through the outputs, the
+    /// KL term inside, then the jittered pass's share.
+    fn material_backward(&mut self, kl_weight: f64, rho: f64, smooth_weight: f64) {
         self.model.material.chain_shading(
             &self.ws.material_ws,
             &self.material_grads,
@@ -314,27 +349,6 @@ impl Trainer {
                 &mut j.ws,
             );
         }
-        let mean_visibility = self
-            .ws
-            .visibility
-            .iter()
-            .map(|&v| f64::from(v))
-            .sum::<f64>()
-            / self.ws.visibility.len().max(1) as f64;
-        let lr_factor = self.adam.lr_factor();
-        self.adam
-            .step(&mut self.model.params)
-            .map_err(|e| NeusError::from_optimiser_step(step, e))?;
-        Ok(StepRecord {
-            step: self.adam.step,
-            loss,
-            loss_rgb,
-            loss_kl,
-            loss_smooth,
-            loss_light_colour,
-            lr_factor,
-            mean_visibility,
-        })
     }
 }
 
