@@ -39,8 +39,12 @@ pub fn load_fields(trained: &Trained) -> Result<Option<(Config, Stage2Fields)>> 
         return Ok(None);
     }
     let config = read_config(&trained.run, &trained.meta)?;
-    let (fields, _) = Stage2Fields::load(&config.stage2, &path)
-        .with_context(|| format!("cannot load the stage-2 fields of {}", path.display()))?;
+    let (fields, _) = Stage2Fields::load(&config.stage2, &path).with_context(|| {
+        format!(
+            "cannot load the stage-2 fields of {}",
+            trained.run.root().display()
+        )
+    })?;
     Ok(Some((config, fields)))
 }
 

@@ -59,8 +59,12 @@ pub fn load_model(trained: &Trained, config: &Config) -> Result<Option<Stage3Mod
     if !path.is_file() {
         return Ok(None);
     }
-    let (model, _) = Stage3Model::load(&config.stage3, &path)
-        .with_context(|| format!("cannot load the stage-3 model of {}", path.display()))?;
+    let (model, _) = Stage3Model::load(&config.stage3, &path).with_context(|| {
+        format!(
+            "cannot load the stage-3 model of {}",
+            trained.run.root().display()
+        )
+    })?;
     Ok(Some(model))
 }
 

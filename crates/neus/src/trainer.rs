@@ -66,11 +66,16 @@ pub trait StageTrainer: Optimised {
     }
 }
 
-/// A checkpoint error that names the file.
+/// A checkpoint error that names the file once: an `nn` checkpoint error already carries the same path, so only
+/// its message is kept.
 pub(crate) fn checkpoint_error(path: &Path, e: nn::NnError) -> NeusError {
+    let message = match e {
+        nn::NnError::Checkpoint { message, .. } => message,
+        other => other.to_string(),
+    };
     NeusError::Checkpoint {
         path: path.to_path_buf(),
-        message: e.to_string(),
+        message,
     }
 }
 
@@ -111,6 +116,19 @@ pub fn weighted_total(terms: &[LossTerm], step: u64) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_checkpoint_error_names_its_file_once() {
+        let path = Path::new("run/checkpoints/stage3.safetensors");
+        let inner = nn::NnError::Checkpoint {
+            path: path.to_path_buf(),
+            message: "tensor light.lobes is missing".into(),
+        };
+        assert_eq!(
+            checkpoint_error(path, inner).to_string(),
+            "checkpoint run/checkpoints/stage3.safetensors: tensor light.lobes is missing"
+        );
+    }
 
     #[test]
     fn the_total_weighs_every_term_and_a_nan_names_its_term_and_step() {

@@ -119,10 +119,7 @@ impl Stage1Model {
     /// field when the checkpoint has one); returns it with the number of steps it was trained for (its
     /// progressive levels set accordingly).
     pub fn load(config: &Stage1Config, path: &std::path::Path) -> Result<(Self, u64)> {
-        let checkpoint_error = |e: nn::NnError| crate::error::NeusError::Checkpoint {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        };
+        let checkpoint_error = |e| crate::trainer::checkpoint_error(path, e);
         let names = nn::checkpoint::tensor_names(path).map_err(checkpoint_error)?;
         let background = names.iter().any(|n| n.starts_with(BACKGROUND_PREFIX));
         let mut model = Self::build(config, 0, background)?;

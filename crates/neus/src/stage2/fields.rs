@@ -432,12 +432,8 @@ impl Stage2Fields {
             nn::LrSchedule::constant(),
             &fields.params,
         );
-        nn::checkpoint::load(path, &mut fields.params, &mut adam).map_err(|e| {
-            NeusError::Checkpoint {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            }
-        })?;
+        nn::checkpoint::load(path, &mut fields.params, &mut adam)
+            .map_err(|e| crate::trainer::checkpoint_error(path, e))?;
         Ok((fields, adam.step))
     }
 }

@@ -123,12 +123,8 @@ impl Stage3Model {
             nn::LrSchedule::constant(),
             &model.params,
         );
-        nn::checkpoint::load(path, &mut model.params, &mut adam).map_err(|e| {
-            NeusError::Checkpoint {
-                path: path.to_path_buf(),
-                message: e.to_string(),
-            }
-        })?;
+        nn::checkpoint::load(path, &mut model.params, &mut adam)
+            .map_err(|e| crate::trainer::checkpoint_error(path, e))?;
         Ok((model, adam.step))
     }
 
