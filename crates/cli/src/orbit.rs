@@ -72,9 +72,9 @@ pub fn orbit_frames(trained: &mut Trained, split: Split, views: usize) -> Result
     Ok((0..views).collect())
 }
 
-/// Writes the PNG frames `dir/<name>.png` of `names`, in order, as the looping GIF `dir/orbit.gif` (through a
-/// temporary file).
-pub fn write_orbit_gif(dir: &Path, names: &[String]) -> Result<PathBuf> {
+/// Writes the PNGs `dir/<name>.png` of the turntable's `frames` (those [`orbit_frames`] made), in order, as the
+/// looping GIF `dir/orbit.gif` (through a temporary file).
+pub fn write_orbit_gif(dir: &Path, frames: &[Frame]) -> Result<PathBuf> {
     let path = dir.join(ORBIT_GIF);
     scene::error::write_atomically(&path, |tmp| {
         let file = std::fs::File::create(tmp).map_err(|e| e.to_string())?;
@@ -82,8 +82,8 @@ pub fn write_orbit_gif(dir: &Path, names: &[String]) -> Result<PathBuf> {
         encoder
             .set_repeat(Repeat::Infinite)
             .map_err(|e| e.to_string())?;
-        for name in names {
-            let png = dir.join(format!("{name}.png"));
+        for frame in frames {
+            let png = dir.join(format!("{}.png", frame.name));
             let frame = image::open(&png)
                 .map_err(|e| format!("cannot read {}: {e}", png.display()))?
                 .to_rgba8();

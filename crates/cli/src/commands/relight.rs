@@ -85,13 +85,7 @@ pub fn run(args: Args) -> Result<()> {
         tracing::info!("relit {}", frame.name);
     }
     if args.orbit.is_some() {
-        let names: Vec<String> = trained
-            .dataset
-            .frames
-            .iter()
-            .map(|f| f.name.clone())
-            .collect();
-        write_orbit_gif(&args.out, &names)?;
+        write_orbit_gif(&args.out, &trained.dataset.frames)?;
     }
     println!(
         "wrote {} views lit by {} to {}",

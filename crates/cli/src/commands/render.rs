@@ -67,13 +67,7 @@ pub fn run(args: Args) -> Result<()> {
         tracing::info!("rendered {}", frame.name);
     }
     if args.orbit.is_some() {
-        let names: Vec<String> = trained
-            .dataset
-            .frames
-            .iter()
-            .map(|f| f.name.clone())
-            .collect();
-        let gif = write_orbit_gif(&args.out, &names)?;
+        let gif = write_orbit_gif(&args.out, &trained.dataset.frames)?;
         println!(
             "wrote {} turntable views and {}",
             indices.len(),
