@@ -13,6 +13,7 @@ mod images;
 mod mesh_export;
 mod orbit;
 mod plot;
+mod progress;
 mod relight_lights;
 mod report;
 mod stage1_run;

@@ -12,7 +12,7 @@ use neus::surface::ModelProbe;
 use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, read_config};
 
 use crate::dataset_args::DatasetArgs;
-use crate::stage1_run::{progress_bar, train_with_progress};
+use crate::progress::{progress_bar, train_with_progress};
 
 /// How to run stage 2.
 pub struct Stage2Run<'a> {

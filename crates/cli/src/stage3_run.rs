@@ -15,7 +15,7 @@ use neus::stage3::{Stage3Model, TrainOptions, Trainer};
 use pipeline::{RunLayout, Schedule, Stage, Trained, check_resume, stage3_pixels::training_pixels};
 
 use crate::dataset_args::DatasetArgs;
-use crate::stage1_run::train_with_progress;
+use crate::progress::train_with_progress;
 use crate::stage2_run::{load_fields, open_stage1};
 
 /// How to run stage 3.
