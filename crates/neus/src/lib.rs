@@ -1,6 +1,7 @@
 //! Factored-NeuS: fields, ray sampling, volume and surface rendering, SG algebra and the three stage trainers.
 
 pub mod config;
+pub mod encoding;
 pub mod error;
 pub mod field;
 pub mod occupancy;

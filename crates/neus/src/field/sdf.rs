@@ -4,34 +4,22 @@
 //! frequency encoding; the geometric initialisation switches the encoding channels off at step 0, so the field
 //! starts as the SDF of a sphere of `init_radius`.
 
-use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
-    MlpWorkspace, Parameter, RowLayout,
-};
+use nn::{Activation, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
 use rand::Rng;
 
-use crate::config::{EncodingKind, SdfConfig};
+use crate::config::SdfConfig;
+use crate::encoding::{PositionEncoding, PositionEncodingSpec, PositionWorkspace, RAW_DIMS};
 use crate::error::{NeusError, Result};
 
 /// Softplus sharpness of the SDF MLP's hidden layers (NeuS: β = 100).
 const SOFTPLUS_BETA: f32 = 100.0;
-/// Raw position channels at the start of the MLP input.
-const RAW_DIMS: usize = 3;
-
-/// How the position is encoded.
-#[derive(Clone, Debug)]
-enum Encoding {
-    Hash(HashGrid),
-    Frequency(FrequencyEncoding),
-}
 
 /// The SDF network's shape and where its parameters are.
 #[derive(Clone, Debug)]
 pub struct SdfField {
-    encoding: Encoding,
+    position: PositionEncoding,
     mlp: Mlp,
     feature_dim: usize,
-    grid_param: Option<usize>,
     mlp_param: usize,
 }
 
@@ -41,7 +29,7 @@ pub struct SdfWorkspace {
     mlp_in: Vec<f32>,
     d_mlp_in: Vec<f32>,
     mlp: MlpWorkspace<f32>,
-    grid: HashGridWorkspace<f32>,
+    position: PositionWorkspace<f32>,
 }
 
 impl SdfField {
@@ -54,22 +42,18 @@ impl SdfField {
         rng: &mut impl Rng,
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.sdf: {e}"));
-        let (encoding, input_dim) = match config.encoding {
-            EncodingKind::Hash => {
-                let mut grid = config.hash.build().map_err(nn_err)?;
-                grid.set_active_levels(config.hash_start_levels.min(config.hash.levels));
-                let dim = RAW_DIMS + grid.output_dim();
-                (Encoding::Hash(grid), dim)
-            }
-            EncodingKind::Frequency => {
-                let enc = FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?;
-                let dim = enc.output_dim();
-                (Encoding::Frequency(enc), dim)
-            }
-        };
+        let mut position = PositionEncoding::new(
+            PositionEncodingSpec::new(config.encoding, config.frequency_levels, config.hash),
+            "sdf.grid",
+            grid_lr,
+            params,
+            rng,
+        )
+        .map_err(nn_err)?;
+        position.set_active_levels(config.hash_start_levels);
         let skip = (config.skip_layer > 0).then_some(config.skip_layer);
         let mlp_config = MlpConfig::neus(
-            input_dim,
+            position.output_dim(),
             config.hidden_width,
             config.hidden_layers,
             1 + config.feature_dim,
@@ -80,20 +64,6 @@ impl SdfField {
             config.weight_norm,
         );
         let mlp = Mlp::new(mlp_config).map_err(nn_err)?;
-        let grid_param = match &encoding {
-            Encoding::Hash(grid) => {
-                let table = grid.init_table(rng);
-                params.push(Parameter::sparse_rows(
-                    "sdf.grid",
-                    table,
-                    grid.tensor_views(),
-                    grid_lr,
-                    config.hash.features,
-                ));
-                Some(params.len() - 1)
-            }
-            Encoding::Frequency(_) => None,
-        };
         let weights = mlp.init_params(
             MlpInit::Geometric {
                 radius: config.init_radius,
@@ -108,10 +78,9 @@ impl SdfField {
             mlp_lr,
         ));
         Ok(Self {
-            encoding,
+            position,
             mlp,
             feature_dim: config.feature_dim,
-            grid_param,
             mlp_param: params.len() - 1,
         })
     }
@@ -128,31 +97,18 @@ impl SdfField {
 
     /// Activates the first `levels` hash levels (no effect for the frequency encoding).
     pub fn set_active_levels(&mut self, levels: usize) {
-        if let Encoding::Hash(grid) = &mut self.encoding {
-            grid.set_active_levels(levels.min(grid.config().levels));
-        }
+        self.position.set_active_levels(levels);
     }
 
     /// The cell edge of the finest active hash level (`None` for the frequency encoding, which has no cells).
     pub fn finest_active_cell_size(&self) -> Option<f64> {
-        match &self.encoding {
-            Encoding::Hash(grid) => Some(grid.finest_active_cell_size()),
-            Encoding::Frequency(_) => None,
-        }
+        self.position.finest_active_cell_size()
     }
 
     /// The finite-difference step for normals: `cells` × the finest active hash cell, or `fixed` for γ_L.
     pub fn normal_step(&self, cells: f32, fixed: f32) -> f32 {
         self.finest_active_cell_size()
             .map_or(fixed, |cell| cells * cell as f32)
-    }
-
-    /// Where the hash features sit in the MLP's input rows: after the raw position.
-    fn grid_columns(input_dim: usize) -> RowLayout {
-        RowLayout {
-            stride: input_dim,
-            offset: RAW_DIMS,
-        }
     }
 
     /// Evaluates `points` (`n × 3`) into `out` (`n × output_dim`), keeping what backward needs in `ws`.
@@ -166,21 +122,13 @@ impl SdfField {
         let n = points.len() / 3;
         let input_dim = self.mlp.input_dim();
         ws.mlp_in.resize(n * input_dim, 0.0);
-        match &self.encoding {
-            Encoding::Hash(grid) => {
-                let table = &params[self.grid_param.expect("hash encoding has a table")].data;
-                let layout = Self::grid_columns(input_dim);
-                grid.forward_into_rows(table, points, &mut ws.mlp_in, layout, &mut ws.grid);
-                for (row, p) in ws
-                    .mlp_in
-                    .chunks_exact_mut(input_dim)
-                    .zip(points.chunks_exact(3))
-                {
-                    row[..RAW_DIMS].copy_from_slice(p);
-                }
-            }
-            Encoding::Frequency(enc) => enc.forward(points, &mut ws.mlp_in),
-        }
+        self.position.forward_into_rows(
+            self.position.table_data(params),
+            points,
+            &mut ws.mlp_in,
+            input_dim,
+            &mut ws.position,
+        );
         self.mlp
             .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
     }
@@ -196,7 +144,7 @@ impl SdfField {
     ) {
         let n = points.len() / 3;
         let input_dim = self.mlp.input_dim();
-        let need_input_grad = matches!(self.encoding, Encoding::Hash(_));
+        let need_input_grad = self.position.has_parameters();
         ws.d_mlp_in
             .resize(if need_input_grad { n * input_dim } else { 0 }, 0.0);
         {
@@ -205,17 +153,13 @@ impl SdfField {
             self.mlp
                 .backward(mlp.data, &ws.mlp_in, d_out, mlp.grad, d_in, &mut ws.mlp);
         }
-        if let Encoding::Hash(grid) = &self.encoding {
-            let table = params[self.grid_param.expect("hash encoding has a table")].split();
-            grid.backward_from_rows(
-                table.data,
+        if let Some(table) = self.position.table() {
+            self.position.backward_from_rows(
+                &mut params[table].split().into(),
                 points,
                 &ws.d_mlp_in,
-                Self::grid_columns(input_dim),
-                table.grad,
-                table.touched,
-                None,
-                &mut ws.grid,
+                input_dim,
+                &mut ws.position,
             );
         }
     }

@@ -6,140 +6,47 @@
 //! enc(x) is γ_L(x) (the paper: L = 10) or [x, multiresolution hash-grid features] (the `fast` preset). Both fields'
 //! parameters live in one list (one Adam, one checkpoint); each field remembers the indices of its parameters.
 
-use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
-    MlpWorkspace, Parameter,
-};
+use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
 use rand::{Rng, SeedableRng};
 
 use super::decode::{INDIRECT_RAW, initial_output_bias};
-use crate::config::{EncodingKind, Stage2Config, Stage2FieldConfig};
+use crate::config::{Stage2Config, Stage2FieldConfig};
+use crate::encoding::{PositionEncoding, PositionEncodingSpec, PositionWorkspace};
 use crate::error::{NeusError, Result};
-
-/// Raw position channels ahead of the hash-grid features.
-const RAW_DIMS: usize = 3;
-
-/// How a field encodes the position.
-#[derive(Clone, Debug)]
-enum PositionEncoding {
-    Hash { grid: HashGrid, param: usize },
-    Frequency(FrequencyEncoding),
-}
 
 /// Buffers of one field pass, reused across steps.
 #[derive(Debug, Default)]
 pub struct FieldWorkspace {
-    grid_out: Vec<f32>,
     dir_enc: Vec<f32>,
     mlp_in: Vec<f32>,
     d_mlp_in: Vec<f32>,
-    d_grid: Vec<f32>,
     mlp: MlpWorkspace<f32>,
-    grid: HashGridWorkspace<f32>,
+    position: PositionWorkspace<f32>,
 }
 
-impl PositionEncoding {
-    fn new(
-        config: &Stage2FieldConfig,
-        name: &str,
-        grid_lr: f32,
-        params: &mut Vec<Parameter>,
-        rng: &mut impl Rng,
-    ) -> Result<Self> {
-        let nn_err = |e: nn::NnError| NeusError::Config(format!("stage2.{name}: {e}"));
-        Ok(match config.encoding {
-            EncodingKind::Frequency => PositionEncoding::Frequency(
-                FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?,
-            ),
-            EncodingKind::Hash => {
-                let grid = config.hash.build().map_err(nn_err)?;
-                params.push(Parameter::sparse_rows(
-                    format!("{name}.grid"),
-                    grid.init_table(rng),
-                    grid.tensor_views(),
-                    grid_lr,
-                    config.hash.features,
-                ));
-                PositionEncoding::Hash {
-                    grid,
-                    param: params.len() - 1,
-                }
-            }
-        })
-    }
+/// The field `name`'s position encoding, its hash table (if any) appended to `params` as `NAME.grid`.
+fn position_encoding(
+    config: &Stage2FieldConfig,
+    name: &str,
+    grid_lr: f32,
+    params: &mut Vec<Parameter>,
+    rng: &mut impl Rng,
+) -> Result<PositionEncoding> {
+    let spec = PositionEncodingSpec::new(config.encoding, config.frequency_levels, config.hash);
+    PositionEncoding::new(spec, &format!("{name}.grid"), grid_lr, params, rng)
+        .map_err(|e| NeusError::Config(format!("stage2.{name}: {e}")))
+}
 
-    fn output_dim(&self) -> usize {
-        match self {
-            PositionEncoding::Hash { grid, .. } => RAW_DIMS + grid.output_dim(),
-            PositionEncoding::Frequency(enc) => enc.output_dim(),
-        }
-    }
-
-    /// Writes enc(x) into the first `output_dim` columns of each `width`-wide row of `ws.mlp_in`.
-    fn forward(&self, params: &[Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
-        let n = x.len() / 3;
-        let dim = self.output_dim();
-        match self {
-            PositionEncoding::Hash { grid, param } => {
-                let g = grid.output_dim();
-                ws.grid_out.resize(n * g, 0.0);
-                grid.forward(&params[*param].data, x, &mut ws.grid_out, &mut ws.grid);
-                for ((row, p), f) in ws
-                    .mlp_in
-                    .chunks_exact_mut(width)
-                    .zip(x.chunks_exact(3))
-                    .zip(ws.grid_out.chunks_exact(g))
-                {
-                    row[..RAW_DIMS].copy_from_slice(p);
-                    row[RAW_DIMS..dim].copy_from_slice(f);
-                }
-            }
-            PositionEncoding::Frequency(enc) if width == dim => enc.forward(x, &mut ws.mlp_in),
-            PositionEncoding::Frequency(enc) => {
-                ws.grid_out.resize(n * dim, 0.0);
-                enc.forward(x, &mut ws.grid_out);
-                for (row, e) in ws
-                    .mlp_in
-                    .chunks_exact_mut(width)
-                    .zip(ws.grid_out.chunks_exact(dim))
-                {
-                    row[..dim].copy_from_slice(e);
-                }
-            }
-        }
-    }
-
-    /// Whether backward needs the MLP's input gradient (only the hash grid has parameters).
-    fn trainable(&self) -> bool {
-        matches!(self, PositionEncoding::Hash { .. })
-    }
-
-    /// Pushes the first `output_dim` columns of `ws.d_mlp_in` (rows `width` wide) into the hash table's gradient.
-    fn backward(&self, params: &mut [Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
-        let PositionEncoding::Hash { grid, param } = self else {
-            return;
-        };
-        let g = grid.output_dim();
-        let n = x.len() / 3;
-        ws.d_grid.resize(n * g, 0.0);
-        for (d, row) in ws
-            .d_grid
-            .chunks_exact_mut(g)
-            .zip(ws.d_mlp_in.chunks_exact(width))
-        {
-            d.copy_from_slice(&row[RAW_DIMS..RAW_DIMS + g]);
-        }
-        let table = params[*param].split();
-        grid.backward(
-            table.data,
-            x,
-            &ws.d_grid,
-            table.grad,
-            table.touched,
-            None,
-            &mut ws.grid,
-        );
-    }
+/// Writes enc(x) into the first columns of the `width`-wide rows of `ws.mlp_in` (already sized).
+fn encode(
+    position: &PositionEncoding,
+    params: &[Parameter],
+    x: &[f32],
+    width: usize,
+    ws: &mut FieldWorkspace,
+) {
+    let table = position.table_data(params);
+    position.forward_into_rows(table, x, &mut ws.mlp_in, width, &mut ws.position);
 }
 
 /// A ReLU MLP with `config`'s hidden layers.
@@ -175,7 +82,7 @@ fn mlp_backward(
 ) {
     let width = mlp.input_dim();
     let n = x.len() / 3;
-    let trainable = position.trainable();
+    let trainable = position.has_parameters();
     ws.d_mlp_in
         .resize(if trainable { n * width } else { 0 }, 0.0);
     {
@@ -183,7 +90,10 @@ fn mlp_backward(
         let d_in = trainable.then_some(ws.d_mlp_in.as_mut_slice());
         mlp.backward(p.data, &ws.mlp_in, d_out, p.grad, d_in, &mut ws.mlp);
     }
-    position.backward(params, x, width, ws);
+    if let Some(table) = position.table() {
+        let mut table = params[table].split().into();
+        position.backward_from_rows(&mut table, x, &ws.d_mlp_in, width, &mut ws.position);
+    }
 }
 
 /// V(x, ω) → (0, 1).
@@ -204,7 +114,7 @@ impl VisibilityField {
         params: &mut Vec<Parameter>,
         rng: &mut impl Rng,
     ) -> Result<Self> {
-        let position = PositionEncoding::new(config, "visibility", grid_lr, params, rng)?;
+        let position = position_encoding(config, "visibility", grid_lr, params, rng)?;
         let direction = FrequencyEncoding::new(3, config.direction_levels)
             .map_err(|e| NeusError::Config(format!("stage2.visibility: {e}")))?;
         let input = position.output_dim() + direction.output_dim();
@@ -237,7 +147,7 @@ impl VisibilityField {
         let (p, e) = (self.position.output_dim(), self.direction.output_dim());
         let width = p + e;
         ws.mlp_in.resize(n * width, 0.0);
-        self.position.forward(params, x, width, ws);
+        encode(&self.position, params, x, width, ws);
         ws.dir_enc.resize(n * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
         for (row, d) in ws
@@ -270,7 +180,7 @@ impl VisibilityField {
         debug_assert_eq!(out.len(), n * m);
         let (p, e) = (self.position.output_dim(), self.direction.output_dim());
         ws.mlp_in.resize(n * p, 0.0);
-        self.position.forward(params, x, p, ws);
+        encode(&self.position, params, x, p, ws);
         ws.dir_enc.resize(m * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
         self.mlp.forward_pairs(
@@ -321,7 +231,7 @@ impl IndirectField {
         params: &mut Vec<Parameter>,
         rng: &mut impl Rng,
     ) -> Result<Self> {
-        let position = PositionEncoding::new(config, "indirect", grid_lr, params, rng)?;
+        let position = position_encoding(config, "indirect", grid_lr, params, rng)?;
         let mlp = field_mlp(
             config,
             "indirect",
@@ -361,7 +271,7 @@ impl IndirectField {
         let n = x.len() / 3;
         let width = self.position.output_dim();
         ws.mlp_in.resize(n * width, 0.0);
-        self.position.forward(params, x, width, ws);
+        encode(&self.position, params, x, width, ws);
         self.mlp
             .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
     }

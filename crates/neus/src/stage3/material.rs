@@ -20,13 +20,13 @@
 //! smoothness prior adds its own, and [`MaterialField::backward`] takes those through the networks. Positions and
 //! directions receive no gradient (the surface is frozen).
 
-use nn::{
-    Activation, FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpConfig, MlpInit,
-    MlpWorkspace, Parameter, Real,
-};
+use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter, Real};
 use rand::Rng;
 
-use crate::config::{EncodingKind, MaterialConfig, MaterialParameterisation};
+use crate::config::{MaterialConfig, MaterialParameterisation};
+use crate::encoding::{
+    PositionEncoding, PositionEncodingSpec, PositionWorkspace, RAW_DIMS, TensorRefs,
+};
 use crate::error::{NeusError, Result};
 use crate::sg::shade::MaterialGrad;
 
@@ -47,16 +47,8 @@ const INITIAL_METALLIC: f32 = 0.1;
 const ROUGHNESS_OUTPUT: usize = 3;
 /// Index of the metallic sigmoid among the BRDF outputs of metallic–roughness.
 const METALLIC_OUTPUT: usize = 4;
-/// Raw position channels in front of the hash features.
-const RAW_DIMS: usize = 3;
 /// ρ̂ is kept inside [KL_RATE_GUARD, 1 − KL_RATE_GUARD] so a saturated f32 latent cannot give log(0).
 const KL_RATE_GUARD: f64 = 1e-6;
-
-#[derive(Clone, Debug)]
-enum PositionEncoding {
-    Hash(HashGrid),
-    Frequency(FrequencyEncoding),
-}
 
 /// The material networks' shapes and where their parameters are.
 #[derive(Clone, Debug)]
@@ -69,7 +61,6 @@ pub struct MaterialField {
     brdf: Mlp,
     decoder: Option<Mlp>,
     specular: Mlp,
-    grid_param: Option<usize>,
     brdf_param: usize,
     decoder_param: Option<usize>,
     specular_param: usize,
@@ -178,7 +169,6 @@ pub fn metallic_backward<T: Real>(
 #[derive(Debug, Default)]
 pub struct MaterialWorkspace<T = f32> {
     points: Vec<T>,
-    grid_out: Vec<T>,
     position: Vec<T>,
     direction: Vec<T>,
     specular_in: Vec<T>,
@@ -198,18 +188,10 @@ pub struct MaterialWorkspace<T = f32> {
     d_latent: Vec<T>,
     d_position: Vec<T>,
     d_specular_in: Vec<T>,
-    d_grid: Vec<T>,
     brdf_ws: MlpWorkspace<T>,
     decoder_ws: MlpWorkspace<T>,
     specular_ws: MlpWorkspace<T>,
-    grid_ws: HashGridWorkspace<T>,
-}
-
-/// One parameter's values, gradient and touched-row flags in scalar type T (an [`nn::param::ParamSplit`] for f32).
-struct TensorRefs<'a, T> {
-    data: &'a [T],
-    grad: &'a mut [T],
-    touched: Option<&'a mut [u8]>,
+    position_ws: PositionWorkspace<T>,
 }
 
 impl MaterialField {
@@ -224,18 +206,10 @@ impl MaterialField {
         rng: &mut impl Rng,
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage3.material: {e}"));
-        let (position, position_dim) = match config.encoding {
-            EncodingKind::Hash => {
-                let grid = config.hash.build().map_err(nn_err)?;
-                let dim = RAW_DIMS + grid.output_dim();
-                (PositionEncoding::Hash(grid), dim)
-            }
-            EncodingKind::Frequency => {
-                let enc = FrequencyEncoding::new(3, config.frequency_levels).map_err(nn_err)?;
-                let dim = enc.output_dim();
-                (PositionEncoding::Frequency(enc), dim)
-            }
-        };
+        let spec = PositionEncodingSpec::new(config.encoding, config.frequency_levels, config.hash);
+        let position =
+            PositionEncoding::new(spec, "material.grid", grid_lr, params, rng).map_err(nn_err)?;
+        let position_dim = position.output_dim();
         let direction = if view_independent {
             None
         } else {
@@ -284,19 +258,6 @@ impl MaterialField {
             config.specular_hidden_layers,
             1,
         )?;
-        let grid_param = match &position {
-            PositionEncoding::Hash(grid) => {
-                params.push(Parameter::sparse_rows(
-                    "material.grid",
-                    grid.init_table(rng),
-                    grid.tensor_views(),
-                    grid_lr,
-                    config.hash.features,
-                ));
-                Some(params.len() - 1)
-            }
-            PositionEncoding::Frequency(_) => None,
-        };
         let mut push = |name: &str, net: &Mlp| {
             let weights = net.init_params(MlpInit::Default, rng);
             params.push(Parameter::dense(name, weights, net.tensor_views(), mlp_lr));
@@ -332,7 +293,6 @@ impl MaterialField {
             brdf,
             decoder,
             specular,
-            grid_param,
             brdf_param,
             decoder_param,
             specular_param,
@@ -392,24 +352,14 @@ impl MaterialField {
         ws.points.clear();
         ws.points.extend_from_slice(points);
         ws.position.resize(n * position_dim, T::ZERO);
-        match &self.position {
-            PositionEncoding::Hash(grid) => {
-                let width = grid.output_dim();
-                ws.grid_out.resize(n * width, T::ZERO);
-                let table = data[self.grid_param.expect("hash encoding has a table")];
-                grid.forward(table, &ws.points, &mut ws.grid_out, &mut ws.grid_ws);
-                for ((row, p), g) in ws
-                    .position
-                    .chunks_exact_mut(position_dim)
-                    .zip(points.chunks_exact(3))
-                    .zip(ws.grid_out.chunks_exact(width))
-                {
-                    row[..RAW_DIMS].copy_from_slice(p);
-                    row[RAW_DIMS..].copy_from_slice(g);
-                }
-            }
-            PositionEncoding::Frequency(enc) => enc.forward(&ws.points, &mut ws.position),
-        }
+        let table = self.position.table().map_or(&[][..], |t| data[t]);
+        self.position.forward_into_rows(
+            table,
+            &ws.points,
+            &mut ws.position,
+            position_dim,
+            &mut ws.position_ws,
+        );
         if let Some(enc) = &self.direction {
             let e = enc.output_dim();
             ws.direction.resize(n * e, T::ZERO);
@@ -574,7 +524,7 @@ impl MaterialField {
     ) {
         let n = grads.roughness.len();
         let position_dim = self.brdf.input_dim();
-        let hash = matches!(self.position, PositionEncoding::Hash(_));
+        let hash = self.position.has_parameters();
         let scale = T::from_f64(f64::from(ROUGHNESS_SCALE));
         ws.d_brdf_out.clear();
         for (i, (a, &r)) in grads.colour.iter().zip(&grads.roughness).enumerate() {
@@ -653,31 +603,23 @@ impl MaterialField {
                 &mut ws.specular_ws,
             );
         }
-        if let PositionEncoding::Hash(grid) = &self.position {
-            let width = grid.output_dim();
-            ws.d_grid.clear();
+        if let Some(table) = self.position.table() {
             // The grid features feed both networks: their input gradients add.
             for (a, b) in ws
                 .d_position
-                .chunks_exact(position_dim)
+                .chunks_exact_mut(position_dim)
                 .zip(ws.d_specular_in.chunks_exact(specular_width))
             {
-                ws.d_grid.extend(
-                    a[RAW_DIMS..]
-                        .iter()
-                        .zip(&b[RAW_DIMS..RAW_DIMS + width])
-                        .map(|(x, y)| *x + *y),
-                );
+                for (x, y) in a[RAW_DIMS..].iter_mut().zip(&b[RAW_DIMS..position_dim]) {
+                    *x += *y;
+                }
             }
-            let t = &mut tensors[self.grid_param.expect("hash encoding has a table")];
-            grid.backward(
-                t.data,
+            self.position.backward_from_rows(
+                &mut tensors[table],
                 &ws.points,
-                &ws.d_grid,
-                t.grad,
-                t.touched.as_deref_mut(),
-                None,
-                &mut ws.grid_ws,
+                &ws.d_position,
+                position_dim,
+                &mut ws.position_ws,
             );
         }
     }
@@ -791,7 +733,7 @@ mod tests {
             &mut rng,
         )
         .unwrap();
-        if let Some(g) = field.grid_param {
+        if let Some(g) = field.position.table() {
             for (i, v) in params[g].data.iter_mut().enumerate() {
                 *v = ((i * 7919) % 1000) as f32 * 2e-4 - 0.1;
             }
