@@ -58,26 +58,61 @@ pub fn glb_bytes(
     generator: &str,
 ) -> Result<Vec<u8>, String> {
     mesh.check()?;
-    let mut root = json::Root {
-        asset: json::Asset {
-            generator: Some(generator.into()),
-            ..json::Asset::default()
+    let mut builder = Builder {
+        root: json::Root {
+            asset: json::Asset {
+                generator: Some(generator.into()),
+                ..json::Asset::default()
+            },
+            ..json::Root::default()
         },
-        ..json::Root::default()
+        bin: Vec::new(),
     };
-    let mut bin = Vec::new();
-    let buffer = json::Index::new(0);
-    let view = |bin: &mut Vec<u8>,
-                root: &mut json::Root,
-                bytes: &[u8],
-                target: Option<json::buffer::Target>| {
-        while !bin.len().is_multiple_of(4) {
-            bin.push(0);
-        }
-        let offset = bin.len();
-        bin.extend_from_slice(bytes);
-        root.push(json::buffer::View {
-            buffer,
+    let accessors = builder.mesh_accessors(mesh);
+    let material = builder.material(textures);
+    builder.scene(&accessors, material);
+    builder.into_glb()
+}
+
+/// The glTF document and its binary chunk as they are built; every buffer view lies in the one buffer.
+struct Builder {
+    root: json::Root,
+    bin: Vec<u8>,
+}
+
+/// The accessors of the mesh's vertex attributes and its indices.
+struct MeshAccessors {
+    positions: json::Index<json::Accessor>,
+    normals: json::Index<json::Accessor>,
+    uvs: json::Index<json::Accessor>,
+    tangents: json::Index<json::Accessor>,
+    indices: json::Index<json::Accessor>,
+}
+
+/// Little-endian bytes of `values`, as accessors read them.
+fn float_bytes(values: &[f32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+/// Pads `bytes` with `fill` to a multiple of 4 bytes (glTF 2.0 §4.4's alignment).
+fn pad_to_4(bytes: &mut Vec<u8>, fill: u8) {
+    while !bytes.len().is_multiple_of(4) {
+        bytes.push(fill);
+    }
+}
+
+impl Builder {
+    /// Appends `bytes` to the binary chunk on a 4-byte boundary and adds a buffer view of them.
+    fn view(
+        &mut self,
+        bytes: &[u8],
+        target: Option<json::buffer::Target>,
+    ) -> json::Index<json::buffer::View> {
+        pad_to_4(&mut self.bin, 0);
+        let offset = self.bin.len();
+        self.bin.extend_from_slice(bytes);
+        self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
             byte_length: USize64::from(bytes.len()),
             byte_offset: Some(USize64::from(offset)),
             byte_stride: None,
@@ -86,16 +121,18 @@ pub fn glb_bytes(
             extensions: None,
             extras: Default::default(),
         })
-    };
-    let floats =
-        |values: &[f32]| -> Vec<u8> { values.iter().flat_map(|v| v.to_le_bytes()).collect() };
-    let accessor = |root: &mut json::Root,
-                    view: json::Index<json::buffer::View>,
-                    count: usize,
-                    component: json::accessor::ComponentType,
-                    type_: json::accessor::Type,
-                    bounds: Option<([f32; 3], [f32; 3])>| {
-        root.push(json::Accessor {
+    }
+
+    /// Adds an accessor of `count` elements of `view`; `bounds` are the min and max glTF requires of positions.
+    fn accessor(
+        &mut self,
+        view: json::Index<json::buffer::View>,
+        count: usize,
+        component: json::accessor::ComponentType,
+        type_: json::accessor::Type,
+        bounds: Option<([f32; 3], [f32; 3])>,
+    ) -> json::Index<json::Accessor> {
+        self.root.push(json::Accessor {
             buffer_view: Some(view),
             byte_offset: None,
             count: USize64::from(count),
@@ -109,75 +146,42 @@ pub fn glb_bytes(
             normalized: false,
             sparse: None,
         })
-    };
-    let vertices = mesh.positions.len();
-    let target = Some(json::buffer::Target::ArrayBuffer);
-    let positions = view(
-        &mut bin,
-        &mut root,
-        &floats(mesh.positions.as_flattened()),
-        target,
-    );
-    let normals = view(
-        &mut bin,
-        &mut root,
-        &floats(mesh.normals.as_flattened()),
-        target,
-    );
-    let uvs = view(
-        &mut bin,
-        &mut root,
-        &floats(mesh.uvs.as_flattened()),
-        target,
-    );
-    let tangents = view(
-        &mut bin,
-        &mut root,
-        &floats(mesh.tangents.as_flattened()),
-        target,
-    );
-    let index_bytes: Vec<u8> = mesh
-        .triangles
-        .iter()
-        .flatten()
-        .flat_map(|i| i.to_le_bytes())
-        .collect();
-    let indices = view(
-        &mut bin,
-        &mut root,
-        &index_bytes,
-        Some(json::buffer::Target::ElementArrayBuffer),
-    );
-    use json::accessor::{ComponentType::F32, ComponentType::U32, Type};
-    let positions = accessor(
-        &mut root,
-        positions,
-        vertices,
-        F32,
-        Type::Vec3,
-        Some(mesh.bounds()),
-    );
-    let normals = accessor(&mut root, normals, vertices, F32, Type::Vec3, None);
-    let uvs = accessor(&mut root, uvs, vertices, F32, Type::Vec2, None);
-    let tangents = accessor(&mut root, tangents, vertices, F32, Type::Vec4, None);
-    let indices = accessor(
-        &mut root,
-        indices,
-        3 * mesh.triangles.len(),
-        U32,
-        Type::Scalar,
-        None,
-    );
-    let sampler = root.push(json::texture::Sampler {
-        min_filter: Some(Valid(SAMPLER.0)),
-        mag_filter: Some(Valid(SAMPLER.1)),
-        wrap_s: Valid(json::texture::WrappingMode::ClampToEdge),
-        wrap_t: Valid(json::texture::WrappingMode::ClampToEdge),
-        ..json::texture::Sampler::default()
-    });
-    let texture = |root: &mut json::Root, bin: &mut Vec<u8>, png: &[u8], name: &str| {
-        let image_view = view(bin, root, png, None);
-        let image = root.push(json::Image {
+    }
+
+    /// Writes the vertex attributes and indices of `mesh` into the binary chunk and describes them.
+    fn mesh_accessors(&mut self, mesh: &TexturedMesh) -> MeshAccessors {
+        use json::accessor::{ComponentType::F32, ComponentType::U32, Type};
+        let target = Some(json::buffer::Target::ArrayBuffer);
+        let positions = self.view(&float_bytes(mesh.positions.as_flattened()), target);
+        let normals = self.view(&float_bytes(mesh.normals.as_flattened()), target);
+        let uvs = self.view(&float_bytes(mesh.uvs.as_flattened()), target);
+        let tangents = self.view(&float_bytes(mesh.tangents.as_flattened()), target);
+        let index_bytes: Vec<u8> = mesh
+            .triangles
+            .iter()
+            .flatten()
+            .flat_map(|i| i.to_le_bytes())
+            .collect();
+        let indices = self.view(&index_bytes, Some(json::buffer::Target::ElementArrayBuffer));
+        let vertices = mesh.positions.len();
+        MeshAccessors {
+            positions: self.accessor(positions, vertices, F32, Type::Vec3, Some(mesh.bounds())),
+            normals: self.accessor(normals, vertices, F32, Type::Vec3, None),
+            uvs: self.accessor(uvs, vertices, F32, Type::Vec2, None),
+            tangents: self.accessor(tangents, vertices, F32, Type::Vec4, None),
+            indices: self.accessor(indices, 3 * mesh.triangles.len(), U32, Type::Scalar, None),
+        }
+    }
+
+    /// Embeds `png` in the binary chunk as an image and adds a texture of it read through `sampler`.
+    fn texture(
+        &mut self,
+        png: &[u8],
+        name: &str,
+        sampler: json::Index<json::texture::Sampler>,
+    ) -> json::texture::Info {
+        let image_view = self.view(png, None);
+        let image = self.root.push(json::Image {
             buffer_view: Some(image_view),
             mime_type: Some(json::image::MimeType("image/png".into())),
             name: Some(name.into()),
@@ -185,7 +189,7 @@ pub fn glb_bytes(
             extensions: None,
             extras: Default::default(),
         });
-        let texture = root.push(json::Texture {
+        let texture = self.root.push(json::Texture {
             name: Some(name.into()),
             sampler: Some(sampler),
             source: image,
@@ -198,108 +202,122 @@ pub fn glb_bytes(
             extensions: None,
             extras: Default::default(),
         }
-    };
-    let base_colour = texture(&mut root, &mut bin, textures.base_colour, "base_colour");
-    let metallic_roughness = texture(
-        &mut root,
-        &mut bin,
-        textures.metallic_roughness,
-        "metallic_roughness",
-    );
-    let specular = texture(&mut root, &mut bin, textures.specular, "specular");
-    let normal = texture(&mut root, &mut bin, textures.normal, "normal");
-    let material = root.push(json::Material {
-        name: Some("surface".into()),
-        pbr_metallic_roughness: json::material::PbrMetallicRoughness {
-            base_color_texture: Some(base_colour),
-            metallic_roughness_texture: Some(metallic_roughness),
-            // Both factors multiply the texture's values, which are the materials themselves.
-            metallic_factor: json::material::StrengthFactor(1.0),
-            roughness_factor: json::material::StrengthFactor(1.0),
-            ..json::material::PbrMetallicRoughness::default()
-        },
-        normal_texture: Some(json::material::NormalTexture {
-            index: normal.index,
-            scale: 1.0,
-            tex_coord: 0,
-            extensions: None,
-            extras: Default::default(),
-        }),
-        extensions: Some(json::extensions::material::Material {
-            specular: Some(json::extensions::material::Specular {
-                specular_factor: json::extensions::material::SpecularFactor(1.0),
-                specular_texture: None,
-                specular_color_factor: json::extensions::material::SpecularColorFactor(
-                    [SPECULAR_COLOR_FACTOR; 3],
-                ),
-                specular_color_texture: Some(specular),
+    }
+
+    /// The metallic–roughness material with its normal map and `KHR_materials_specular`, textures embedded.
+    fn material(&mut self, textures: GlbTextures<'_>) -> json::Index<json::Material> {
+        let sampler = self.root.push(json::texture::Sampler {
+            min_filter: Some(Valid(SAMPLER.0)),
+            mag_filter: Some(Valid(SAMPLER.1)),
+            wrap_s: Valid(json::texture::WrappingMode::ClampToEdge),
+            wrap_t: Valid(json::texture::WrappingMode::ClampToEdge),
+            ..json::texture::Sampler::default()
+        });
+        let base_colour = self.texture(textures.base_colour, "base_colour", sampler);
+        let metallic_roughness =
+            self.texture(textures.metallic_roughness, "metallic_roughness", sampler);
+        let specular = self.texture(textures.specular, "specular", sampler);
+        let normal = self.texture(textures.normal, "normal", sampler);
+        let material = self.root.push(json::Material {
+            name: Some("surface".into()),
+            pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+                base_color_texture: Some(base_colour),
+                metallic_roughness_texture: Some(metallic_roughness),
+                // Both factors multiply the texture's values, which are the materials themselves.
+                metallic_factor: json::material::StrengthFactor(1.0),
+                roughness_factor: json::material::StrengthFactor(1.0),
+                ..json::material::PbrMetallicRoughness::default()
+            },
+            normal_texture: Some(json::material::NormalTexture {
+                index: normal.index,
+                scale: 1.0,
+                tex_coord: 0,
+                extensions: None,
                 extras: Default::default(),
             }),
-            ..json::extensions::material::Material::default()
-        }),
-        ..json::Material::default()
-    });
-    root.extensions_used.push(SPECULAR_EXTENSION.into());
-    let primitive = json::mesh::Primitive {
-        attributes: BTreeMap::from([
-            (Valid(json::mesh::Semantic::Positions), positions),
-            (Valid(json::mesh::Semantic::Normals), normals),
-            (Valid(json::mesh::Semantic::TexCoords(0)), uvs),
-            (Valid(json::mesh::Semantic::Tangents), tangents),
-        ]),
-        extensions: None,
-        extras: Default::default(),
-        indices: Some(indices),
-        material: Some(material),
-        mode: Valid(json::mesh::Mode::Triangles),
-        targets: None,
-    };
-    let mesh_index = root.push(json::Mesh {
-        extensions: None,
-        extras: Default::default(),
-        name: Some("surface".into()),
-        primitives: vec![primitive],
-        weights: None,
-    });
-    let node = root.push(json::Node {
-        mesh: Some(mesh_index),
-        name: Some("surface".into()),
-        ..json::Node::default()
-    });
-    let scene = root.push(json::Scene {
-        extensions: None,
-        extras: Default::default(),
-        name: None,
-        nodes: vec![node],
-    });
-    root.scene = Some(scene);
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
+            extensions: Some(json::extensions::material::Material {
+                specular: Some(json::extensions::material::Specular {
+                    specular_factor: json::extensions::material::SpecularFactor(1.0),
+                    specular_texture: None,
+                    specular_color_factor: json::extensions::material::SpecularColorFactor(
+                        [SPECULAR_COLOR_FACTOR; 3],
+                    ),
+                    specular_color_texture: Some(specular),
+                    extras: Default::default(),
+                }),
+                ..json::extensions::material::Material::default()
+            }),
+            ..json::Material::default()
+        });
+        self.root.extensions_used.push(SPECULAR_EXTENSION.into());
+        material
     }
-    root.push(json::Buffer {
-        byte_length: USize64::from(bin.len()),
-        name: None,
-        uri: None,
-        extensions: None,
-        extras: Default::default(),
-    });
-    let mut text = root.to_vec().map_err(|e| e.to_string())?;
-    while !text.len().is_multiple_of(4) {
-        text.push(b' ');
+
+    /// The one mesh of `accessors` and `material`, its node and the default scene holding it.
+    fn scene(&mut self, accessors: &MeshAccessors, material: json::Index<json::Material>) {
+        let primitive = json::mesh::Primitive {
+            attributes: BTreeMap::from([
+                (Valid(json::mesh::Semantic::Positions), accessors.positions),
+                (Valid(json::mesh::Semantic::Normals), accessors.normals),
+                (Valid(json::mesh::Semantic::TexCoords(0)), accessors.uvs),
+                (Valid(json::mesh::Semantic::Tangents), accessors.tangents),
+            ]),
+            extensions: None,
+            extras: Default::default(),
+            indices: Some(accessors.indices),
+            material: Some(material),
+            mode: Valid(json::mesh::Mode::Triangles),
+            targets: None,
+        };
+        let mesh = self.root.push(json::Mesh {
+            extensions: None,
+            extras: Default::default(),
+            name: Some("surface".into()),
+            primitives: vec![primitive],
+            weights: None,
+        });
+        let node = self.root.push(json::Node {
+            mesh: Some(mesh),
+            name: Some("surface".into()),
+            ..json::Node::default()
+        });
+        let scene = self.root.push(json::Scene {
+            extensions: None,
+            extras: Default::default(),
+            name: None,
+            nodes: vec![node],
+        });
+        self.root.scene = Some(scene);
     }
-    let total = 12 + 8 + text.len() + 8 + bin.len();
-    let total = u32::try_from(total)
-        .map_err(|_| format!("the model needs {total} bytes, over the 4 GiB a .glb can hold"))?;
-    let mut out = Vec::with_capacity(total as usize);
-    for word in [MAGIC, VERSION, total, text.len() as u32, CHUNK_JSON] {
-        out.extend_from_slice(&word.to_le_bytes());
+
+    /// The container: the header, the JSON chunk padded with spaces and the BIN chunk padded with zeros.
+    fn into_glb(self) -> Result<Vec<u8>, String> {
+        let Self { mut root, mut bin } = self;
+        pad_to_4(&mut bin, 0);
+        root.push(json::Buffer {
+            byte_length: USize64::from(bin.len()),
+            name: None,
+            uri: None,
+            extensions: None,
+            extras: Default::default(),
+        });
+        let mut text = root.to_vec().map_err(|e| e.to_string())?;
+        pad_to_4(&mut text, b' ');
+        let total = 12 + 8 + text.len() + 8 + bin.len();
+        let total = u32::try_from(total).map_err(|_| {
+            format!("the model needs {total} bytes, over the 4 GiB a .glb can hold")
+        })?;
+        let mut out = Vec::with_capacity(total as usize);
+        for word in [MAGIC, VERSION, total, text.len() as u32, CHUNK_JSON] {
+            out.extend_from_slice(&word.to_le_bytes());
+        }
+        out.extend_from_slice(&text);
+        for word in [bin.len() as u32, CHUNK_BIN] {
+            out.extend_from_slice(&word.to_le_bytes());
+        }
+        out.extend_from_slice(&bin);
+        Ok(out)
     }
-    out.extend_from_slice(&text);
-    for word in [bin.len() as u32, CHUNK_BIN] {
-        out.extend_from_slice(&word.to_le_bytes());
-    }
-    out.extend_from_slice(&bin);
-    Ok(out)
 }
 
 /// Writes [`glb_bytes`] to `path` through a temporary file.
