@@ -167,79 +167,162 @@ fn grid_flops(grid: &HashGrid) -> f64 {
     2.0 * 2.0 * (c.levels * 8 * c.features_per_level) as f64
 }
 
+/// Runs every workload and prints the report, as a table or (`--json`) one JSON object.
 fn run_nn(args: &NnArgs) -> Result<()> {
     let mut rng = Pcg64::seed_from_u64(0);
     let repeats = args.repeats;
-    let mut kernels: Vec<(&str, f64)> = Vec::new();
+    let mut kernels = Vec::new();
+    let (mlp, mlp_rate) = MlpWorkload::time(repeats, &mut rng, &mut kernels)?;
+    let (grid, grid_rate) = GridWorkload::time(repeats, &mut rng, &mut kernels)?;
+    let step = step_rate(repeats, &mut rng, mlp, grid, &mut kernels);
+    let paper_sdf = paper_sdf_rate(repeats, &mut rng)?;
+    let fan = fan_rate(repeats, &mut rng)?;
+    let ceiling = Ceiling {
+        sgemm_gflops: sgemm_ceiling(repeats),
+        copy_gbps: copy_bandwidth(repeats),
+    };
+    let report = Report {
+        cpu: format!(
+            "{} [{}]",
+            pipeline::machine::cpu_name(),
+            nn::isa::current().name()
+        ),
+        threads: rayon::current_num_threads(),
+        mlp: mlp_rate,
+        grid: grid_rate,
+        step,
+        paper_sdf,
+        fan,
+        ceiling,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string(&report)?);
+    } else {
+        print_table(&report, repeats, &kernels);
+    }
+    Ok(())
+}
 
-    // 1. MLP forward + backward (with input gradient).
-    let mlp = small_mlp()?;
-    let mut mlp_param = Parameter::dense(
-        "mlp",
-        mlp.init_params(MlpInit::Default, &mut rng),
-        mlp.tensor_views(),
-        1e-3,
-    );
-    let x = uniform(BATCH * 32, -1.0, 1.0, &mut rng);
-    let d_out = uniform(BATCH * 16, -1.0, 1.0, &mut rng);
-    let (mut y, mut dx) = (vec![0.0f32; BATCH * 16], vec![0.0f32; BATCH * 32]);
-    let mut ws = MlpWorkspace::new();
-    let mlp_s = median_seconds(repeats, || {
-        let p = mlp_param.split();
-        mlp.forward(p.data, &x, &mut y, &mut ws);
-        mlp.backward(p.data, &x, &d_out, p.grad, Some(&mut dx), &mut ws);
-    });
-    let fwd_s = median_seconds(repeats, || {
-        mlp.forward(&mlp_param.data, &x, &mut y, &mut ws)
-    });
-    kernels.push((
-        "mlp forward",
-        BATCH as f64 * 2.0 * mlp.macs_per_point() as f64 / fwd_s / 1e9,
-    ));
-    kernels.push((
-        "mlp backward",
-        BATCH as f64 * 4.0 * mlp.macs_per_point() as f64 / (mlp_s - fwd_s) / 1e9,
-    ));
-    let mlp_rate = rate(BATCH, mlp_flops(&mlp, 32, 64, true), mlp_s);
+/// Rates of single kernels by name (GFLOP/s, or milliseconds where the name says "ms"), for the table only.
+type Kernels = Vec<(&'static str, f64)>;
 
-    // 2. Hash grid forward + table backward.
-    let grid = grid()?;
-    let mut table = Parameter::sparse_rows(
-        "grid",
-        grid.init_table(&mut rng),
-        grid.tensor_views(),
-        1e-2,
-        2,
-    );
-    let pos = uniform(BATCH * 3, -1.0, 1.0, &mut rng);
-    let mut feat = vec![0.0f32; BATCH * grid.output_dim()];
-    let d_feat = uniform(BATCH * grid.output_dim(), -1.0, 1.0, &mut rng);
-    let mut grid_ws = HashGridWorkspace::new();
-    let grid_s = median_seconds(repeats, || {
-        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws);
-        let t = table.split();
-        grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None, &mut grid_ws);
-    });
-    let gfwd_s = median_seconds(repeats, || {
-        grid.forward(&table.data, &pos, &mut feat, &mut grid_ws)
-    });
-    kernels.push((
-        "grid forward",
-        BATCH as f64 * grid_flops(&grid) / 2.0 / gfwd_s / 1e9,
-    ));
-    kernels.push((
-        "grid backward",
-        BATCH as f64 * grid_flops(&grid) / 2.0 / (grid_s - gfwd_s) / 1e9,
-    ));
-    let grid_rate = rate(BATCH, grid_flops(&grid), grid_s);
+/// Workload 1: the small MLP with its parameters, buffers and workspace, which the full step reuses.
+struct MlpWorkload {
+    mlp: Mlp,
+    param: Parameter,
+    y: Vec<f32>,
+    ws: MlpWorkspace<f32>,
+}
 
-    // 3. Full step: grid → MLP → MLP backward → grid backward → Adam (sparse table, dense MLP).
+impl MlpWorkload {
+    /// Times MLP forward + backward (with input gradient) on `BATCH` points, and the forward alone.
+    fn time(repeats: usize, rng: &mut Pcg64, kernels: &mut Kernels) -> Result<(Self, Rate)> {
+        let mlp = small_mlp()?;
+        let mut param = Parameter::dense(
+            "mlp",
+            mlp.init_params(MlpInit::Default, rng),
+            mlp.tensor_views(),
+            1e-3,
+        );
+        let x = uniform(BATCH * 32, -1.0, 1.0, rng);
+        let d_out = uniform(BATCH * 16, -1.0, 1.0, rng);
+        let (mut y, mut dx) = (vec![0.0f32; BATCH * 16], vec![0.0f32; BATCH * 32]);
+        let mut ws = MlpWorkspace::new();
+        let mlp_s = median_seconds(repeats, || {
+            let p = param.split();
+            mlp.forward(p.data, &x, &mut y, &mut ws);
+            mlp.backward(p.data, &x, &d_out, p.grad, Some(&mut dx), &mut ws);
+        });
+        let fwd_s = median_seconds(repeats, || mlp.forward(&param.data, &x, &mut y, &mut ws));
+        kernels.push((
+            "mlp forward",
+            BATCH as f64 * 2.0 * mlp.macs_per_point() as f64 / fwd_s / 1e9,
+        ));
+        kernels.push((
+            "mlp backward",
+            BATCH as f64 * 4.0 * mlp.macs_per_point() as f64 / (mlp_s - fwd_s) / 1e9,
+        ));
+        let rate = rate(BATCH, mlp_flops(&mlp, 32, 64, true), mlp_s);
+        Ok((Self { mlp, param, y, ws }, rate))
+    }
+}
+
+/// Workload 2: the hash grid with its table, positions, features and workspace, which the full step reuses.
+struct GridWorkload {
+    grid: HashGrid,
+    table: Parameter,
+    pos: Vec<f32>,
+    feat: Vec<f32>,
+    ws: HashGridWorkspace<f32>,
+}
+
+impl GridWorkload {
+    /// Times the hash grid's forward + table backward on `BATCH` points, and the forward alone.
+    fn time(repeats: usize, rng: &mut Pcg64, kernels: &mut Kernels) -> Result<(Self, Rate)> {
+        let grid = grid()?;
+        let mut table =
+            Parameter::sparse_rows("grid", grid.init_table(rng), grid.tensor_views(), 1e-2, 2);
+        let pos = uniform(BATCH * 3, -1.0, 1.0, rng);
+        let mut feat = vec![0.0f32; BATCH * grid.output_dim()];
+        let d_feat = uniform(BATCH * grid.output_dim(), -1.0, 1.0, rng);
+        let mut ws = HashGridWorkspace::new();
+        let grid_s = median_seconds(repeats, || {
+            grid.forward(&table.data, &pos, &mut feat, &mut ws);
+            let t = table.split();
+            grid.backward(t.data, &pos, &d_feat, t.grad, t.touched, None, &mut ws);
+        });
+        let gfwd_s = median_seconds(repeats, || {
+            grid.forward(&table.data, &pos, &mut feat, &mut ws)
+        });
+        kernels.push((
+            "grid forward",
+            BATCH as f64 * grid_flops(&grid) / 2.0 / gfwd_s / 1e9,
+        ));
+        kernels.push((
+            "grid backward",
+            BATCH as f64 * grid_flops(&grid) / 2.0 / (grid_s - gfwd_s) / 1e9,
+        ));
+        let rate = rate(BATCH, grid_flops(&grid), grid_s);
+        Ok((
+            Self {
+                grid,
+                table,
+                pos,
+                feat,
+                ws,
+            },
+            rate,
+        ))
+    }
+}
+
+/// Workload 3: the full step grid → MLP → MLP backward → grid backward → Adam (sparse table, dense MLP).
+fn step_rate(
+    repeats: usize,
+    rng: &mut Pcg64,
+    mlp: MlpWorkload,
+    grid: GridWorkload,
+    kernels: &mut Kernels,
+) -> Rate {
+    let MlpWorkload {
+        mlp,
+        param: mut mlp_param,
+        mut y,
+        mut ws,
+    } = mlp;
+    let GridWorkload {
+        grid,
+        mut table,
+        pos,
+        mut feat,
+        ws: mut grid_ws,
+    } = grid;
     table.zero_grad();
     mlp_param.zero_grad();
     let mut params = vec![table, mlp_param];
     let mut adam = Adam::new(AdamConfig::default(), LrSchedule::constant(), &params);
     let mut d_grid = vec![0.0f32; BATCH * 32];
-    let target = uniform(BATCH * 16, -1.0, 1.0, &mut rng);
+    let target = uniform(BATCH * 16, -1.0, 1.0, rng);
     let mut d_y = vec![0.0f32; BATCH * 16];
     let mut adam_s = 0.0;
     let step_s = median_seconds(repeats, || {
@@ -267,13 +350,16 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         adam_s = t.elapsed().as_secs_f64();
     });
     kernels.push(("adam step (ms)", adam_s * 1e3));
-    let step_rate = rate(
+    rate(
         BATCH,
         grid_flops(&grid) + mlp_flops(&mlp, 32, 64, true),
         step_s,
-    );
+    )
+}
 
-    // 4. The paper's SDF network: γ₆ → 8×256 Softplus(100), skip at 4, weight norm → 257.
+/// Workload 4: the paper's SDF network, γ₆ → 8×256 Softplus(100), skip at 4, weight norm → 257, forward +
+/// backward without input gradient on `PAPER_BATCH` points.
+fn paper_sdf_rate(repeats: usize, rng: &mut Pcg64) -> Result<Rate> {
     let enc = FrequencyEncoding::new(3, 6)?;
     let paper = Mlp::new(MlpConfig::neus(
         39,
@@ -291,15 +377,15 @@ fn run_nn(args: &NnArgs) -> Result<()> {
                 radius: 0.5,
                 raw_dims: 3,
             },
-            &mut rng,
+            rng,
         ),
         paper.tensor_views(),
         5e-4,
     );
-    let pts = uniform(PAPER_BATCH * 3, -1.0, 1.0, &mut rng);
+    let pts = uniform(PAPER_BATCH * 3, -1.0, 1.0, rng);
     let mut code = vec![0.0f32; PAPER_BATCH * 39];
     let mut sdf = vec![0.0f32; PAPER_BATCH * 257];
-    let d_sdf = uniform(PAPER_BATCH * 257, -1.0, 1.0, &mut rng);
+    let d_sdf = uniform(PAPER_BATCH * 257, -1.0, 1.0, rng);
     let mut paper_ws = MlpWorkspace::new();
     let paper_s = median_seconds(repeats, || {
         enc.forward(&pts, &mut code);
@@ -307,47 +393,31 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         paper.forward(p.data, &code, &mut sdf, &mut paper_ws);
         paper.backward(p.data, &code, &d_sdf, p.grad, None, &mut paper_ws);
     });
-    let paper_rate = rate(PAPER_BATCH, mlp_flops(&paper, 39, 256, false), paper_s);
+    Ok(rate(
+        PAPER_BATCH,
+        mlp_flops(&paper, 39, 256, false),
+        paper_s,
+    ))
+}
 
-    let fan = fan_rate(repeats, &mut rng)?;
-
-    let ceiling = Ceiling {
-        sgemm_gflops: sgemm_ceiling(repeats),
-        copy_gbps: copy_bandwidth(repeats),
-    };
-    let report = Report {
-        cpu: format!(
-            "{} [{}]",
-            pipeline::machine::cpu_name(),
-            nn::isa::current().name()
-        ),
-        threads: rayon::current_num_threads(),
-        mlp: mlp_rate,
-        grid: grid_rate,
-        step: step_rate,
-        paper_sdf: paper_rate,
-        fan,
-        ceiling,
-    };
-    if args.json {
-        println!("{}", serde_json::to_string(&report)?);
-        return Ok(());
-    }
+/// Prints `report` and the single kernels' rates as the human-readable table.
+fn print_table(report: &Report, repeats: usize, kernels: &Kernels) {
     println!(
         "cpu {}, {} threads, median of {} repeats",
         report.cpu, report.threads, repeats
     );
     for (name, r) in [
-        ("mlp", mlp_rate),
-        ("grid", grid_rate),
-        ("step", step_rate),
-        ("paper_sdf", paper_rate),
+        ("mlp", report.mlp),
+        ("grid", report.grid),
+        ("step", report.step),
+        ("paper_sdf", report.paper_sdf),
     ] {
         println!(
             "{name:<10} {:>12.0} points/s {:>8.1} GFLOP/s",
             r.points_per_s, r.gflops
         );
     }
+    let fan = report.fan;
     println!(
         "fan        {:>12.0} pairs/s split first layer, {:.0} pairs/s gathered ({:.2}×)",
         fan.split_pairs_per_s,
@@ -358,13 +428,12 @@ fn run_nn(args: &NnArgs) -> Result<()> {
         "ceiling    sgemm {:.1} GFLOP/s, copy {:.1} GB/s",
         report.ceiling.sgemm_gflops, report.ceiling.copy_gbps
     );
-    for (name, v) in kernels {
+    for &(name, v) in kernels {
         println!(
             "  kernel {name:<16} {v:>8.1}{}",
             if name.contains("ms") { "" } else { " GFLOP/s" }
         );
     }
-    Ok(())
 }
 
 /// Workload 5: the `fast` preset's stage-2 visibility network (hash features 3 + 16 and γ₄(ω) 27 → 64 → 64 → 1,
