@@ -81,127 +81,23 @@ pub fn material_metrics(
     };
     let root = &trained.dataset.root;
     let tests = trained.dataset.indices(Split::Test);
-    let (mut albedo, mut rough, mut f0) = (Paired::default(), Paired::default(), Paired::default());
-    let mut masks = Vec::with_capacity(tests.len());
-    for (k, &index) in tests.iter().enumerate() {
-        let Some(mask) = gt.mask(k, index, "every material figure of this view")? else {
-            masks.push(None);
-            continue;
-        };
-        let view = ViewPixels::trace(
-            trained,
-            &renderer.rays,
-            index,
-            renderer.model.config.shading_normal_scale,
-        );
-        let materials = renderer.model.materials(&view.pixels);
-        let reflectance = renderer.model.reflectance_at_normal_incidence(&materials);
-        if let Some(a) = gt.map(k, index, "diffuse_albedo", "albedo PSNR")? {
-            albedo.push(
-                view.scatter(materials.albedo.into_iter(), [0.0; 3]),
-                pixels_of(&a),
-                &mask,
-            );
-        }
-        if let Some(r) = gt.map(k, index, "roughness", "roughness MSE")? {
-            rough.push(
-                view.scatter(materials.roughness.into_iter(), 0.0),
-                first_channel(&r),
-                &mask,
-            );
-        }
-        if let Some(s) = gt.map(k, index, "specular_albedo", "F0 PSNR")? {
-            f0.push(
-                view.scatter(reflectance.into_iter(), [0.0; 3]),
-                pixels_of(&s),
-                &mask,
-            );
-        }
-        masks.push(Some(mask));
-    }
+    let maps = TestMaps::collect(trained, renderer, &gt, &tests)?;
     let mut metrics = json!({ "albedo_views": tests.len() });
-    let mut albedo_scale = None;
-    if !albedo.is_empty() {
-        let report = albedo_metrics(
-            &albedo.predicted,
-            &albedo.truth,
-            Some(&albedo.mask),
-            MetricSpace::Linear,
-        )
-        .context("albedo metrics")?;
-        albedo_scale = Some(report.least_squares_scale.map(|s| s as f32));
-        metrics["albedo"] = serde_json::to_value(report)?;
-        metrics["albedo_mean"] = json!({
-            "predicted": masked_mean(&albedo.predicted, &albedo.mask),
-            "truth": masked_mean(&albedo.truth, &albedo.mask),
-            "colour_space": "linear",
-        });
-    }
-    if !rough.is_empty() {
-        metrics["roughness_mse"] = roughness_mse(&rough.predicted, &rough.truth, Some(&rough.mask))
-            .context("roughness MSE")?
-            .into();
-        metrics["roughness_colour_space"] = "none (the BRDF roughness r)".into();
-    }
-    if !f0.is_empty() {
-        let encoded =
-            |v: &[[f32; 3]]| -> Vec<[f32; 3]> { v.iter().map(|c| c.map(encode)).collect() };
-        let (p, t) = (encoded(&f0.predicted), encoded(&f0.truth));
-        metrics["specular_reflectance"] = json!({
-            "psnr": psnr(&p, &t, Some(&f0.mask)).context("F0 PSNR")?,
-            "colour_space": "srgb, no scale",
-            "mean_predicted": masked_mean(&f0.predicted, &f0.mask),
-            "mean_truth": masked_mean(&f0.truth, &f0.mask),
-            "definition": "reflectance at normal incidence, fresnel_f0 × s (grey) or (1 − m)·s_d + m·b (metallic_roughness)",
-        });
-    }
-    let env_gt = root.join("gt/env_train.exr");
-    let mut light_scale = None;
-    if env_gt.is_file() {
-        let truth = EnvMap::load(&env_gt)?;
-        let (w, h) = (truth.width as usize, truth.height as usize);
-        let predicted = light_image(&renderer.model.lights(), w, h)?;
-        let predicted: Vec<[f32; 3]> = pixels_of(&predicted).collect();
-        let report = envmap_error(
-            MetricImage::new(w, h, &predicted)?,
-            MetricImage::new(w, h, &truth.pixels)?,
-        )?;
-        light_scale = Some(report.scale.map(|s| s as f32));
-        let mut env = serde_json::to_value(report)?;
-        env["colour_space"] = "linear".into();
-        env["gt"] = env_gt.display().to_string().into();
-        metrics["envmap"] = env;
-    }
+    let albedo_scale = albedo_entry(&mut metrics, &maps.albedo)?;
+    roughness_entry(&mut metrics, &maps.rough)?;
+    specular_entry(&mut metrics, &maps.f0)?;
+    let light_scale = envmap_entry(&mut metrics, root, renderer)?;
     if let Some(map) = dataset_relight_map(root)? {
-        let masks: Option<Vec<Vec<bool>>> = masks.into_iter().collect();
+        let masks: Option<Vec<Vec<bool>>> = maps.masks.into_iter().collect();
         match masks {
             Some(masks) => {
-                let mut variants = vec![("raw", RelitScale::NONE)];
-                if let Some(scale) = albedo_scale {
-                    variants.push((
-                        "albedo_aligned",
-                        RelitScale {
-                            diffuse: scale,
-                            specular: [1.0; 3],
-                        },
-                    ));
-                }
-                if let Some(light) = light_scale.filter(|l| l.iter().all(|&v| v > 0.0)) {
-                    let inverse = light.map(|v| 1.0 / v);
-                    variants.push((
-                        "light_aligned",
-                        RelitScale {
-                            diffuse: inverse,
-                            specular: inverse,
-                        },
-                    ));
-                }
                 let relit = RelitViews {
                     map: &map,
                     tests: &tests,
                     masks: &masks,
                     dir: relit_dir,
                 };
+                let variants = relit_variants(albedo_scale, light_scale);
                 metrics["relit"] = relit_metrics(trained, renderer, &relit, &variants)?;
             }
             None => eprintln!(
@@ -214,6 +110,178 @@ pub fn material_metrics(
         metrics["missing"] = missing.into();
     }
     Ok(Some(metrics))
+}
+
+/// The learned materials of the test views beside their ground-truth maps, and each view's mask (`None` for a
+/// view without one, which the relit figures then cannot use).
+struct TestMaps {
+    albedo: Paired<[f32; 3]>,
+    rough: Paired<f32>,
+    f0: Paired<[f32; 3]>,
+    masks: Vec<Option<Vec<bool>>>,
+}
+
+impl TestMaps {
+    /// Traces every test view with a mask and pairs its materials with the ground-truth maps it has.
+    fn collect(
+        trained: &Trained,
+        renderer: &Stage3Renderer,
+        gt: &GroundTruth,
+        tests: &[usize],
+    ) -> Result<Self> {
+        let mut maps = Self {
+            albedo: Paired::default(),
+            rough: Paired::default(),
+            f0: Paired::default(),
+            masks: Vec::with_capacity(tests.len()),
+        };
+        for (k, &index) in tests.iter().enumerate() {
+            let Some(mask) = gt.mask(k, index, "every material figure of this view")? else {
+                maps.masks.push(None);
+                continue;
+            };
+            let view = ViewPixels::trace(
+                trained,
+                &renderer.rays,
+                index,
+                renderer.model.config.shading_normal_scale,
+            );
+            let materials = renderer.model.materials(&view.pixels);
+            let reflectance = renderer.model.reflectance_at_normal_incidence(&materials);
+            if let Some(a) = gt.map(k, index, "diffuse_albedo", "albedo PSNR")? {
+                maps.albedo.push(
+                    view.scatter(materials.albedo.into_iter(), [0.0; 3]),
+                    pixels_of(&a),
+                    &mask,
+                );
+            }
+            if let Some(r) = gt.map(k, index, "roughness", "roughness MSE")? {
+                maps.rough.push(
+                    view.scatter(materials.roughness.into_iter(), 0.0),
+                    first_channel(&r),
+                    &mask,
+                );
+            }
+            if let Some(s) = gt.map(k, index, "specular_albedo", "F0 PSNR")? {
+                maps.f0.push(
+                    view.scatter(reflectance.into_iter(), [0.0; 3]),
+                    pixels_of(&s),
+                    &mask,
+                );
+            }
+            maps.masks.push(Some(mask));
+        }
+        Ok(maps)
+    }
+}
+
+/// Adds the albedo figures (when any view has the map); returns the least-squares per-channel scale.
+fn albedo_entry(
+    metrics: &mut serde_json::Value,
+    albedo: &Paired<[f32; 3]>,
+) -> Result<Option<[f32; 3]>> {
+    if albedo.is_empty() {
+        return Ok(None);
+    }
+    let report = albedo_metrics(
+        &albedo.predicted,
+        &albedo.truth,
+        Some(&albedo.mask),
+        MetricSpace::Linear,
+    )
+    .context("albedo metrics")?;
+    let scale = report.least_squares_scale.map(|s| s as f32);
+    metrics["albedo"] = serde_json::to_value(report)?;
+    metrics["albedo_mean"] = json!({
+        "predicted": masked_mean(&albedo.predicted, &albedo.mask),
+        "truth": masked_mean(&albedo.truth, &albedo.mask),
+        "colour_space": "linear",
+    });
+    Ok(Some(scale))
+}
+
+/// Adds the roughness MSE (when any view has the map).
+fn roughness_entry(metrics: &mut serde_json::Value, rough: &Paired<f32>) -> Result<()> {
+    if !rough.is_empty() {
+        metrics["roughness_mse"] = roughness_mse(&rough.predicted, &rough.truth, Some(&rough.mask))
+            .context("roughness MSE")?
+            .into();
+        metrics["roughness_colour_space"] = "none (the BRDF roughness r)".into();
+    }
+    Ok(())
+}
+
+/// Adds the PSNR of the reflectance at normal incidence (when any view has the map).
+fn specular_entry(metrics: &mut serde_json::Value, f0: &Paired<[f32; 3]>) -> Result<()> {
+    if f0.is_empty() {
+        return Ok(());
+    }
+    let encoded = |v: &[[f32; 3]]| -> Vec<[f32; 3]> { v.iter().map(|c| c.map(encode)).collect() };
+    let (p, t) = (encoded(&f0.predicted), encoded(&f0.truth));
+    metrics["specular_reflectance"] = json!({
+        "psnr": psnr(&p, &t, Some(&f0.mask)).context("F0 PSNR")?,
+        "colour_space": "srgb, no scale",
+        "mean_predicted": masked_mean(&f0.predicted, &f0.mask),
+        "mean_truth": masked_mean(&f0.truth, &f0.mask),
+        "definition": "reflectance at normal incidence, fresnel_f0 × s (grey) or (1 − m)·s_d + m·b (metallic_roughness)",
+    });
+    Ok(())
+}
+
+/// Adds the learned light's error against `gt/env_train.exr` (when the dataset has it); returns the light's
+/// per-channel alignment scale.
+fn envmap_entry(
+    metrics: &mut serde_json::Value,
+    root: &Path,
+    renderer: &Stage3Renderer,
+) -> Result<Option<[f32; 3]>> {
+    let env_gt = root.join("gt/env_train.exr");
+    if !env_gt.is_file() {
+        return Ok(None);
+    }
+    let truth = EnvMap::load(&env_gt)?;
+    let (w, h) = (truth.width as usize, truth.height as usize);
+    let predicted = light_image(&renderer.model.lights(), w, h)?;
+    let predicted: Vec<[f32; 3]> = pixels_of(&predicted).collect();
+    let report = envmap_error(
+        MetricImage::new(w, h, &predicted)?,
+        MetricImage::new(w, h, &truth.pixels)?,
+    )?;
+    let scale = report.scale.map(|s| s as f32);
+    let mut env = serde_json::to_value(report)?;
+    env["colour_space"] = "linear".into();
+    env["gt"] = env_gt.display().to_string().into();
+    metrics["envmap"] = env;
+    Ok(Some(scale))
+}
+
+/// The scalings the relit views are measured under: raw, then with the albedo's scale and with the light's
+/// scale removed where those were measured (module docs).
+fn relit_variants(
+    albedo_scale: Option<[f32; 3]>,
+    light_scale: Option<[f32; 3]>,
+) -> Vec<(&'static str, RelitScale)> {
+    let mut variants = vec![("raw", RelitScale::NONE)];
+    if let Some(scale) = albedo_scale {
+        variants.push((
+            "albedo_aligned",
+            RelitScale {
+                diffuse: scale,
+                specular: [1.0; 3],
+            },
+        ));
+    }
+    if let Some(light) = light_scale.filter(|l| l.iter().all(|&v| v > 0.0)) {
+        let inverse = light.map(|v| 1.0 / v);
+        variants.push((
+            "light_aligned",
+            RelitScale {
+                diffuse: inverse,
+                specular: inverse,
+            },
+        ));
+    }
+    variants
 }
 
 /// Mean of the masked pixels, per channel.
