@@ -16,7 +16,7 @@
 //! Beside the metrics it writes what the report shows: the test renders with their stage-2 and stage-3 companions
 //! (`renders/test/`), the relit test views beside their ground truth (`relit/test/`) and the turntable.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use asset::measure::{enclosed_volume, triangle_corners};
@@ -24,16 +24,17 @@ use asset::raster::rasterise_silhouette;
 use asset::sampling::{sample_surface, sample_surface_triangles};
 use eval::chamfer::{mesh_chamfer, surface_offset};
 use eval::image_metrics::{
-    ColourSpace as MetricSpace, RgbImage as MetricImage, image_metrics, mask_iou,
+    ColourSpace as MetricSpace, ImageMetrics, RgbImage as MetricImage, image_metrics, mask_iou,
 };
 use eval::normals::normal_errors;
 use glam::DVec3;
+use neus::stage1::RenderedImage;
 use neus::stage2::Stage2Transport;
 use pipeline::{RunLayout, Trained};
 use scene::camera::orbit_poses;
 use scene::colour::linear_to_srgb;
 use scene::dataset::{Dataset, Split};
-use scene::image::{ColourSpace, write_png};
+use scene::image::{ColourSpace, Mask, RgbImage, write_png};
 use scene::mesh::TriMesh;
 use serde_json::json;
 
@@ -54,14 +55,49 @@ const TURNTABLE_WIDTH: u32 = 192;
 /// Computes every metric the dataset allows and writes the test renders, relit views and turntable used by the
 /// report.
 pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_json::Value> {
-    let dataset = &trained.dataset;
     let renders = trained.run.path(RunLayout::TEST_RENDERS);
     std::fs::create_dir_all(&renders)
         .with_context(|| format!("cannot create {}", renders.display()))?;
     let stages = StageRenderers::open(trained)?;
+    let gt = GroundTruth::open(trained);
+    let mut metrics = test_view_metrics(trained, &stages, gt.as_ref(), &renders)?;
+    if let Some(missing) = gt.map(|gt| gt.missing()).filter(|m| !m.is_empty()) {
+        metrics["missing"] = missing.into();
+    }
+    let mesh_path = trained.run.path(RunLayout::MESH_PLY);
+    if mesh_path.is_file() {
+        let mesh = TriMesh::load(&mesh_path)?;
+        metrics["silhouette_iou"] = silhouette_iou(&mesh, &trained.dataset)?;
+        let gt_path = gt_mesh
+            .or_else(|| Some(trained.dataset.root.join("gt/mesh.ply")).filter(|p| p.is_file()));
+        if let Some(gt_path) = gt_path {
+            mesh_metrics(&mut metrics, trained, &mesh, &gt_path)?;
+        }
+    }
+    if let Some(renderer) = &stages.stage3
+        && let Some(materials) = crate::stage3_eval::material_metrics(
+            trained,
+            renderer,
+            &trained.run.path(RunLayout::RELIT_RENDERS),
+        )?
+    {
+        metrics["materials"] = materials;
+    }
+    write_turntable(trained)?;
+    Ok(metrics)
+}
+
+/// Renders every test view into `renders` (with the later stages' companions) and measures it against its
+/// photo, and the normals against `gt`'s normal maps; the colour and normal entries of `metrics.json`.
+fn test_view_metrics(
+    trained: &Trained,
+    stages: &StageRenderers,
+    gt: Option<&GroundTruth>,
+    renders: &Path,
+) -> Result<serde_json::Value> {
+    let dataset = &trained.dataset;
     let mut views = Vec::new();
     let (mut psnr_sum, mut masked_sum, mut ssim_sum, mut masked_count) = (0.0, 0.0, 0.0, 0usize);
-    let gt = GroundTruth::open(trained);
     let (mut normals, mut normals_gt, mut normals_mask) = (Vec::new(), Vec::new(), Vec::new());
     for (k, index) in dataset.indices(Split::Test).into_iter().enumerate() {
         let frame = &dataset.frames[index];
@@ -73,8 +109,8 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             trained.meta.surface_branch,
             u32::MAX,
         );
-        write_view_set(&renders, &frame.name, &view, dataset)?;
-        if let Some(gt) = &gt
+        write_view_set(renders, &frame.name, &view, dataset)?;
+        if let Some(gt) = gt
             && let Some(truth) = gt.map(k, index, "normal", "the normal error")?
             && let Some(mask) = gt.mask(k, index, "the normal error")?
         {
@@ -82,36 +118,10 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             normals_gt.extend(pixels_of(&truth));
             normals_mask.extend(mask);
         }
-        stages.write_view(trained, index, &renders, &frame.name)?;
+        stages.write_view(trained, index, renders, &frame.name)?;
         let image = frame.image.as_ref().context("test frame without pixels")?;
         write_png(&renders.join(format!("{}_gt.png", frame.name)), image, None)?;
-        let predicted: Vec<[f32; 3]> = view
-            .colour
-            .iter()
-            .map(|c| {
-                if dataset.colour_space == ColourSpace::Srgb {
-                    c.map(|v| v.clamp(0.0, 1.0))
-                } else {
-                    c.map(encode)
-                }
-            })
-            .collect();
-        let truth: Vec<[f32; 3]> = image
-            .data
-            .chunks_exact(3)
-            .map(|c| [encode(c[0]), encode(c[1]), encode(c[2])])
-            .collect();
-        let mask: Option<Vec<bool>> = frame
-            .mask
-            .as_ref()
-            .map(|m| m.data.iter().map(|&v| v > 0.5).collect());
-        let (w, h) = (view.width as usize, view.height as usize);
-        let m = image_metrics(
-            MetricImage::new(w, h, &predicted)?,
-            MetricImage::new(w, h, &truth)?,
-            mask.as_deref(),
-            MetricSpace::Srgb,
-        )?;
+        let m = colour_metrics(&view, image, frame.mask.as_ref(), dataset.colour_space)?;
         psnr_sum += m.psnr;
         ssim_sum += m.ssim;
         if let Some(p) = m.masked_psnr {
@@ -135,51 +145,74 @@ pub fn evaluate(trained: &Trained, gt_mesh: Option<PathBuf>) -> Result<serde_jso
             "stage 1: the volume-rendered SDF normal against gt/test/NNN_normal.exr".into();
         metrics["normals"] = report;
     }
-    if let Some(missing) = gt.map(|gt| gt.missing()).filter(|m| !m.is_empty()) {
-        metrics["missing"] = missing.into();
-    }
-    let mesh_path = trained.run.path(RunLayout::MESH_PLY);
-    if mesh_path.is_file() {
-        let mesh = TriMesh::load(&mesh_path)?;
-        metrics["silhouette_iou"] = silhouette_iou(&mesh, dataset)?;
-        let gt_path =
-            gt_mesh.or_else(|| Some(dataset.root.join("gt/mesh.ply")).filter(|p| p.is_file()));
-        if let Some(gt_path) = gt_path {
-            let gt = TriMesh::load(&gt_path)?;
-            let predicted = sample_surface(&mesh, CHAMFER_SAMPLES, 1)?;
-            let (truth, truth_normals) = outward_samples(&gt, CHAMFER_SAMPLES, 2)?;
-            let chamfer = mesh_chamfer(&predicted, &truth, &gt.positions, F_SCORE_FRACTION)?;
-            let offset = surface_offset(&predicted, &truth, &truth_normals)?;
-            let radius = chamfer.gt_bounding_sphere.radius;
-            metrics["chamfer"] = json!({
-                "gt_mesh": gt_path,
-                "world": chamfer.world,
-                "fraction_of_gt_radius": chamfer.normalised,
-                "gt_radius": radius,
-                "offset_world": offset,
-                "offset_fraction_of_gt_radius": offset.in_units_of(radius),
-            });
-            if let Some((config, fields)) = crate::stage2_run::load_fields(trained)? {
-                metrics["visibility"] = crate::stage2_eval::visibility_metrics(
-                    trained,
-                    &config,
-                    &Stage2Transport::new(fields),
-                    &gt,
-                )?;
-            }
-        }
-    }
-    if let Some(renderer) = &stages.stage3
-        && let Some(materials) = crate::stage3_eval::material_metrics(
-            trained,
-            renderer,
-            &trained.run.path(RunLayout::RELIT_RENDERS),
-        )?
-    {
-        metrics["materials"] = materials;
-    }
-    write_turntable(trained)?;
     Ok(metrics)
+}
+
+/// PSNR and SSIM of the rendered colour of `view` against the photo `image`, both sRGB-encoded, over the whole
+/// image and over `mask`; the colour of a dataset already in sRGB is only clamped.
+fn colour_metrics(
+    view: &RenderedImage,
+    image: &RgbImage,
+    mask: Option<&Mask>,
+    space: ColourSpace,
+) -> Result<ImageMetrics> {
+    let predicted: Vec<[f32; 3]> = view
+        .colour
+        .iter()
+        .map(|c| {
+            if space == ColourSpace::Srgb {
+                c.map(|v| v.clamp(0.0, 1.0))
+            } else {
+                c.map(encode)
+            }
+        })
+        .collect();
+    let truth: Vec<[f32; 3]> = image
+        .data
+        .chunks_exact(3)
+        .map(|c| [encode(c[0]), encode(c[1]), encode(c[2])])
+        .collect();
+    let mask: Option<Vec<bool>> = mask.map(|m| m.data.iter().map(|&v| v > 0.5).collect());
+    let (w, h) = (view.width as usize, view.height as usize);
+    Ok(image_metrics(
+        MetricImage::new(w, h, &predicted)?,
+        MetricImage::new(w, h, &truth)?,
+        mask.as_deref(),
+        MetricSpace::Srgb,
+    )?)
+}
+
+/// Adds the Chamfer distance and surface offset of `mesh` against the ground-truth mesh at `gt_path`, and the
+/// visibility MAE when the run has a stage-2 checkpoint.
+fn mesh_metrics(
+    metrics: &mut serde_json::Value,
+    trained: &Trained,
+    mesh: &TriMesh,
+    gt_path: &Path,
+) -> Result<()> {
+    let gt = TriMesh::load(gt_path)?;
+    let predicted = sample_surface(mesh, CHAMFER_SAMPLES, 1)?;
+    let (truth, truth_normals) = outward_samples(&gt, CHAMFER_SAMPLES, 2)?;
+    let chamfer = mesh_chamfer(&predicted, &truth, &gt.positions, F_SCORE_FRACTION)?;
+    let offset = surface_offset(&predicted, &truth, &truth_normals)?;
+    let radius = chamfer.gt_bounding_sphere.radius;
+    metrics["chamfer"] = json!({
+        "gt_mesh": gt_path,
+        "world": chamfer.world,
+        "fraction_of_gt_radius": chamfer.normalised,
+        "gt_radius": radius,
+        "offset_world": offset,
+        "offset_fraction_of_gt_radius": offset.in_units_of(radius),
+    });
+    if let Some((config, fields)) = crate::stage2_run::load_fields(trained)? {
+        metrics["visibility"] = crate::stage2_eval::visibility_metrics(
+            trained,
+            &config,
+            &Stage2Transport::new(fields),
+            &gt,
+        )?;
+    }
+    Ok(())
 }
 
 /// Area-uniform samples of `mesh` with the outward unit normal of the triangle each lies on (the winding is
