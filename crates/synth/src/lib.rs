@@ -131,16 +131,15 @@ pub fn synthesize(
             error,
         })?;
     }
-    let result = write_dataset(
+    let job = DatasetJob {
         desc,
-        &tmp,
-        &mesh,
-        vertex_diffuse.as_deref(),
-        &train_light,
-        &relight_light,
-        progress,
-        start,
-    );
+        dir: &tmp,
+        mesh: &mesh,
+        vertex_diffuse: vertex_diffuse.as_deref(),
+        train_light: &train_light,
+        relight_light: &relight_light,
+    };
+    let result = write_dataset(&job, progress, start);
     match result {
         Ok((train_cameras, test_cameras)) => {
             std::fs::rename(&tmp, out).map_err(|error| SynthError::Io {
@@ -178,14 +177,30 @@ fn render_all(
         .collect()
 }
 
-#[allow(clippy::too_many_arguments)]
+/// The inputs every step of writing a dataset reads.
+struct DatasetJob<'a> {
+    desc: &'a SceneDesc,
+    /// The (temporary) output folder.
+    dir: &'a Path,
+    mesh: &'a TriMesh,
+    vertex_diffuse: Option<&'a [[f32; 3]]>,
+    train_light: &'a EnvLight,
+    relight_light: &'a EnvLight,
+}
+
+/// The three passes of rendered views, and how long each took (metadata.json reports it).
+struct RenderedViews {
+    train: Vec<ViewRender>,
+    test: Vec<ViewRender>,
+    relit: Vec<ViewRender>,
+    /// Seconds for the training, test (with ground truth) and relit passes.
+    seconds: [f64; 3],
+}
+
+/// Renders every view, then writes each layout, the ground truth and the metadata into `job.dir`; returns the
+/// training and test cameras.
 fn write_dataset(
-    desc: &SceneDesc,
-    dir: &Path,
-    mesh: &TriMesh,
-    vertex_diffuse: Option<&[[f32; 3]]>,
-    train_light: &EnvLight,
-    relight_light: &EnvLight,
+    job: &DatasetJob,
     progress: &dyn Fn(&str),
     start: Instant,
 ) -> Result<(Vec<Camera>, Vec<Camera>), SynthError> {
@@ -199,10 +214,55 @@ fn write_dataset(
         "sparse/0",
         "gt/test",
     ] {
-        output::create_dir(&dir.join(sub))?;
+        output::create_dir(&job.dir.join(sub))?;
     }
-    let (train_cameras, test_cameras) = cameras::rig(&desc.cameras);
-    let scene = TraceScene::new(mesh, desc.material.clone(), vertex_diffuse);
+    let (train_cameras, test_cameras) = cameras::rig(&job.desc.cameras);
+    let views = render_views(job, &train_cameras, &test_cameras, progress);
+
+    progress("writing the dataset");
+    let t1 = Instant::now();
+    write_nerf_layout(job.dir, &views, &train_cameras, &test_cameras)?;
+    let all_cameras: Vec<Camera> = train_cameras.iter().chain(&test_cameras).copied().collect();
+    let roi_radius = job.desc.geometry.radius * ROI_MARGIN;
+    write_neus_and_colmap_layouts(job, &views, &all_cameras, roi_radius)?;
+    let depth_scales = write_ground_truth(job, &views.test)?;
+    let t_write = t1.elapsed().as_secs_f64();
+
+    let metadata = metadata(
+        job.desc,
+        &RunFacts {
+            n_train: train_cameras.len() as u32,
+            n_test: test_cameras.len() as u32,
+            roi_radius,
+            depth_scales,
+            seconds: [
+                views.seconds[0],
+                views.seconds[1],
+                views.seconds[2],
+                t_write,
+            ],
+            start,
+        },
+    );
+    let path = job.dir.join("metadata.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&metadata).expect("json"),
+    )
+    .map_err(|error| SynthError::Io { path, error })?;
+    Ok((train_cameras, test_cameras))
+}
+
+/// The three render passes; the test views are rendered with more samples, so that as the references of every
+/// metric their noise stays below the models' errors.
+fn render_views(
+    job: &DatasetJob,
+    train_cameras: &[Camera],
+    test_cameras: &[Camera],
+    progress: &dyn Fn(&str),
+) -> RenderedViews {
+    let desc = job.desc;
+    let scene = TraceScene::new(job.mesh, desc.material.clone(), job.vertex_diffuse);
     let settings = RenderSettings {
         spp: desc.render.spp,
         max_bounces: desc.render.max_bounces,
@@ -214,19 +274,17 @@ fn write_dataset(
     let n_test = test_cameras.len() as u32;
     let t0 = Instant::now();
     progress(&format!("rendering {n_train} training views"));
-    let train = render_all(&scene, &train_cameras, train_light, &settings, 0, false);
+    let train = render_all(&scene, train_cameras, job.train_light, &settings, 0, false);
     let t_train = t0.elapsed().as_secs_f64();
     progress(&format!("rendering {n_test} test views with ground truth"));
-    // The test views are the references of every metric: rendered with more samples, their noise stays below
-    // the models' errors.
     let test_settings = RenderSettings {
         spp: desc.render.test_spp(),
         ..settings
     };
     let test = render_all(
         &scene,
-        &test_cameras,
-        train_light,
+        test_cameras,
+        job.train_light,
         &test_settings,
         n_train,
         true,
@@ -235,28 +293,40 @@ fn write_dataset(
     progress(&format!("rendering {n_test} relit test views"));
     let relit = render_all(
         &scene,
-        &test_cameras,
-        relight_light,
+        test_cameras,
+        job.relight_light,
         &test_settings,
         n_train + n_test,
         false,
     );
     let t_relight = t0.elapsed().as_secs_f64() - t_train - t_test;
+    RenderedViews {
+        train,
+        test,
+        relit,
+        seconds: [t_train, t_test, t_relight],
+    }
+}
 
-    progress("writing the dataset");
-    let t1 = Instant::now();
+/// The NeRF-synthetic layout: RGBA views of the three passes and their `transforms_*.json`.
+fn write_nerf_layout(
+    dir: &Path,
+    views: &RenderedViews,
+    train_cameras: &[Camera],
+    test_cameras: &[Camera],
+) -> Result<(), SynthError> {
     let stems = |split: &str, n: usize| {
         (0..n)
             .map(|i| format!("./{split}/r_{i}"))
             .collect::<Vec<_>>()
     };
-    let train_stems = stems("train", train.len());
-    let test_stems = stems("test", test.len());
-    let relit_stems = stems("test_relight", relit.len());
+    let train_stems = stems("train", views.train.len());
+    let test_stems = stems("test", views.test.len());
+    let relit_stems = stems("test_relight", views.relit.len());
     for (views, names) in [
-        (&train, &train_stems),
-        (&test, &test_stems),
-        (&relit, &relit_stems),
+        (&views.train, &train_stems),
+        (&views.test, &test_stems),
+        (&views.relit, &relit_stems),
     ] {
         for (view, stem) in views.iter().zip(names) {
             output::write_rgba_view(view, &dir.join(stem))?;
@@ -264,28 +334,36 @@ fn write_dataset(
     }
     output::write_nerf_json(
         &dir.join("transforms_train.json"),
-        &train_cameras,
+        train_cameras,
         &train_stems,
         None,
     )?;
     output::write_nerf_json(
         &dir.join("transforms_test.json"),
-        &test_cameras,
+        test_cameras,
         &test_stems,
         None,
     )?;
     output::write_nerf_json(
         &dir.join("transforms_test_relight.json"),
-        &test_cameras,
+        test_cameras,
         &relit_stems,
         Some(("envmap", "gt/env_relight.exr")),
-    )?;
+    )
+}
 
-    let all_cameras: Vec<Camera> = train_cameras.iter().chain(&test_cameras).copied().collect();
+/// The NeuS/IDR and COLMAP layouts, which share one numbering of the training then test views (`all_cameras`).
+fn write_neus_and_colmap_layouts(
+    job: &DatasetJob,
+    views: &RenderedViews,
+    all_cameras: &[Camera],
+    roi_radius: f64,
+) -> Result<(), SynthError> {
+    let dir = job.dir;
     let neus_names: Vec<String> = (0..all_cameras.len())
         .map(|i| format!("{i:03}.png"))
         .collect();
-    for (view, name) in train.iter().chain(&test).zip(&neus_names) {
+    for (view, name) in views.train.iter().chain(&views.test).zip(&neus_names) {
         output::write_neus_view(
             view,
             &dir.join("image").join(name),
@@ -297,25 +375,30 @@ fn write_dataset(
         let (from, to) = (dir.join("image").join(name), dir.join("images").join(name));
         std::fs::copy(&from, &to).map_err(|error| SynthError::Io { path: to, error })?;
     }
-    let roi_radius = desc.geometry.radius * ROI_MARGIN;
-    output::write_neus_npz(&dir.join("cameras_sphere.npz"), &all_cameras, roi_radius)?;
-    let vertex_colours: Vec<[f32; 3]> = match vertex_diffuse {
+    output::write_neus_npz(&dir.join("cameras_sphere.npz"), all_cameras, roi_radius)?;
+    let vertex_colours: Vec<[f32; 3]> = match job.vertex_diffuse {
         Some(c) => c.to_vec(),
-        None => mesh
+        None => job
+            .mesh
             .positions
             .iter()
-            .map(|p| desc.material.diffuse.at(p.as_vec3()))
+            .map(|p| job.desc.material.diffuse.at(p.as_vec3()))
             .collect(),
     };
     output::write_colmap(
         &dir.join("sparse/0"),
-        &all_cameras,
+        all_cameras,
         &neus_names,
-        mesh,
+        job.mesh,
         &vertex_colours,
         COLMAP_MAX_POINTS,
-    )?;
+    )
+}
 
+/// The test views' material maps, the world-frame mesh and both environment maps; returns each test view's
+/// depth PNG scale.
+fn write_ground_truth(job: &DatasetJob, test: &[ViewRender]) -> Result<Vec<f32>, SynthError> {
+    let dir = job.dir;
     let mut depth_scales = Vec::with_capacity(test.len());
     for (i, view) in test.iter().enumerate() {
         let truth = view.truth.as_ref().expect("test views carry ground truth");
@@ -325,14 +408,40 @@ fn write_dataset(
             &dir.join(format!("gt/test/{i:03}")),
         )?);
     }
-    mesh.write_ply(&dir.join("gt/mesh.ply"), PlyEncoding::BinaryLittleEndian)?;
-    train_light.map.save_exr(&dir.join("gt/env_train.exr"))?;
-    relight_light
+    job.mesh
+        .write_ply(&dir.join("gt/mesh.ply"), PlyEncoding::BinaryLittleEndian)?;
+    job.train_light
+        .map
+        .save_exr(&dir.join("gt/env_train.exr"))?;
+    job.relight_light
         .map
         .save_exr(&dir.join("gt/env_relight.exr"))?;
-    let t_write = t1.elapsed().as_secs_f64();
+    Ok(depth_scales)
+}
 
-    let metadata = json!({
+/// What metadata.json reports beyond the scene description: numbers known only once the views are written.
+struct RunFacts {
+    n_train: u32,
+    n_test: u32,
+    roi_radius: f64,
+    depth_scales: Vec<f32>,
+    /// Seconds for the training, test and relit render passes and for writing.
+    seconds: [f64; 4],
+    /// When the run began (the total is taken as the metadata is built).
+    start: Instant,
+}
+
+/// metadata.json: how the folder's layouts, ground truth and frames relate, for readers of the dataset.
+fn metadata(desc: &SceneDesc, facts: &RunFacts) -> serde_json::Value {
+    let RunFacts {
+        n_train,
+        n_test,
+        roi_radius,
+        ref depth_scales,
+        seconds: [t_train, t_test, t_relight, t_write],
+        start,
+    } = *facts;
+    json!({
         "generator": concat!("factored-neus synth ", env!("CARGO_PKG_VERSION")),
         "scene": desc,
         "seed": desc.seed,
@@ -368,12 +477,5 @@ fn write_dataset(
             "total": start.elapsed().as_secs_f64(),
         },
         "threads": rayon::current_num_threads(),
-    });
-    let path = dir.join("metadata.json");
-    std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&metadata).expect("json"),
-    )
-    .map_err(|error| SynthError::Io { path, error })?;
-    Ok((train_cameras, test_cameras))
+    })
 }
