@@ -26,7 +26,8 @@ const TINY: f64 = 1e-6;
 const NDF_SHARPNESS: f64 = 2.0;
 
 /// Which amplitude the NDF lobe gets (METHOD.md §5 item 4).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum NdfAmplitude {
     /// μ_D = 2/(π r⁴), the value of the released code (parity; the factor 2 is absorbed by light and s).
     #[default]

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::config::{EncodingKind, HashGridSpec, require_positive};
+use crate::sg::ggx::NdfAmplitude;
 use crate::sg::light::LightEncoding;
 
 /// Stage 3 (METHOD.md §3): SG environment light and material networks, their optimisation and the §5 switches.
@@ -46,6 +47,11 @@ pub struct Stage3Config {
     /// which trained with false.
     #[serde(default)]
     pub specular_albedo_sets_f0: bool,
+    /// The NDF lobe's amplitude: the released code's 2/(π r⁴) or the textbook 1/(π r⁴) of the real, normalised
+    /// GGX that glTF, Blender and Mitsuba use (METHOD.md §5.4). Absent from run folders made before the key
+    /// existed, which trained with the code's.
+    #[serde(default)]
+    pub ndf_amplitude: NdfAmplitude,
     /// s depends on x only instead of (x, ω_r) (METHOD.md §5.1).
     pub view_independent_specular_albedo: bool,
     /// Weight of the KL sparsity loss on the BRDF latent (used only with `material.latent_dim` > 0).

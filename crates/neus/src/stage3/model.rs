@@ -209,7 +209,7 @@ impl Stage3Model {
             lobe: LobeModel {
                 fresnel_f0: self.config.fresnel_f0,
                 specular_albedo_sets_f0: self.config.specular_albedo_sets_f0,
-                ..LobeModel::default()
+                ndf: self.config.ndf_amplitude,
             },
         }
     }
