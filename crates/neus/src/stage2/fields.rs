@@ -37,18 +37,6 @@ fn position_encoding(
         .map_err(|e| NeusError::Config(format!("stage2.{name}: {e}")))
 }
 
-/// Writes enc(x) into the first columns of the `width`-wide rows of `ws.mlp_in` (already sized).
-fn encode(
-    position: &PositionEncoding,
-    params: &[Parameter],
-    x: &[f32],
-    width: usize,
-    ws: &mut FieldWorkspace,
-) {
-    let table = position.table_data(params);
-    position.forward_into_rows(table, x, &mut ws.mlp_in, width, &mut ws.position);
-}
-
 /// A ReLU MLP with `config`'s hidden layers.
 fn field_mlp(
     config: &Stage2FieldConfig,
@@ -70,39 +58,79 @@ fn field_mlp(
     .map_err(|e| NeusError::Config(format!("stage2.{name}: {e}")))
 }
 
-/// Runs the MLP backward on `ws.mlp_in`, then the encoding's backward.
-fn mlp_backward(
-    mlp: &Mlp,
+/// enc(x) and the MLP it feeds, as one piece: the encoding writes into the MLP's input rows and takes its gradient
+/// back from them.
+#[derive(Clone, Debug)]
+struct EncodedMlp {
+    position: PositionEncoding,
+    mlp: Mlp,
     mlp_param: usize,
-    position: &PositionEncoding,
-    params: &mut [Parameter],
-    x: &[f32],
-    d_out: &[f32],
-    ws: &mut FieldWorkspace,
-) {
-    let width = mlp.input_dim();
-    let n = x.len() / 3;
-    let trainable = position.has_parameters();
-    ws.d_mlp_in
-        .resize(if trainable { n * width } else { 0 }, 0.0);
-    {
-        let p = params[mlp_param].split();
-        let d_in = trainable.then_some(ws.d_mlp_in.as_mut_slice());
-        mlp.backward(p.data, &ws.mlp_in, d_out, p.grad, d_in, &mut ws.mlp);
+}
+
+impl EncodedMlp {
+    /// Appends the MLP's `weights` to `params` as `NAME.mlp`, after the encoding's table.
+    fn new(
+        position: PositionEncoding,
+        mlp: Mlp,
+        weights: Vec<f32>,
+        name: &str,
+        lr: f32,
+        params: &mut Vec<Parameter>,
+    ) -> Self {
+        let views = mlp.tensor_views();
+        params.push(Parameter::dense(format!("{name}.mlp"), weights, views, lr));
+        Self {
+            position,
+            mlp,
+            mlp_param: params.len() - 1,
+        }
     }
-    if let Some(table) = position.table() {
-        let mut table = params[table].split().into();
-        position.backward_from_rows(&mut table, x, &ws.d_mlp_in, width, &mut ws.position);
+
+    /// Writes enc(x) into the first columns of the `width`-wide rows of `ws.mlp_in` (already sized).
+    fn encode(&self, params: &[Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
+        let table = self.position.table_data(params);
+        self.position
+            .forward_into_rows(table, x, &mut ws.mlp_in, width, &mut ws.position);
+    }
+
+    /// The MLP on the rows of `ws.mlp_in` into `out`.
+    fn forward_rows(&self, params: &[Parameter], out: &mut [f32], ws: &mut FieldWorkspace) {
+        self.mlp
+            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+    }
+
+    /// Runs the MLP backward on `ws.mlp_in`, then the encoding's backward.
+    fn backward(
+        &self,
+        params: &mut [Parameter],
+        x: &[f32],
+        d_out: &[f32],
+        ws: &mut FieldWorkspace,
+    ) {
+        let width = self.mlp.input_dim();
+        let n = x.len() / 3;
+        let trainable = self.position.has_parameters();
+        ws.d_mlp_in
+            .resize(if trainable { n * width } else { 0 }, 0.0);
+        {
+            let p = params[self.mlp_param].split();
+            let d_in = trainable.then_some(ws.d_mlp_in.as_mut_slice());
+            self.mlp
+                .backward(p.data, &ws.mlp_in, d_out, p.grad, d_in, &mut ws.mlp);
+        }
+        if let Some(table) = self.position.table() {
+            let mut table = params[table].split().into();
+            self.position
+                .backward_from_rows(&mut table, x, &ws.d_mlp_in, width, &mut ws.position);
+        }
     }
 }
 
 /// V(x, ω) → (0, 1).
 #[derive(Clone, Debug)]
 pub struct VisibilityField {
-    position: PositionEncoding,
+    net: EncodedMlp,
     direction: FrequencyEncoding,
-    mlp: Mlp,
-    mlp_param: usize,
 }
 
 impl VisibilityField {
@@ -120,18 +148,8 @@ impl VisibilityField {
         let input = position.output_dim() + direction.output_dim();
         let mlp = field_mlp(config, "visibility", input, 1, Activation::Sigmoid)?;
         let weights = mlp.init_params(MlpInit::Default, rng);
-        params.push(Parameter::dense(
-            "visibility.mlp",
-            weights,
-            mlp.tensor_views(),
-            lr,
-        ));
-        Ok(Self {
-            position,
-            direction,
-            mlp,
-            mlp_param: params.len() - 1,
-        })
+        let net = EncodedMlp::new(position, mlp, weights, "visibility", lr, params);
+        Ok(Self { net, direction })
     }
 
     /// V at `n` points `x` and directions `omega` (both `n × 3`) into `out` (`n`).
@@ -144,10 +162,10 @@ impl VisibilityField {
         ws: &mut FieldWorkspace,
     ) {
         let n = x.len() / 3;
-        let (p, e) = (self.position.output_dim(), self.direction.output_dim());
+        let (p, e) = (self.net.position.output_dim(), self.direction.output_dim());
         let width = p + e;
         ws.mlp_in.resize(n * width, 0.0);
-        encode(&self.position, params, x, width, ws);
+        self.net.encode(params, x, width, ws);
         ws.dir_enc.resize(n * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
         for (row, d) in ws
@@ -157,8 +175,7 @@ impl VisibilityField {
         {
             row[p..].copy_from_slice(d);
         }
-        self.mlp
-            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+        self.net.forward_rows(params, out, ws);
     }
 
     /// V at every kept pair of `n` points `x` (`n × 3`) and `m` directions `omega` (`m × 3`): for
@@ -178,13 +195,13 @@ impl VisibilityField {
         let (n, m) = (x.len() / 3, omega.len() / 3);
         debug_assert_eq!(keep.len(), n * m);
         debug_assert_eq!(out.len(), n * m);
-        let (p, e) = (self.position.output_dim(), self.direction.output_dim());
+        let (p, e) = (self.net.position.output_dim(), self.direction.output_dim());
         ws.mlp_in.resize(n * p, 0.0);
-        encode(&self.position, params, x, p, ws);
+        self.net.encode(params, x, p, ws);
         ws.dir_enc.resize(m * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
-        self.mlp.forward_pairs(
-            &params[self.mlp_param].data,
+        self.net.mlp.forward_pairs(
+            &params[self.net.mlp_param].data,
             &ws.mlp_in,
             &ws.dir_enc,
             p,
@@ -202,24 +219,14 @@ impl VisibilityField {
         d_out: &[f32],
         ws: &mut FieldWorkspace,
     ) {
-        mlp_backward(
-            &self.mlp,
-            self.mlp_param,
-            &self.position,
-            params,
-            x,
-            d_out,
-            ws,
-        );
+        self.net.backward(params, x, d_out, ws);
     }
 }
 
 /// I(x) → 144 raw lobe numbers.
 #[derive(Clone, Debug)]
 pub struct IndirectField {
-    position: PositionEncoding,
-    mlp: Mlp,
-    mlp_param: usize,
+    net: EncodedMlp,
 }
 
 impl IndirectField {
@@ -247,17 +254,8 @@ impl IndirectField {
             .expect("an MLP has a bias per layer");
         weights[last_bias.offset..last_bias.offset + INDIRECT_RAW]
             .copy_from_slice(&initial_output_bias());
-        params.push(Parameter::dense(
-            "indirect.mlp",
-            weights,
-            mlp.tensor_views(),
-            lr,
-        ));
-        Ok(Self {
-            position,
-            mlp,
-            mlp_param: params.len() - 1,
-        })
+        let net = EncodedMlp::new(position, mlp, weights, "indirect", lr, params);
+        Ok(Self { net })
     }
 
     /// The raw outputs at `n` points `x` (`n × 3`) into `out` (`n × 144`).
@@ -269,11 +267,10 @@ impl IndirectField {
         ws: &mut FieldWorkspace,
     ) {
         let n = x.len() / 3;
-        let width = self.position.output_dim();
+        let width = self.net.position.output_dim();
         ws.mlp_in.resize(n * width, 0.0);
-        encode(&self.position, params, x, width, ws);
-        self.mlp
-            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+        self.net.encode(params, x, width, ws);
+        self.net.forward_rows(params, out, ws);
     }
 
     /// Accumulates parameter gradients for ∂L/∂raw = `d_out` through the last [`Self::forward`] on the same `x`.
@@ -284,15 +281,7 @@ impl IndirectField {
         d_out: &[f32],
         ws: &mut FieldWorkspace,
     ) {
-        mlp_backward(
-            &self.mlp,
-            self.mlp_param,
-            &self.position,
-            params,
-            x,
-            d_out,
-            ws,
-        );
+        self.net.backward(params, x, d_out, ws);
     }
 }
 
