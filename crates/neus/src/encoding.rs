@@ -9,7 +9,10 @@
 //! encoding and its MLP with no copies between them.
 
 use nn::param::ParamSplit;
-use nn::{FrequencyEncoding, HashGrid, HashGridWorkspace, NnError, Parameter, Real, RowLayout};
+use nn::{
+    FrequencyEncoding, HashGrid, HashGridWorkspace, Mlp, MlpWorkspace, NnError, Parameter, Real,
+    RowLayout,
+};
 use rand::Rng;
 
 use crate::config::{EncodingKind, HashGridSpec};
@@ -219,6 +222,146 @@ impl PositionEncoding {
                 None,
                 &mut ws.grid,
             );
+        }
+    }
+}
+
+/// enc(x) and the MLP it feeds, as one piece (tiny-cuda-nn's network with input encoding): the encoding writes into
+/// the MLP's input rows and takes its gradient back from them. The SDF and the stage-2 fields are one each.
+#[derive(Clone, Debug)]
+pub struct EncodedMlp {
+    position: PositionEncoding,
+    mlp: Mlp,
+    mlp_param: usize,
+}
+
+/// Buffers of one [`EncodedMlp`] pass, reused across steps.
+#[derive(Debug, Default)]
+pub struct EncodedMlpWorkspace {
+    rows: Vec<f32>,
+    d_rows: Vec<f32>,
+    mlp: MlpWorkspace<f32>,
+    position: PositionWorkspace<f32>,
+}
+
+impl EncodedMlpWorkspace {
+    /// The MLP's input rows of the last encode, for the columns the caller fills after enc(x).
+    pub fn rows_mut(&mut self) -> &mut [f32] {
+        &mut self.rows
+    }
+}
+
+impl EncodedMlp {
+    /// Appends the MLP's initial `weights` to `params` as `NAME.mlp`, after the encoding's table.
+    pub fn new(
+        position: PositionEncoding,
+        mlp: Mlp,
+        weights: Vec<f32>,
+        name: &str,
+        lr: f32,
+        params: &mut Vec<Parameter>,
+    ) -> Self {
+        let views = mlp.tensor_views();
+        params.push(Parameter::dense(format!("{name}.mlp"), weights, views, lr));
+        Self {
+            position,
+            mlp,
+            mlp_param: params.len() - 1,
+        }
+    }
+
+    /// The position encoding.
+    pub fn position(&self) -> &PositionEncoding {
+        &self.position
+    }
+
+    /// The position encoding, to change its active levels.
+    pub fn position_mut(&mut self) -> &mut PositionEncoding {
+        &mut self.position
+    }
+
+    /// Sizes the workspace's rows to `width` columns for the `n × 3` positions `x` and writes enc(x) into their
+    /// first columns.
+    pub fn encode(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        width: usize,
+        ws: &mut EncodedMlpWorkspace,
+    ) {
+        ws.rows.resize(x.len() / 3 * width, 0.0);
+        let table = self.position.table_data(params);
+        self.position
+            .forward_into_rows(table, x, &mut ws.rows, width, &mut ws.position);
+    }
+
+    /// The MLP on the rows of the last [`Self::encode`] into `out`.
+    pub fn forward_rows(
+        &self,
+        params: &[Parameter],
+        out: &mut [f32],
+        ws: &mut EncodedMlpWorkspace,
+    ) {
+        self.mlp
+            .forward(&params[self.mlp_param].data, &ws.rows, out, &mut ws.mlp);
+    }
+
+    /// MLP(enc(x)) of the `n × 3` positions `x` into `out`, when enc(x) is the MLP's whole input.
+    pub fn forward(
+        &self,
+        params: &[Parameter],
+        x: &[f32],
+        out: &mut [f32],
+        ws: &mut EncodedMlpWorkspace,
+    ) {
+        self.encode(params, x, self.mlp.input_dim(), ws);
+        self.forward_rows(params, out, ws);
+    }
+
+    /// [`Mlp::forward_pairs`] of the last [`Self::encode`]'s rows (`split` wide) against the rows of `second`.
+    pub fn forward_pairs(
+        &self,
+        params: &[Parameter],
+        second: &[f32],
+        split: usize,
+        keep: &[bool],
+        out: &mut [f32],
+        ws: &mut EncodedMlpWorkspace,
+    ) {
+        self.mlp.forward_pairs(
+            &params[self.mlp_param].data,
+            &ws.rows,
+            second,
+            split,
+            keep,
+            out,
+            &mut ws.mlp,
+        );
+    }
+
+    /// Back-propagates `d_out` through the last forward on the same `x`: the MLP, then the encoding's table (x gets
+    /// no gradient).
+    pub fn backward(
+        &self,
+        params: &mut [Parameter],
+        x: &[f32],
+        d_out: &[f32],
+        ws: &mut EncodedMlpWorkspace,
+    ) {
+        let width = self.mlp.input_dim();
+        let n = x.len() / 3;
+        let trainable = self.position.has_parameters();
+        ws.d_rows.resize(if trainable { n * width } else { 0 }, 0.0);
+        {
+            let p = params[self.mlp_param].split();
+            let d_in = trainable.then_some(ws.d_rows.as_mut_slice());
+            self.mlp
+                .backward(p.data, &ws.rows, d_out, p.grad, d_in, &mut ws.mlp);
+        }
+        if let Some(table) = self.position.table() {
+            let mut table = params[table].split().into();
+            self.position
+                .backward_from_rows(&mut table, x, &ws.d_rows, width, &mut ws.position);
         }
     }
 }

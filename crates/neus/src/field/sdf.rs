@@ -4,11 +4,13 @@
 //! frequency encoding; the geometric initialisation switches the encoding channels off at step 0, so the field
 //! starts as the SDF of a sphere of `init_radius`.
 
-use nn::{Activation, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
+use nn::{Activation, Mlp, MlpConfig, MlpInit, Parameter};
 use rand::Rng;
 
 use crate::config::SdfConfig;
-use crate::encoding::{PositionEncoding, PositionEncodingSpec, PositionWorkspace, RAW_DIMS};
+use crate::encoding::{
+    EncodedMlp, EncodedMlpWorkspace, PositionEncoding, PositionEncodingSpec, RAW_DIMS,
+};
 use crate::error::{NeusError, Result};
 
 /// Softplus sharpness of the SDF MLP's hidden layers (NeuS: β = 100).
@@ -17,20 +19,12 @@ const SOFTPLUS_BETA: f32 = 100.0;
 /// The SDF network's shape and where its parameters are.
 #[derive(Clone, Debug)]
 pub struct SdfField {
-    position: PositionEncoding,
-    mlp: Mlp,
+    net: EncodedMlp,
     feature_dim: usize,
-    mlp_param: usize,
 }
 
 /// Buffers of one SDF pass, reused across steps.
-#[derive(Debug, Default)]
-pub struct SdfWorkspace {
-    mlp_in: Vec<f32>,
-    d_mlp_in: Vec<f32>,
-    mlp: MlpWorkspace<f32>,
-    position: PositionWorkspace<f32>,
-}
+pub type SdfWorkspace = EncodedMlpWorkspace;
 
 impl SdfField {
     /// Builds the field and appends its freshly initialised parameters to `params`.
@@ -42,14 +36,9 @@ impl SdfField {
         rng: &mut impl Rng,
     ) -> Result<Self> {
         let nn_err = |e: nn::NnError| NeusError::Config(format!("stage1.sdf: {e}"));
-        let mut position = PositionEncoding::new(
-            PositionEncodingSpec::new(config.encoding, config.frequency_levels, config.hash),
-            "sdf.grid",
-            grid_lr,
-            params,
-            rng,
-        )
-        .map_err(nn_err)?;
+        let spec = PositionEncodingSpec::new(config.encoding, config.frequency_levels, config.hash);
+        let mut position =
+            PositionEncoding::new(spec, "sdf.grid", grid_lr, params, rng).map_err(nn_err)?;
         position.set_active_levels(config.hash_start_levels);
         let skip = (config.skip_layer > 0).then_some(config.skip_layer);
         let mlp_config = MlpConfig::neus(
@@ -71,17 +60,9 @@ impl SdfField {
             },
             rng,
         );
-        params.push(Parameter::dense(
-            "sdf.mlp",
-            weights,
-            mlp.tensor_views(),
-            mlp_lr,
-        ));
         Ok(Self {
-            position,
-            mlp,
+            net: EncodedMlp::new(position, mlp, weights, "sdf", mlp_lr, params),
             feature_dim: config.feature_dim,
-            mlp_param: params.len() - 1,
         })
     }
 
@@ -97,12 +78,12 @@ impl SdfField {
 
     /// Activates the first `levels` hash levels (no effect for the frequency encoding).
     pub fn set_active_levels(&mut self, levels: usize) {
-        self.position.set_active_levels(levels);
+        self.net.position_mut().set_active_levels(levels);
     }
 
     /// The cell edge of the finest active hash level (`None` for the frequency encoding, which has no cells).
     pub fn finest_active_cell_size(&self) -> Option<f64> {
-        self.position.finest_active_cell_size()
+        self.net.position().finest_active_cell_size()
     }
 
     /// The finite-difference step for normals: `cells` × the finest active hash cell, or `fixed` for γ_L.
@@ -119,18 +100,7 @@ impl SdfField {
         out: &mut [f32],
         ws: &mut SdfWorkspace,
     ) {
-        let n = points.len() / 3;
-        let input_dim = self.mlp.input_dim();
-        ws.mlp_in.resize(n * input_dim, 0.0);
-        self.position.forward_into_rows(
-            self.position.table_data(params),
-            points,
-            &mut ws.mlp_in,
-            input_dim,
-            &mut ws.position,
-        );
-        self.mlp
-            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
+        self.net.forward(params, points, out, ws);
     }
 
     /// Back-propagates `d_out` (`n × output_dim`) through the last [`Self::forward`] on the same `points`,
@@ -142,26 +112,7 @@ impl SdfField {
         d_out: &[f32],
         ws: &mut SdfWorkspace,
     ) {
-        let n = points.len() / 3;
-        let input_dim = self.mlp.input_dim();
-        let need_input_grad = self.position.has_parameters();
-        ws.d_mlp_in
-            .resize(if need_input_grad { n * input_dim } else { 0 }, 0.0);
-        {
-            let mlp = params[self.mlp_param].split();
-            let d_in = need_input_grad.then_some(ws.d_mlp_in.as_mut_slice());
-            self.mlp
-                .backward(mlp.data, &ws.mlp_in, d_out, mlp.grad, d_in, &mut ws.mlp);
-        }
-        if let Some(table) = self.position.table() {
-            self.position.backward_from_rows(
-                &mut params[table].split().into(),
-                points,
-                &ws.d_mlp_in,
-                input_dim,
-                &mut ws.position,
-            );
-        }
+        self.net.backward(params, points, d_out, ws);
     }
 }
 

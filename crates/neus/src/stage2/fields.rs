@@ -6,22 +6,19 @@
 //! enc(x) is γ_L(x) (the paper: L = 10) or [x, multiresolution hash-grid features] (the `fast` preset). Both fields'
 //! parameters live in one list (one Adam, one checkpoint); each field remembers the indices of its parameters.
 
-use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, MlpWorkspace, Parameter};
+use nn::{Activation, FrequencyEncoding, Mlp, MlpConfig, MlpInit, Parameter};
 use rand::{Rng, SeedableRng};
 
 use super::decode::{INDIRECT_RAW, initial_output_bias};
 use crate::config::{Stage2Config, Stage2FieldConfig};
-use crate::encoding::{PositionEncoding, PositionEncodingSpec, PositionWorkspace};
+use crate::encoding::{EncodedMlp, EncodedMlpWorkspace, PositionEncoding, PositionEncodingSpec};
 use crate::error::{NeusError, Result};
 
 /// Buffers of one field pass, reused across steps.
 #[derive(Debug, Default)]
 pub struct FieldWorkspace {
     dir_enc: Vec<f32>,
-    mlp_in: Vec<f32>,
-    d_mlp_in: Vec<f32>,
-    mlp: MlpWorkspace<f32>,
-    position: PositionWorkspace<f32>,
+    net: EncodedMlpWorkspace,
 }
 
 /// The field `name`'s position encoding, its hash table (if any) appended to `params` as `NAME.grid`.
@@ -56,74 +53,6 @@ fn field_mlp(
         weight_norm: false,
     })
     .map_err(|e| NeusError::Config(format!("stage2.{name}: {e}")))
-}
-
-/// enc(x) and the MLP it feeds, as one piece: the encoding writes into the MLP's input rows and takes its gradient
-/// back from them.
-#[derive(Clone, Debug)]
-struct EncodedMlp {
-    position: PositionEncoding,
-    mlp: Mlp,
-    mlp_param: usize,
-}
-
-impl EncodedMlp {
-    /// Appends the MLP's `weights` to `params` as `NAME.mlp`, after the encoding's table.
-    fn new(
-        position: PositionEncoding,
-        mlp: Mlp,
-        weights: Vec<f32>,
-        name: &str,
-        lr: f32,
-        params: &mut Vec<Parameter>,
-    ) -> Self {
-        let views = mlp.tensor_views();
-        params.push(Parameter::dense(format!("{name}.mlp"), weights, views, lr));
-        Self {
-            position,
-            mlp,
-            mlp_param: params.len() - 1,
-        }
-    }
-
-    /// Writes enc(x) into the first columns of the `width`-wide rows of `ws.mlp_in` (already sized).
-    fn encode(&self, params: &[Parameter], x: &[f32], width: usize, ws: &mut FieldWorkspace) {
-        let table = self.position.table_data(params);
-        self.position
-            .forward_into_rows(table, x, &mut ws.mlp_in, width, &mut ws.position);
-    }
-
-    /// The MLP on the rows of `ws.mlp_in` into `out`.
-    fn forward_rows(&self, params: &[Parameter], out: &mut [f32], ws: &mut FieldWorkspace) {
-        self.mlp
-            .forward(&params[self.mlp_param].data, &ws.mlp_in, out, &mut ws.mlp);
-    }
-
-    /// Runs the MLP backward on `ws.mlp_in`, then the encoding's backward.
-    fn backward(
-        &self,
-        params: &mut [Parameter],
-        x: &[f32],
-        d_out: &[f32],
-        ws: &mut FieldWorkspace,
-    ) {
-        let width = self.mlp.input_dim();
-        let n = x.len() / 3;
-        let trainable = self.position.has_parameters();
-        ws.d_mlp_in
-            .resize(if trainable { n * width } else { 0 }, 0.0);
-        {
-            let p = params[self.mlp_param].split();
-            let d_in = trainable.then_some(ws.d_mlp_in.as_mut_slice());
-            self.mlp
-                .backward(p.data, &ws.mlp_in, d_out, p.grad, d_in, &mut ws.mlp);
-        }
-        if let Some(table) = self.position.table() {
-            let mut table = params[table].split().into();
-            self.position
-                .backward_from_rows(&mut table, x, &ws.d_mlp_in, width, &mut ws.position);
-        }
-    }
 }
 
 /// V(x, ω) → (0, 1).
@@ -162,20 +91,23 @@ impl VisibilityField {
         ws: &mut FieldWorkspace,
     ) {
         let n = x.len() / 3;
-        let (p, e) = (self.net.position.output_dim(), self.direction.output_dim());
+        let (p, e) = (
+            self.net.position().output_dim(),
+            self.direction.output_dim(),
+        );
         let width = p + e;
-        ws.mlp_in.resize(n * width, 0.0);
-        self.net.encode(params, x, width, ws);
+        self.net.encode(params, x, width, &mut ws.net);
         ws.dir_enc.resize(n * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
         for (row, d) in ws
-            .mlp_in
+            .net
+            .rows_mut()
             .chunks_exact_mut(width)
             .zip(ws.dir_enc.chunks_exact(e))
         {
             row[p..].copy_from_slice(d);
         }
-        self.net.forward_rows(params, out, ws);
+        self.net.forward_rows(params, out, &mut ws.net);
     }
 
     /// V at every kept pair of `n` points `x` (`n × 3`) and `m` directions `omega` (`m × 3`): for
@@ -195,20 +127,15 @@ impl VisibilityField {
         let (n, m) = (x.len() / 3, omega.len() / 3);
         debug_assert_eq!(keep.len(), n * m);
         debug_assert_eq!(out.len(), n * m);
-        let (p, e) = (self.net.position.output_dim(), self.direction.output_dim());
-        ws.mlp_in.resize(n * p, 0.0);
-        self.net.encode(params, x, p, ws);
+        let (p, e) = (
+            self.net.position().output_dim(),
+            self.direction.output_dim(),
+        );
+        self.net.encode(params, x, p, &mut ws.net);
         ws.dir_enc.resize(m * e, 0.0);
         self.direction.forward(omega, &mut ws.dir_enc);
-        self.net.mlp.forward_pairs(
-            &params[self.net.mlp_param].data,
-            &ws.mlp_in,
-            &ws.dir_enc,
-            p,
-            keep,
-            out,
-            &mut ws.mlp,
-        );
+        self.net
+            .forward_pairs(params, &ws.dir_enc, p, keep, out, &mut ws.net);
     }
 
     /// Accumulates parameter gradients for ∂L/∂V = `d_out` through the last [`Self::forward`] on the same `x`.
@@ -219,7 +146,7 @@ impl VisibilityField {
         d_out: &[f32],
         ws: &mut FieldWorkspace,
     ) {
-        self.net.backward(params, x, d_out, ws);
+        self.net.backward(params, x, d_out, &mut ws.net);
     }
 }
 
@@ -266,11 +193,7 @@ impl IndirectField {
         out: &mut [f32],
         ws: &mut FieldWorkspace,
     ) {
-        let n = x.len() / 3;
-        let width = self.net.position.output_dim();
-        ws.mlp_in.resize(n * width, 0.0);
-        self.net.encode(params, x, width, ws);
-        self.net.forward_rows(params, out, ws);
+        self.net.forward(params, x, out, &mut ws.net);
     }
 
     /// Accumulates parameter gradients for ∂L/∂raw = `d_out` through the last [`Self::forward`] on the same `x`.
@@ -281,7 +204,7 @@ impl IndirectField {
         d_out: &[f32],
         ws: &mut FieldWorkspace,
     ) {
-        self.net.backward(params, x, d_out, ws);
+        self.net.backward(params, x, d_out, &mut ws.net);
     }
 }
 
