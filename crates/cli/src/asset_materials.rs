@@ -1,9 +1,10 @@
 //! The one place where the asset export meets the trained models' own representation of materials: a
 //! [`MaterialSource`] turns surface points into the glTF quantities the baker stores ([`PbrSample`]).
 //!
-//! * With stage 3: base colour = the diffuse albedo a, roughness = r (the GGX α = r², glTF's convention), metalness
-//!   0 (today's model is a dielectric with a grey specular albedo), specular F₀ = the lobe's reflectance at normal
-//!   incidence for s (`Stage3Model::specular_f0`; with the `fast` preset F₀ = 1 and s is F₀). The specular albedo
+//! * With stage 3: the physical glTF material that renders as the model does
+//!   ([`neus::stage3::gltf_material::point_materials`]): base colour, roughness (the GGX α = r², glTF's
+//!   convention), metalness and the dielectric F₀ (`KHR_materials_specular`), with the NDF amplitude of the lobe
+//!   carried into them (the code's lobe reflects twice a normalised GGX with the same F₀). The specular albedo
 //!   network sees the reflection direction; with no viewer the asset stores its value at normal view (ω_r = n).
 //! * Without stage 3: base colour = stage 1's diffuse colour c_d (it still holds the capture's shading), roughness
 //!   1, metalness 0, F₀ = 0.04 (glTF's default dielectric).
@@ -14,6 +15,7 @@
 
 use asset::bake::PbrSample;
 use neus::stage1::Stage1Model;
+use neus::stage3::gltf_material::point_materials;
 use neus::stage3::{Stage3Model, SurfacePixel};
 use neus::surface::{ModelProbe, unit_normals};
 
@@ -68,26 +70,15 @@ impl MaterialSource<'_> {
                         weight: 1.0,
                     })
                     .collect();
-                let m = model.materials(&pixels);
-                // Metallic–roughness maps onto glTF as it is (f0 = mix(dielectric f0, b, m), diffuse b·(1 − m));
-                // the grey model is a dielectric whose base colour is its albedo and whose f0 is the lobe's.
-                let grey_f0 = model.reflectance_at_normal_incidence(&m);
-                let metallic = !m.metallic.is_empty();
-                (0..points.len())
-                    .map(|i| PbrSample {
-                        base_colour: if metallic {
-                            m.base_color[i]
-                        } else {
-                            m.albedo[i]
-                        },
-                        roughness: m.roughness[i],
-                        metallic: if metallic { m.metallic[i] } else { 0.0 },
-                        specular_f0: if metallic {
-                            [m.specular[i]; 3]
-                        } else {
-                            grey_f0[i]
-                        },
-                        normal: normals[i],
+                point_materials(model, &model.materials(&pixels))
+                    .into_iter()
+                    .zip(normals)
+                    .map(|(gltf, &normal)| PbrSample {
+                        base_colour: gltf.base_color_factor,
+                        roughness: gltf.roughness_factor,
+                        metallic: gltf.metallic_factor,
+                        specular_f0: gltf.dielectric_f0(),
+                        normal,
                     })
                     .collect()
             }

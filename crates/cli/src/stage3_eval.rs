@@ -4,7 +4,8 @@
 //!   scale (least squares and median ratio) for the whole test set, on **linear** albedo;
 //!   with the mean predicted and true albedo (a metal's should be near zero);
 //! * roughness: MSE over the masks (the BRDF parameter r, no encoding);
-//! * specular reflectance: PSNR of F₀ (fresnel_f0 × s, the reflectance at normal incidence) against
+//! * specular reflectance: PSNR of F₀ (the reflectance at normal incidence of the physical material the model
+//!   renders as, `Stage3Model::reflectance_at_normal_incidence`) against
 //!   `NNN_specular_albedo.exr`, both sRGB-encoded, with no scale;
 //! * light: solid-angle-weighted error of the learned lat-long map against `gt/env_train.exr` after per-channel
 //!   scale alignment, linear radiance;
@@ -223,7 +224,7 @@ fn specular_entry(metrics: &mut serde_json::Value, f0: &Paired<[f32; 3]>) -> Res
         "colour_space": "srgb, no scale",
         "mean_predicted": masked_mean(&f0.predicted, &f0.mask),
         "mean_truth": masked_mean(&f0.truth, &f0.mask),
-        "definition": "reflectance at normal incidence, fresnel_f0 × s (grey) or (1 − m)·s_d + m·b (metallic_roughness)",
+        "definition": "reflectance at normal incidence of the normalised-GGX material that renders as the model: k·fresnel_f0·s (grey) or k·((1 − m)·s_d + m·b) (metallic_roughness), k = 2 under the code's NDF amplitude, 1 under the textbook one; at most 1",
     });
     Ok(())
 }

@@ -1,8 +1,9 @@
 //! The stage-3 companions of a rendered view, from the trained materials and light at the stage-1 surface:
 //! `_albedo.png` (diffuse albedo, linear, sRGB-encoded), `_roughness.png` (grey, value·255 as stored),
-//! `_specular_albedo.png` (the RGB reflectance at normal incidence: F0·s in the grey model, (1 − m)·s_d + m·b in
-//! metallic–roughness; linear, sRGB-encoded), with metallic–roughness `_base_color.png` (b, linear, sRGB-encoded)
-//! and `_metallic.png` (grey, value·255), `_diffuse_shading.png` and `_specular_shading.png` (the diffuse and
+//! `_specular_albedo.png` (the RGB reflectance at normal incidence of the physical material the model renders as,
+//! `Stage3Model::reflectance_at_normal_incidence`; linear, sRGB-encoded), with metallic–roughness `_base_color.png`
+//! and `_metallic.png` (that material's glTF base colour, linear, sRGB-encoded, and metalness, grey, value·255: what
+//! the exported asset stores), `_diffuse_shading.png` and `_specular_shading.png` (the diffuse and
 //! specular radiance, direct + indirect, linear, sRGB-encoded) and `_rerender.png` (the stage-3 rendering
 //! equation's output, as the photos are stored). The background is black.
 
@@ -13,6 +14,7 @@ use neus::config::MaterialParameterisation;
 use neus::render::srgb::SurfaceCurve;
 use neus::sg::Sg;
 use neus::stage2::Stage2Transport;
+use neus::stage3::gltf_material::point_materials;
 use neus::stage3::relight::relight;
 use neus::stage3::{RenderedPixels, Stage3Model};
 use pipeline::{Trained, stage3_pixels::ViewPixels};
@@ -115,11 +117,12 @@ impl Stage3Renderer {
             ),
         ];
         if self.model.material.parameterisation() == MaterialParameterisation::MetallicRoughness {
-            images.push((
-                "base_color",
-                linear_image(w, h, &full(m.base_color.clone())),
-            ));
-            images.push(("metallic", grey(&m.metallic)));
+            // As the asset stores them: the physical material's (gltf_material's module docs).
+            let gltf = point_materials(&self.model, m);
+            let base = gltf.iter().map(|g| g.base_color_factor).collect();
+            let metallic: Vec<f32> = gltf.iter().map(|g| g.metallic_factor).collect();
+            images.push(("base_color", linear_image(w, h, &full(base))));
+            images.push(("metallic", grey(&metallic)));
         }
         for (suffix, image) in images {
             write_png(&dir.join(format!("{stem}_{suffix}.png")), &image, None)?;

@@ -90,7 +90,8 @@ fn stage3_trains_after_stage2_and_renders_relights_and_evaluates() {
     let specular = material["extensions"]["KHR_materials_specular"]["specularColorFactor"][0]
         .as_f64()
         .unwrap();
-    assert!((0.0..2.0).contains(&specular), "s_d/0.04 below 2: {gltf}");
+    // f0 = k·(1 + (k − 1)m)·s_d with k = 2 (the code's lobe), m < 1 and s_d below the preset's bound (≤ 0.08).
+    assert!((0.0..8.0).contains(&specular), "f0/0.04 below 8: {gltf}");
 
     let renders = dir.path().join("renders");
     let (ok, log) = run(&["render", path(&run_dir), "--out", path(&renders)]);

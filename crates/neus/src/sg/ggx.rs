@@ -68,6 +68,16 @@ impl Default for LobeModel {
     }
 }
 
+impl LobeModel {
+    /// How many times the reflectance of the normalised GGX (glTF's, Blender's, Mitsuba's) with the same F₀ this
+    /// lobe reflects: 2 with the code's NDF amplitude, 1 with the textbook's. A material fitted under this lobe
+    /// renders as the physical material whose F₀ is this many times its own (exactly at normal incidence; towards
+    /// grazing angles Schlick's rise to 1 is scaled too, which a physical F₀ cannot hold).
+    pub fn reflectance_scale(&self) -> f64 {
+        self.ndf.numerator()
+    }
+}
+
 /// The NDF lobe about the normal: λ_D = 2/r⁴, μ_D = c/(π r⁴) (grey).
 #[inline]
 pub fn ndf_lobe<T: Real>(normal: V3<T>, roughness: T, ndf: NdfAmplitude) -> Sg<T> {
@@ -311,6 +321,38 @@ mod tests {
         let textbook = ndf_lobe(n, 0.4, NdfAmplitude::Textbook).amplitude.x;
         assert!((code / textbook - 2.0).abs() < 1e-12);
         assert!((textbook - 1.0 / (std::f64::consts::PI * 0.4f64.powi(4))).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_code_lobe_reflects_as_the_textbook_lobe_at_the_scaled_f0() {
+        // Within 0.5 % at normal incidence (Schlick's term is 2e-4 there). Its rise, which the code's factor scales
+        // too, parts them towards grazing angles: at 60° a dielectric's code lobe is about 1.5 × the textbook one.
+        let n = V3::new(0.0, 0.0, 1.0);
+        let model = |ndf| LobeModel {
+            ndf,
+            fresnel_f0: 1.0,
+            specular_albedo_sets_f0: true,
+        };
+        let (code, textbook) = (model(NdfAmplitude::Code), model(NdfAmplitude::Textbook));
+        assert_eq!(code.reflectance_scale(), 2.0);
+        assert_eq!(textbook.reflectance_scale(), 1.0);
+        for (view_deg, tolerance) in [(0.0f64, 0.01), (30.0, 0.05)] {
+            let (s, c) = view_deg.to_radians().sin_cos();
+            let v = V3::new(s, 0.0, c);
+            for roughness in [0.2, 0.5, 0.9] {
+                for f0 in [0.02, 0.04, 0.45] {
+                    let scaled = V3::splat(f0 * code.reflectance_scale());
+                    let a = specular_lobe(n, v, roughness, V3::splat(f0), code)
+                        .amplitude
+                        .x;
+                    let b = specular_lobe(n, v, roughness, scaled, textbook).amplitude.x;
+                    assert!(
+                        (a / b - 1.0).abs() < tolerance,
+                        "view {view_deg}°, r {roughness}, F0 {f0}: {a} vs {b}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -15,9 +15,18 @@
 //!   f90 = 1, so specularFactor = 1 and specularColorFactor = F₀·s/0.04; with s scaling the paper's lobe
 //!   (F = s·(F₀ + (1 − F₀)φ)) f0 = s·F₀ and f90 = s, which is specularFactor = s, specularColorFactor = F₀/0.04.
 //!
-//! Both are exact in the reflectance parameters. Two parts of the shading are not glTF's and are not carried: the
-//! lobe's NDF amplitude is the released code's 2/(π r⁴), twice the textbook one (METHOD.md §5.4), and the diffuse
-//! term is not weighted by (1 − F).
+//! The lobe's NDF amplitude is carried as well. The released code's 2/(π r⁴) is twice the normalised GGX's
+//! (METHOD.md §5.4), so a material fitted under it renders as a physical one whose reflectance is k = 2 times its own
+//! ([`LobeModel::reflectance_scale`]; k = 1 with the textbook amplitude). The glTF material is that physical one:
+//!
+//! * grey: f0 = k·F₀·s;
+//! * metallic–roughness: with g = 1 + (k − 1)m, metallicFactor = k·m/g, baseColorFactor = g·b and dielectric
+//!   f0 = k·g·s_d, which keeps c_diff = b(1 − m) and makes glTF's F₀ = k·((1 − m)·s_d + m·b). For k = 1 all
+//!   three are the model's own.
+//!
+//! This is exact in the reflectance parameters except where a value leaves glTF's range: a base colour above 1 (a
+//! metal brighter than 1/k), an f0 or f90 above 1 (clipped). The diffuse term, which glTF does not weight by
+//! (1 − F) either, is the model's.
 
 use serde_json::json;
 
@@ -55,6 +64,29 @@ pub enum ModelMaterial {
         /// Dielectric reflectance at normal incidence s_d.
         dielectric_f0: f32,
     },
+}
+
+impl ModelMaterial {
+    /// Point `i` of `samples` (decoded network outputs) in `parameterisation`.
+    pub fn of_point(
+        samples: &MaterialSamples,
+        i: usize,
+        parameterisation: MaterialParameterisation,
+    ) -> Self {
+        match parameterisation {
+            MaterialParameterisation::Grey => Self::Grey {
+                albedo: samples.base_color[i],
+                roughness: samples.roughness[i],
+                specular_albedo: samples.specular[i],
+            },
+            MaterialParameterisation::MetallicRoughness => Self::MetallicRoughness {
+                base_color: samples.base_color[i],
+                roughness: samples.roughness[i],
+                metallic: samples.metallic[i],
+                dielectric_f0: samples.specular[i],
+            },
+        }
+    }
 }
 
 /// A glTF 2.0 metallic–roughness material with `KHR_materials_specular`, its factors only.
@@ -117,20 +149,27 @@ impl GltfMaterial {
     }
 }
 
-/// `material` as glTF; `lobe` says how the grey model's s enters the lobe and its F₀ (unused by metallic–roughness,
-/// whose lobe is F₀ = 1 with s setting it).
+/// `material` as glTF (module docs): the physical material that renders as `material` does under `lobe`, which
+/// also says how the grey model's s enters the lobe and its F₀ (metallic–roughness's lobe is F₀ = 1 with s setting it).
 pub fn to_gltf(material: &ModelMaterial, lobe: &LobeModel) -> GltfMaterial {
+    let k = lobe.reflectance_scale() as f32;
     match *material {
         ModelMaterial::Grey {
             albedo,
             roughness,
             specular_albedo,
         } => {
-            let f0 = lobe.fresnel_f0 as f32;
-            let (specular_factor, colour) = if lobe.specular_albedo_sets_f0 {
-                (1.0, f0 * specular_albedo / GLTF_DIELECTRIC_F0)
+            let f0 = (k * lobe.fresnel_f0 as f32 * specular_albedo).min(1.0);
+            // s scaling the lobe scales its reflectance at grazing incidence too; s setting F₀ leaves it at k·1.
+            let specular_factor = if lobe.specular_albedo_sets_f0 {
+                1.0
             } else {
-                (specular_albedo, f0 / GLTF_DIELECTRIC_F0)
+                (k * specular_albedo).min(1.0)
+            };
+            let colour = if specular_factor > 0.0 {
+                f0 / (GLTF_DIELECTRIC_F0 * specular_factor)
+            } else {
+                0.0
             };
             GltfMaterial {
                 base_color_factor: albedo,
@@ -145,44 +184,69 @@ pub fn to_gltf(material: &ModelMaterial, lobe: &LobeModel) -> GltfMaterial {
             roughness,
             metallic,
             dielectric_f0,
-        } => GltfMaterial {
-            base_color_factor: base_color,
-            metallic_factor: metallic,
-            roughness_factor: roughness,
-            specular_factor: 1.0,
-            specular_color_factor: [dielectric_f0 / GLTF_DIELECTRIC_F0; 3],
-        },
+        } => {
+            let g = 1.0 + (k - 1.0) * metallic;
+            GltfMaterial {
+                base_color_factor: base_color.map(|b| (g * b).min(1.0)),
+                metallic_factor: k * metallic / g,
+                roughness_factor: roughness,
+                specular_factor: 1.0,
+                specular_color_factor: [(k * g * dielectric_f0).min(1.0) / GLTF_DIELECTRIC_F0; 3],
+            }
+        }
     }
 }
 
-/// The inverse of [`to_gltf`] into `parameterisation` under `lobe`: exact on what [`to_gltf`] writes. Elsewhere
-/// it keeps what the model can hold: the channel mean of the dielectric f0 (s_d within [0, 1], to be bounded by
-/// `dielectric_f0_max` where a network is to hold it) and, in grey, the diffuse colour as a, since grey has no
-/// metal.
+/// The inverse of [`to_gltf`] into `parameterisation` under `lobe`: exact on what [`to_gltf`] writes within glTF's
+/// range. Elsewhere it keeps what the model can hold: the channel mean of the dielectric f0 (s_d within [0, 1], to
+/// be bounded by `dielectric_f0_max` where a network is to hold it) and, in grey, the diffuse colour as a, since
+/// grey has no metal, and s from f0 (f90 is then implied).
 pub fn from_gltf(
     gltf: &GltfMaterial,
     parameterisation: MaterialParameterisation,
     lobe: &LobeModel,
 ) -> ModelMaterial {
+    let k = lobe.reflectance_scale() as f32;
     let f0 = gltf.dielectric_f0();
     let mean_f0 = (f0[0] + f0[1] + f0[2]) / 3.0;
     match parameterisation {
         MaterialParameterisation::Grey => ModelMaterial::Grey {
             albedo: gltf.diffuse_color(),
             roughness: gltf.roughness_factor,
-            specular_albedo: if lobe.specular_albedo_sets_f0 {
-                (mean_f0 / lobe.fresnel_f0 as f32).clamp(0.0, 1.0)
-            } else {
-                gltf.dielectric_f90()
-            },
+            specular_albedo: (mean_f0 / (k * lobe.fresnel_f0 as f32)).clamp(0.0, 1.0),
         },
-        MaterialParameterisation::MetallicRoughness => ModelMaterial::MetallicRoughness {
-            base_color: gltf.base_color_factor,
-            roughness: gltf.roughness_factor,
-            metallic: gltf.metallic_factor,
-            dielectric_f0: mean_f0.clamp(0.0, 1.0),
-        },
+        MaterialParameterisation::MetallicRoughness => {
+            // m' = k·m/(1 + (k − 1)m) solved for m.
+            let metallic = gltf.metallic_factor / (k - (k - 1.0) * gltf.metallic_factor);
+            let g = 1.0 + (k - 1.0) * metallic;
+            ModelMaterial::MetallicRoughness {
+                base_color: gltf.base_color_factor.map(|b| b / g),
+                roughness: gltf.roughness_factor,
+                metallic,
+                dielectric_f0: (mean_f0 / (k * g)).clamp(0.0, 1.0),
+            }
+        }
     }
+}
+
+/// Every point of `samples` (decoded outputs of `model`'s material field) as glTF under `model`'s lobe: the
+/// per-point material the asset bakes and `render` shows. A grey model without a specular albedo has s ≡ 1.
+pub fn point_materials(model: &Stage3Model, samples: &MaterialSamples) -> Vec<GltfMaterial> {
+    let parameterisation = model.material.parameterisation();
+    let lobe = model.shading_model().lobe;
+    (0..samples.roughness.len())
+        .map(|i| {
+            let mut material = ModelMaterial::of_point(samples, i, parameterisation);
+            if let ModelMaterial::Grey {
+                specular_albedo, ..
+            } = &mut material
+                && !model.config.specular_albedo
+            {
+                *specular_albedo = 1.0;
+            }
+            to_gltf(&material, &lobe)
+        })
+        .collect()
 }
 
 /// The weighted mean of `samples`' decoded outputs (weights `weights`, one per point) as one material: the factors
@@ -236,27 +300,37 @@ pub fn object_material(model: &Stage3Model, pixels: &[SurfacePixel]) -> Option<G
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sg::ggx::{FRESNEL_F0, ggx_ndf};
+    use crate::sg::ggx::{FRESNEL_F0, NdfAmplitude, ggx_ndf};
     use crate::stage3::material::metallic_forward;
 
-    /// The grey lobes of the presets: the paper's (F₀ = 0.02, s scaling) and s setting F₀ = 1.
-    fn grey_lobes() -> [LobeModel; 2] {
-        [
-            LobeModel::default(),
-            LobeModel {
-                fresnel_f0: 1.0,
-                specular_albedo_sets_f0: true,
-                ..LobeModel::default()
-            },
-        ]
+    /// The lobes of the presets, each with the code's and the textbook NDF amplitude: the paper's grey (F₀ =
+    /// 0.02, s scaling) and s setting F₀ = 1 (metallic–roughness's, and the grey variant of it).
+    fn lobes() -> impl Iterator<Item = LobeModel> {
+        [NdfAmplitude::Code, NdfAmplitude::Textbook]
+            .into_iter()
+            .flat_map(|ndf| {
+                [
+                    LobeModel {
+                        ndf,
+                        ..LobeModel::default()
+                    },
+                    LobeModel {
+                        ndf,
+                        fresnel_f0: 1.0,
+                        specular_albedo_sets_f0: true,
+                    },
+                ]
+            })
     }
 
+    /// Materials that stay inside glTF's range under either amplitude (a metal's base colour at most 1/2, a grey s
+    /// at most 1/2).
     fn grid() -> impl Iterator<Item = ([f32; 3], f32, f32, f32)> {
         let colours = [
             [0.0, 0.0, 0.0],
-            [1.0, 0.77, 0.34],
-            [0.3, 0.9, 0.05],
-            [1.0; 3],
+            [0.5, 0.385, 0.17],
+            [0.15, 0.45, 0.025],
+            [0.5; 3],
         ];
         colours.into_iter().flat_map(|b| {
             [0.09f32, 0.3, 0.99].into_iter().flat_map(move |r| {
@@ -295,26 +369,27 @@ mod tests {
 
     #[test]
     fn the_model_round_trips_through_gltf() {
-        let mr_lobe = grey_lobes()[1];
-        for (b, r, m, s) in grid() {
-            let model = ModelMaterial::MetallicRoughness {
-                base_color: b,
-                roughness: r,
-                metallic: m,
-                dielectric_f0: s,
-            };
-            let back = from_gltf(
-                &to_gltf(&model, &mr_lobe),
-                MaterialParameterisation::MetallicRoughness,
-                &mr_lobe,
-            );
-            close(&parts(&model), &parts(&back), 1e-6, "metallic–roughness");
-            for lobe in grey_lobes() {
-                // the grid's metallic doubles as a grey s
+        for lobe in lobes() {
+            for (b, r, m, s) in grid() {
+                if lobe.specular_albedo_sets_f0 && lobe.fresnel_f0 == 1.0 {
+                    let model = ModelMaterial::MetallicRoughness {
+                        base_color: b,
+                        roughness: r,
+                        metallic: m,
+                        dielectric_f0: s,
+                    };
+                    let back = from_gltf(
+                        &to_gltf(&model, &lobe),
+                        MaterialParameterisation::MetallicRoughness,
+                        &lobe,
+                    );
+                    close(&parts(&model), &parts(&back), 1e-6, "metallic–roughness");
+                }
+                // the grid's metallic, halved, doubles as a grey s
                 let model = ModelMaterial::Grey {
                     albedo: b,
                     roughness: r,
-                    specular_albedo: m,
+                    specular_albedo: 0.5 * m,
                 };
                 let back = from_gltf(
                     &to_gltf(&model, &lobe),
@@ -327,39 +402,48 @@ mod tests {
     }
 
     #[test]
-    fn gltf_formulas_reproduce_the_model_albedo_and_f0() {
-        let mr_lobe = grey_lobes()[1];
-        for (b, r, m, s) in grid() {
-            let model = ModelMaterial::MetallicRoughness {
-                base_color: b,
-                roughness: r,
-                metallic: m,
-                dielectric_f0: s,
-            };
-            let gltf = to_gltf(&model, &mr_lobe);
-            let (albedo, f0) = metallic_forward(b, m, s);
-            close(&gltf.diffuse_color(), &albedo, 1e-6, "c_diff = a");
-            close(&gltf.f0(), &f0, 1e-6, "glTF F0 = ours");
-            assert_eq!(gltf.dielectric_f90(), 1.0, "Schlick rises to 1");
-            assert_eq!(gltf.roughness_factor, r);
-            for lobe in grey_lobes() {
+    fn gltf_formulas_reproduce_the_model_albedo_and_scaled_f0() {
+        for lobe in lobes() {
+            let k = lobe.reflectance_scale() as f32;
+            for (b, r, m, s) in grid() {
+                if lobe.specular_albedo_sets_f0 && lobe.fresnel_f0 == 1.0 {
+                    let gltf = to_gltf(
+                        &ModelMaterial::MetallicRoughness {
+                            base_color: b,
+                            roughness: r,
+                            metallic: m,
+                            dielectric_f0: s,
+                        },
+                        &lobe,
+                    );
+                    let (albedo, f0) = metallic_forward(b, m, s);
+                    close(&gltf.diffuse_color(), &albedo, 1e-6, "c_diff = a");
+                    close(&gltf.f0(), &f0.map(|f| k * f), 1e-6, "glTF F0 = k × ours");
+                    assert_eq!(gltf.dielectric_f90(), 1.0, "Schlick rises to 1");
+                    assert_eq!(gltf.roughness_factor, r);
+                }
+                let s = 0.5 * m;
                 let gltf = to_gltf(
                     &ModelMaterial::Grey {
                         albedo: b,
                         roughness: r,
-                        specular_albedo: m,
+                        specular_albedo: s,
                     },
                     &lobe,
                 );
                 close(&gltf.diffuse_color(), &b, 0.0, "grey c_diff = a");
-                // F₀·s at normal incidence; at grazing incidence 1 when s sets F₀, s when it scales the lobe.
+                // k·F₀·s at normal incidence; at grazing incidence 1 when s sets F₀, k·s when it scales the lobe.
                 close(
                     &gltf.f0(),
-                    &[lobe.fresnel_f0 as f32 * m; 3],
+                    &[k * lobe.fresnel_f0 as f32 * s; 3],
                     1e-6,
                     "grey F0",
                 );
-                let f90 = if lobe.specular_albedo_sets_f0 { 1.0 } else { m };
+                let f90 = if lobe.specular_albedo_sets_f0 {
+                    1.0
+                } else {
+                    k * s
+                };
                 assert!((gltf.dielectric_f90() - f90).abs() < 1e-7);
             }
         }
@@ -398,12 +482,18 @@ mod tests {
             1e-6,
             "weighted mean",
         );
-        let json = to_gltf(&mean, &grey_lobes()[1]).to_json("object");
+        // Under the code's lobe (k = 2, g = 1 + m = 1.75): m' = 2·0.75/1.75, b' = 1.75·b with red clipped at 1,
+        // f0 = 2·1.75·0.065 = 0.2275, i.e. a colour factor of 0.2275/0.04.
+        let lobe = lobes().nth(1).unwrap();
+        let json = to_gltf(&mean, &lobe).to_json("object");
         let pbr = &json["pbrMetallicRoughness"];
+        let factor = |v: &serde_json::Value| v.as_f64().unwrap();
         assert_eq!(pbr["baseColorFactor"][3], 1.0);
-        assert!((pbr["metallicFactor"].as_f64().unwrap() - 0.75).abs() < 1e-6);
+        assert!((factor(&pbr["baseColorFactor"][0]) - 1.0).abs() < 1e-6);
+        assert!((factor(&pbr["baseColorFactor"][1]) - 0.875).abs() < 1e-6);
+        assert!((factor(&pbr["metallicFactor"]) - 1.5 / 1.75).abs() < 1e-6);
         let spec = &json["extensions"][SPECULAR_EXTENSION];
-        assert!((spec["specularColorFactor"][1].as_f64().unwrap() - 1.625).abs() < 1e-5);
+        assert!((factor(&spec["specularColorFactor"][1]) - 0.2275 / 0.04).abs() < 1e-4);
         assert!(mean_material(&samples, &[0.0, 0.0], MaterialParameterisation::Grey).is_none());
     }
 }

@@ -7,6 +7,7 @@ use nn::{Parameter, TensorView};
 use rand::SeedableRng;
 
 use super::cone::{ConeSamples, ConeScratch};
+use super::gltf_material::point_materials;
 use super::material::{MaterialField, MaterialSamples, MaterialWorkspace};
 use super::pixels::{SurfacePixel, reflect};
 use super::shading::{PointRender, RenderBatch, ShadingModel, output_colour};
@@ -249,21 +250,15 @@ impl Stage3Model {
         all
     }
 
-    /// The reflectance at normal incidence of `materials` under this model's lobe, per channel: `fresnel_f0` × the
-    /// RGB specular albedo, whether s scales the lobe or sets its F₀ (`crate::sg::ggx`), with s ≡ 1 when the model
-    /// has no specular albedo; in metallic–roughness (F₀ = 1) the coloured F₀ itself.
+    /// The reflectance at normal incidence of `materials` as the physical material (the normalised GGX of glTF,
+    /// Blender and Mitsuba) that renders as this model's lobe does, per channel, at most 1: glTF's F₀ of
+    /// [`point_materials`]. That is `fresnel_f0` × the RGB specular albedo (in metallic–roughness, F₀ = 1, the
+    /// coloured (1 − m)·s_d + m·b), times the lobe's [`LobeModel::reflectance_scale`]: 2 with the code's NDF
+    /// amplitude, whose lobe is twice the normalised one.
     pub fn reflectance_at_normal_incidence(&self, materials: &MaterialSamples) -> Vec<[f32; 3]> {
-        let f0 = self.config.fresnel_f0 as f32;
-        materials
-            .specular_albedo
+        point_materials(self, materials)
             .iter()
-            .map(|s| {
-                if self.config.specular_albedo {
-                    s.map(|c| c * f0)
-                } else {
-                    [f0; 3]
-                }
-            })
+            .map(|g| g.f0().map(|c| c.min(1.0)))
             .collect()
     }
 
