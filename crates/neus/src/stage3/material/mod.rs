@@ -4,9 +4,8 @@
 //!
 //! * grey (the paper): the BRDF network's colour is a, the specular network's sigmoid the grey s, on all channels;
 //! * metallic–roughness: the BRDF network's colour is the base colour b and a fifth sigmoid the metallic m, the
-//!   specular network gives the dielectric reflectance s_d = 0.08·σ (`dielectric_f0_max`), and a = b(1 − m),
-//!   F₀ = (1 − m)·s_d + m·b
-//!   ([`metallic_forward`]), F₀ being the RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
+//!   specular network gives the dielectric reflectance s_d = `dielectric_f0_max`·σ (0.04 in `fast`: a physical
+//!   0.08 under the code's lobe), and a = b(1 − m), F₀ = (1 − m)·s_d + m·b ([`metallic_forward`]), F₀ being the RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
 //!
 //! The networks:
 //! * position features P(x): γ_L(x) (the paper) or [x, hash-grid(x)] (the `fast` preset);
@@ -40,9 +39,10 @@ pub use metallic::{metallic_backward, metallic_forward};
 pub const ROUGHNESS_SCALE: f32 = 0.9;
 /// See [`ROUGHNESS_SCALE`].
 pub const ROUGHNESS_MIN: f32 = 0.09;
-/// The default bound of s_d = bound·σ in metallic–roughness (`dielectric_f0_max`): F₀ ∈ (0, 0.08) covers the
-/// dielectrics from η = 1 to η ≈ 1.79 (water 0.02, glass and most plastics 0.04, gems up to 0.08; METHOD.md §3.3),
-/// so a dielectric cannot take a metal's reflectance and leave the metallic unused.
+/// The bound of s_d = bound·σ in metallic–roughness (`dielectric_f0_max`) of run folders made before the key
+/// existed: F₀ ∈ (0, 0.08) covers the dielectrics from η = 1 to η ≈ 1.79 (water 0.02, glass and most plastics 0.04,
+/// gems up to 0.08; METHOD.md §3.3), so a dielectric cannot take a metal's reflectance and leave the metallic
+/// unused. The `fast` preset states it in the code lobe's units, 0.04 (its reflectance counts twice).
 pub const DIELECTRIC_F0_MAX: f32 = 0.08;
 /// The metallic every point starts at in metallic–roughness, through the BRDF network's output bias: low, since
 /// most surfaces are dielectric and a metallic near 0.5 turns half the base colour into a lobe too strong for them
@@ -85,7 +85,7 @@ pub struct MaterialSamples {
     pub base_color: Vec<[f32; 3]>,
     /// Metallic m (metallic–roughness; empty in grey, which has none).
     pub metallic: Vec<f32>,
-    /// The specular network's decoded output: the grey s, or the dielectric reflectance s_d ∈ (0, 0.08).
+    /// The specular network's decoded output: the grey s, or the dielectric reflectance s_d ∈ (0, `dielectric_f0_max`).
     pub specular: Vec<f32>,
 }
 
