@@ -343,7 +343,7 @@ mod tests {
             (
                 "initial_specular_albedo",
                 "0.1",
-                "must lie in (0, 0.08), got 0.1",
+                "must lie in (0, 0.04), got 0.1",
             ),
         ] {
             let text = format!("[stage3.material]\n{key} = {value}\n");
@@ -487,10 +487,11 @@ mod tests {
             paper.material.parameterisation,
             MaterialParameterisation::Grey
         );
-        // A configuration written before the key existed reads as grey.
+        // A configuration written before the keys existed reads as grey, with the bound of then (0.08).
         let mut table: toml::Table =
             toml::from_str(&toml::to_string(&fast.material).unwrap()).unwrap();
         assert!(table.remove("parameterisation").is_some());
+        assert!(table.remove("dielectric_f0_max").is_some());
         let old: MaterialConfig = toml::from_str(&toml::to_string(&table).unwrap()).unwrap();
         assert_eq!(old.parameterisation, MaterialParameterisation::Grey);
         assert_eq!(old.dielectric_f0_max, 0.08);

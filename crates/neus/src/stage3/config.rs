@@ -101,9 +101,10 @@ pub struct MaterialConfig {
     /// from run folders made before the key existed, which trained the grey model.
     #[serde(default)]
     pub parameterisation: MaterialParameterisation,
-    /// The largest dielectric reflectance at normal incidence of metallic–roughness, s_d = this·σ, in (0, 1]:
-    /// 0.08 covers the dielectrics up to η ≈ 1.79 (METHOD.md §3.3); 1 lets a dielectric take any grey F₀, such
-    /// as the synthetic scenes' coated colours with F₀ = 0.3. Absent: 0.08.
+    /// The largest dielectric reflectance at normal incidence of metallic–roughness, s_d = this·σ, in (0, 1], in
+    /// the lobe's own units: `fast`'s 0.04 under the code's lobe, which reflects twice a normalised GGX, is the
+    /// physical 0.08 that covers the dielectrics up to η ≈ 1.79 (METHOD.md §3.3); 1 lets a dielectric take any
+    /// grey F₀, such as the synthetic scenes' coated colours with F₀ = 0.3. Absent: 0.08.
     #[serde(default = "default_dielectric_f0_max")]
     pub dielectric_f0_max: f32,
     /// Encoding of the position.
@@ -135,7 +136,7 @@ pub struct MaterialConfig {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_roughness: Option<f32>,
     /// The specular network's output every point starts at, set through its output bias: the grey s, in (0, 1),
-    /// or in metallic–roughness the dielectric reflectance s_d, in (0, 0.08); absent: the bias is drawn like the
+    /// or in metallic–roughness the dielectric reflectance s_d, in (0, `dielectric_f0_max`); absent: the bias is drawn like the
     /// others, so the sigmoid starts near 0.5.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_specular_albedo: Option<f32>,

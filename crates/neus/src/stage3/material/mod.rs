@@ -5,7 +5,8 @@
 //! * grey (the paper): the BRDF network's colour is a, the specular network's sigmoid the grey s, on all channels;
 //! * metallic–roughness: the BRDF network's colour is the base colour b and a fifth sigmoid the metallic m, the
 //!   specular network gives the dielectric reflectance s_d = `dielectric_f0_max`·σ (0.04 in `fast`: a physical
-//!   0.08 under the code's lobe), and a = b(1 − m), F₀ = (1 − m)·s_d + m·b ([`metallic_forward`]), F₀ being the RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
+//!   0.08 under the code's lobe), and a = b(1 − m), F₀ = (1 − m)·s_d + m·b ([`metallic_forward`]), F₀ being the
+//!   RGB specular albedo (the lobe with `specular_albedo_sets_f0` and F₀ = 1).
 //!
 //! The networks:
 //! * position features P(x): γ_L(x) (the paper) or [x, hash-grid(x)] (the `fast` preset);
