@@ -14,7 +14,7 @@ use neus::config::MaterialParameterisation;
 use neus::render::srgb::SurfaceCurve;
 use neus::sg::Sg;
 use neus::stage2::Stage2Transport;
-use neus::stage3::gltf_material::point_materials;
+use neus::stage3::gltf_material::{GltfMaterial, point_materials};
 use neus::stage3::relight::relight;
 use neus::stage3::{RenderedPixels, Stage3Model};
 use pipeline::{Trained, stage3_pixels::ViewPixels};
@@ -90,6 +90,8 @@ impl Stage3Renderer {
             &settings,
         );
         let m = &out.materials;
+        // The physical material the model renders as, as the asset stores it (gltf_material's module docs).
+        let gltf = point_materials(&self.model, m);
         let (w, h) = (view.width, view.height);
         let full = |values: Vec<[f32; 3]>| view.scatter(values.into_iter(), [0.0; 3]);
         let grey = |values: &[f32]| {
@@ -104,7 +106,7 @@ impl Stage3Renderer {
             ("roughness", grey(&m.roughness)),
             (
                 "specular_albedo",
-                linear_image(w, h, &full(self.model.reflectance_at_normal_incidence(m))),
+                linear_image(w, h, &full(gltf.iter().map(GltfMaterial::f0).collect())),
             ),
             ("diffuse_shading", linear_image(w, h, &full(out.diffuse))),
             ("specular_shading", linear_image(w, h, &full(out.specular))),
@@ -117,8 +119,6 @@ impl Stage3Renderer {
             ),
         ];
         if self.model.material.parameterisation() == MaterialParameterisation::MetallicRoughness {
-            // As the asset stores them: the physical material's (gltf_material's module docs).
-            let gltf = point_materials(&self.model, m);
             let base = gltf.iter().map(|g| g.base_color_factor).collect();
             let metallic: Vec<f32> = gltf.iter().map(|g| g.metallic_factor).collect();
             images.push(("base_color", linear_image(w, h, &full(base))));

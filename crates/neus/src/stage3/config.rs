@@ -136,8 +136,8 @@ pub struct MaterialConfig {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_roughness: Option<f32>,
     /// The specular network's output every point starts at, set through its output bias: the grey s, in (0, 1),
-    /// or in metallic–roughness the dielectric reflectance s_d, in (0, `dielectric_f0_max`); absent: the bias is drawn like the
-    /// others, so the sigmoid starts near 0.5.
+    /// or in metallic–roughness the dielectric reflectance s_d, in (0, `dielectric_f0_max`); absent: the bias is
+    /// drawn like the others, so the sigmoid starts near 0.5.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub initial_specular_albedo: Option<f32>,
 }

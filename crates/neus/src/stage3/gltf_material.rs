@@ -266,22 +266,14 @@ pub fn mean_material(
             .sum::<f64>()
             / total) as f32
     };
-    let colour = [0, 1, 2].map(|c| mean(&mut samples.base_color.iter().map(|b| b[c])));
-    let roughness = mean(&mut samples.roughness.iter().copied());
-    let specular = mean(&mut samples.specular.iter().copied());
-    Some(match parameterisation {
-        MaterialParameterisation::Grey => ModelMaterial::Grey {
-            albedo: colour,
-            roughness,
-            specular_albedo: specular,
-        },
-        MaterialParameterisation::MetallicRoughness => ModelMaterial::MetallicRoughness {
-            base_color: colour,
-            roughness,
-            metallic: mean(&mut samples.metallic.iter().copied()),
-            dielectric_f0: specular,
-        },
-    })
+    let means = MaterialSamples {
+        base_color: vec![[0, 1, 2].map(|c| mean(&mut samples.base_color.iter().map(|b| b[c])))],
+        roughness: vec![mean(&mut samples.roughness.iter().copied())],
+        metallic: vec![mean(&mut samples.metallic.iter().copied())],
+        specular: vec![mean(&mut samples.specular.iter().copied())],
+        ..MaterialSamples::default()
+    };
+    Some(ModelMaterial::of_point(&means, 0, parameterisation))
 }
 
 /// The object's material as glTF: the mean of `model`'s materials over `pixels`, weighted by their coverage

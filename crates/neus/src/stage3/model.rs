@@ -7,7 +7,7 @@ use nn::{Parameter, TensorView};
 use rand::SeedableRng;
 
 use super::cone::{ConeSamples, ConeScratch};
-use super::gltf_material::point_materials;
+use super::gltf_material::{GltfMaterial, point_materials};
 use super::material::{MaterialField, MaterialSamples, MaterialWorkspace};
 use super::pixels::{SurfacePixel, reflect};
 use super::shading::{PointRender, RenderBatch, ShadingModel, output_colour};
@@ -251,14 +251,14 @@ impl Stage3Model {
     }
 
     /// The reflectance at normal incidence of `materials` as the physical material (the normalised GGX of glTF,
-    /// Blender and Mitsuba) that renders as this model's lobe does, per channel, at most 1: glTF's F₀ of
-    /// [`point_materials`]. That is `fresnel_f0` × the RGB specular albedo (in metallic–roughness, F₀ = 1, the
+    /// Blender and Mitsuba) that renders as this model's lobe does, per channel: glTF's F₀ of [`point_materials`],
+    /// at most 1 since every glTF factor it mixes is clipped to glTF's range. That is `fresnel_f0` × the RGB specular albedo (in metallic–roughness, F₀ = 1, the
     /// coloured (1 − m)·s_d + m·b), times the lobe's [`LobeModel::reflectance_scale`]: 2 with the code's NDF
     /// amplitude, whose lobe is twice the normalised one.
     pub fn reflectance_at_normal_incidence(&self, materials: &MaterialSamples) -> Vec<[f32; 3]> {
         point_materials(self, materials)
             .iter()
-            .map(|g| g.f0().map(|c| c.min(1.0)))
+            .map(GltfMaterial::f0)
             .collect()
     }
 

@@ -86,7 +86,8 @@ pub struct MaterialSamples {
     pub base_color: Vec<[f32; 3]>,
     /// Metallic m (metallic–roughness; empty in grey, which has none).
     pub metallic: Vec<f32>,
-    /// The specular network's decoded output: the grey s, or the dielectric reflectance s_d ∈ (0, `dielectric_f0_max`).
+    /// The specular network's decoded output: the grey s, or the dielectric reflectance s_d ∈ (0,
+    /// `dielectric_f0_max`).
     pub specular: Vec<f32>,
 }
 
